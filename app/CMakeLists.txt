@@ -1,0 +1,10 @@
+# The roomslam executable: a thin main over core, render and ui.
+add_executable(roomslam
+  command_eval.cc
+  command_run.cc
+  command_simulate.cc
+  command_view.cc
+  main.cc
+  run_job.cc)
+target_link_libraries(roomslam PRIVATE roomslam::core roomslam::render roomslam::ui
+                      CLI11::CLI11 roomslam_warnings)

@@ -1,0 +1,79 @@
+#include <cstdio>
+#include <string>
+
+#include "app/commands.h"
+#include "app/run_job.h"
+#include "core/common/assets.h"
+#include "core/common/error.h"
+#include "core/io/world.h"
+#include "core/sim/simulator.h"
+
+namespace roomslam::app {
+namespace {
+
+void AddSequenceOptions(CLI::App* command, RunJob* job) {
+  command->add_option("--camera", job->sequence_options.camera_preset,
+                      "camera preset for a folder without sequence.json: fr1, fr2, fr3, ros");
+  command->add_option("--odometry", job->sequence_options.odometry_file,
+                      "odometry file (TUM format) to use instead of SEQ/odometry.txt");
+  command->add_option("--estimator", job->estimator, "odometry")->capture_default_str();
+  command->add_option("--snapshot-every", job->snapshot_every,
+                      "write a rendered 3D view every N frames into OUT/snapshots/");
+}
+
+void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
+  std::printf("processed %d frames: %d rooms, %d objects\n", summary.frames, summary.rooms,
+              summary.objects);
+  if (summary.ate_rmse_m) {
+    std::printf("ate_rmse_m=%.4f (odometry alone: %.4f)\n", *summary.ate_rmse_m,
+                summary.odometry_ate_rmse_m.value_or(0.0));
+  }
+  const std::string out = job.output.string();
+  std::printf("floor plan: %s/floorplan.png and %s/floorplan.svg\n", out.c_str(), out.c_str());
+  std::printf("also written: %s/trajectory.txt, map.json, stats.csv\n", out.c_str());
+}
+
+}  // namespace
+
+Command AddRunCommand(CLI::App& parent) {
+  auto* command = parent.add_subcommand("run", "run RoomSLAM over a sequence folder, headless");
+  auto job = std::make_shared<RunJob>();
+  command->add_option("SEQ", job->sequence, "sequence folder (TUM RGB-D layout)")->required();
+  command->add_option("-o,--output", job->output, "output folder")->required();
+  AddSequenceOptions(command, job.get());
+  return {command, [job] { PrintSummary(*job, ExecuteRunJob(*job)); }};
+}
+
+Command AddDemoCommand(CLI::App& parent) {
+  auto* command = parent.add_subcommand(
+      "demo", "simulate the bundled demo world, run RoomSLAM on it headless, write the pictures");
+  struct Settings {
+    std::string output = "roomslam-demo";
+    SimulatorOptions simulator;
+    RunJob job;
+  };
+  auto s = std::make_shared<Settings>();
+  s->simulator.rate_hz = 10.0;
+  s->simulator.width = 320;
+  s->simulator.height = 240;
+  command->add_option("-o,--output", s->output, "output folder")->capture_default_str();
+  command->add_option("--seed", s->simulator.seed, "simulator seed")->capture_default_str();
+  command->add_option("--rate", s->simulator.rate_hz, "frame rate, Hz")->capture_default_str();
+  command->add_option("--width", s->simulator.width, "image width")->capture_default_str();
+  command->add_option("--height", s->simulator.height, "image height")->capture_default_str();
+  AddSequenceOptions(command, &s->job);
+  return {command, [s] {
+            const World world = ParseWorld(std::string(BundledAsset("worlds/demo.json")),
+                                           "assets/worlds/demo.json");
+            RunJob job = s->job;
+            job.sequence = std::filesystem::path(s->output) / "sequence";
+            job.output = s->output;
+            job.title = "roomslam demo: world '" + world.name + "'";
+            const SimulationSummary simulated = Simulate(world, job.sequence, s->simulator);
+            std::printf("simulated %d frames of world '%s' -> %s\n", simulated.frames,
+                        world.name.c_str(), job.sequence.c_str());
+            PrintSummary(job, ExecuteRunJob(job));
+          }};
+}
+
+}  // namespace roomslam::app

@@ -1,0 +1,42 @@
+#include <cstdio>
+#include <string>
+
+#include "app/commands.h"
+#include "core/io/world.h"
+#include "core/sim/simulator.h"
+
+namespace roomslam::app {
+
+Command AddSimulateCommand(CLI::App& parent) {
+  auto* command = parent.add_subcommand(
+      "simulate", "write a synthetic RGB-D sequence (TUM layout) for a roomslam-world/1 file");
+  struct Settings {
+    std::string world, output;
+    SimulatorOptions options;
+  };
+  auto s = std::make_shared<Settings>();
+  command->add_option("WORLD", s->world, "world file (roomslam-world/1 JSON)")->required();
+  command->add_option("-o,--output", s->output, "sequence folder to write")->required();
+  command->add_option("--seed", s->options.seed, "random seed")->capture_default_str();
+  command->add_option("--rate", s->options.rate_hz, "frame rate, Hz")->capture_default_str();
+  command->add_option("--speed", s->options.speed_m_per_s, "driving speed, m/s")->capture_default_str();
+  command->add_option("--turn-rate", s->options.turn_rate_rad_per_s, "turning rate on the spot, rad/s")
+      ->capture_default_str();
+  command->add_option("--odom-noise", s->options.odometry_noise,
+                      "scale of the odometry noise model (0 = noise-free)")->capture_default_str();
+  command->add_option("--depth-noise", s->options.depth_noise,
+                      "scale of the depth noise model (0 = noise-free)")->capture_default_str();
+  command->add_option("--detection-noise", s->options.detection_noise,
+                      "scale of the box jitter and miss rate (0 = perfect boxes)")->capture_default_str();
+  command->add_option("--width", s->options.width, "image width, pixels")->capture_default_str();
+  command->add_option("--height", s->options.height, "image height, pixels")->capture_default_str();
+  return {command, [s] {
+    const World world = LoadWorld(s->world);
+    const SimulationSummary summary = Simulate(world, s->output, s->options);
+    std::printf("simulated %d frames (%.1f m, %d detections) of world '%s' in %.1f s -> %s\n",
+                summary.frames, summary.path_length_m, summary.detections, world.name.c_str(),
+                summary.seconds, s->output.c_str());
+  }};
+}
+
+}  // namespace roomslam::app

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace roomslam::app {
+
+// Each subcommand registers its options on `parent` and returns itself with the action to run
+// when it is chosen.
+// Actions throw InputError for bad input (exit 2) and std::exception for other failures (exit 1).
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<void()> action;
+};
+
+Command AddSimulateCommand(CLI::App& parent);
+Command AddRunCommand(CLI::App& parent);
+Command AddDemoCommand(CLI::App& parent);
+Command AddEvalCommand(CLI::App& parent);
+Command AddViewCommand(CLI::App& parent);
+
+}  // namespace roomslam::app

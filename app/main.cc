@@ -1,0 +1,46 @@
+// roomslam: a thin main. It parses the command line, runs the chosen subcommand and maps errors
+// to exit codes: 0 success, 2 bad usage or bad input, 1 any other failure.
+
+#include <cstdio>
+#include <exception>
+#include <vector>
+#include <string>
+
+#include "app/commands.h"
+#include "core/common/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"roomslam: RoomSLAM mapping of objects, walls and rooms from RGB-D and odometry"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "roomslam 0.1.0");
+  using namespace roomslam::app;
+  const std::vector<Command> commands = {AddDemoCommand(app), AddSimulateCommand(app),
+                                         AddRunCommand(app), AddViewCommand(app),
+                                         AddEvalCommand(app)};
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForAllHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForVersion& version) {
+    return app.exit(version);
+  } catch (const CLI::ParseError& error) {
+    app.exit(error);
+    return 2;
+  }
+
+  try {
+    for (const Command& command : commands) {
+      if (command.app->parsed()) command.action();
+    }
+  } catch (const roomslam::InputError& error) {
+    std::fprintf(stderr, "roomslam: %s\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "roomslam: error: %s\n", error.what());
+    return 1;
+  }
+  return 0;
+}

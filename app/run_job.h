@@ -1,0 +1,28 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "core/io/sequence.h"
+
+namespace roomslam::app {
+
+// What `run` and `demo` share: open a sequence, run the estimator, write every output.
+struct RunJob {
+  std::filesystem::path sequence, output;
+  SequenceOptions sequence_options;
+  std::string estimator = "odometry";
+  int snapshot_every = 0;
+  std::string title;
+};
+
+struct RunJobSummary {
+  int frames = 0;
+  int rooms = 0, objects = 0;
+  std::optional<double> ate_rmse_m, odometry_ate_rmse_m;
+};
+
+RunJobSummary ExecuteRunJob(const RunJob& job);
+
+}  // namespace roomslam::app

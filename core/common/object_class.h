@@ -1,0 +1,23 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace roomslam {
+
+// The identity of an object class, independent of spelling: detectors and world files write COCO
+// names in several ways ("dining table", "diningtable", "dining_table"; "tv", "tvmonitor"; the
+// paper's Table 2 even has "pottedplane"). Two names denote the same class when their keys match.
+std::string ObjectClassKey(std::string_view name);
+
+// Whether `name` is one of the 80 COCO classes (assets/classes/coco.names) in any of the
+// spellings above.
+bool IsKnownObjectClass(std::string_view name);
+
+// A stable colour for a class (RGB, 0-255), the same in every picture and in the simulator.
+struct Rgb {
+  unsigned char r = 0, g = 0, b = 0;
+};
+Rgb ObjectClassColor(std::string_view name);
+
+}  // namespace roomslam

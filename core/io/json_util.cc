@@ -1,0 +1,150 @@
+#include "core/io/json_util.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/common/error.h"
+
+namespace roomslam::json_util {
+
+JsonNode::JsonNode(std::shared_ptr<const Json> root, const Json* value,
+                   std::shared_ptr<const std::string> file, std::string path)
+    : root_(std::move(root)), value_(value), file_(std::move(file)), path_(std::move(path)) {}
+
+JsonNode JsonNode::Parse(const std::string& text, const std::string& file) {
+  auto root = std::make_shared<Json>();
+  try {
+    *root = Json::parse(text);
+  } catch (const Json::parse_error& error) {
+    // nlohmann's message reads "[json.exception.parse_error.101] parse error at line 3, ...".
+    std::string message = error.what();
+    if (const auto at = message.find("parse error"); at != std::string::npos) {
+      message = message.substr(at);
+    }
+    throw InputError(file, 0, "not valid JSON: " + message);
+  }
+  const Json* value = root.get();
+  return JsonNode(std::move(root), value, std::make_shared<const std::string>(file), "");
+}
+
+JsonNode JsonNode::ParseFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path.string(), 0,
+                     std::filesystem::exists(path) ? "cannot be read" : "no such file");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return Parse(text.str(), path.string());
+}
+
+std::string JsonNode::ChildPath(std::string_view key) const {
+  return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+}
+
+void JsonNode::Fail(const std::string& message) const {
+  if (path_.empty()) throw InputError(*file_, 0, message);
+  throw InputError::AtKey(*file_, path_, message);
+}
+
+void JsonNode::Expect(bool condition, const char* what) const {
+  if (!condition) Fail(std::string("expected ") + what);
+}
+
+bool JsonNode::Has(std::string_view key) const {
+  return value_->is_object() && value_->contains(key);
+}
+
+JsonNode JsonNode::operator[](std::string_view key) const {
+  Expect(value_->is_object(), "an object");
+  const auto it = value_->find(key);
+  if (it == value_->end()) {
+    if (path_.empty()) throw InputError::AtKey(*file_, std::string(key), "missing");
+    throw InputError::AtKey(*file_, ChildPath(key), "missing");
+  }
+  return JsonNode(root_, &*it, file_, ChildPath(key));
+}
+
+std::optional<JsonNode> JsonNode::Find(std::string_view key) const {
+  if (!Has(key)) return std::nullopt;
+  return (*this)[key];
+}
+
+std::size_t JsonNode::size() const {
+  Expect(value_->is_array(), "an array");
+  return value_->size();
+}
+
+JsonNode JsonNode::at(std::size_t index) const {
+  Expect(value_->is_array(), "an array");
+  Expect(index < value_->size(), "more array elements");
+  return JsonNode(root_, &(*value_)[index], file_, path_ + "[" + std::to_string(index) + "]");
+}
+
+double JsonNode::Number() const {
+  Expect(value_->is_number(), "a number");
+  const double value = value_->get<double>();
+  Expect(std::isfinite(value), "a finite number");
+  return value;
+}
+
+double JsonNode::PositiveNumber() const {
+  const double value = Number();
+  Expect(value > 0.0, "a positive number");
+  return value;
+}
+
+double JsonNode::NonNegativeNumber() const {
+  const double value = Number();
+  Expect(value >= 0.0, "a number >= 0");
+  return value;
+}
+
+int JsonNode::Integer() const {
+  Expect(value_->is_number_integer(), "an integer");
+  const auto value = value_->get<long long>();
+  Expect(value >= -2147483647LL && value <= 2147483647LL, "an integer in the int range");
+  return static_cast<int>(value);
+}
+
+bool JsonNode::Bool() const {
+  Expect(value_->is_boolean(), "true or false");
+  return value_->get<bool>();
+}
+
+std::string JsonNode::String() const {
+  Expect(value_->is_string(), "a string");
+  return value_->get<std::string>();
+}
+
+Eigen::Vector2d JsonNode::Vector2() const {
+  Expect(value_->is_array() && value_->size() == 2, "an array of 2 numbers");
+  return {at(0).Number(), at(1).Number()};
+}
+
+Eigen::Vector3d JsonNode::Vector3() const {
+  Expect(value_->is_array() && value_->size() == 3, "an array of 3 numbers");
+  return {at(0).Number(), at(1).Number(), at(2).Number()};
+}
+
+double JsonNode::NumberOr(std::string_view key, double fallback) const {
+  const auto child = Find(key);
+  return child ? child->Number() : fallback;
+}
+
+bool JsonNode::BoolOr(std::string_view key, bool fallback) const {
+  const auto child = Find(key);
+  return child ? child->Bool() : fallback;
+}
+
+void JsonNode::RejectUnknownKeys(std::initializer_list<std::string_view> known) const {
+  Expect(value_->is_object(), "an object");
+  for (const auto& [name, unused] : value_->items()) {
+    bool found = false;
+    for (const std::string_view k : known) found = found || (k == name);
+    if (!found) throw InputError::AtKey(*file_, ChildPath(name), "unknown key");
+  }
+}
+
+}  // namespace roomslam::json_util

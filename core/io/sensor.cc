@@ -1,0 +1,116 @@
+#include "core/io/sensor.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "core/common/atomic_file.h"
+#include "core/io/json_util.h"
+
+namespace roomslam {
+
+using json_util::Json;
+using json_util::JsonNode;
+
+Eigen::Isometry3d PoseFromXyzRpy(double x, double y, double z, double roll, double pitch,
+                                 double yaw) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                   Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                      .toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(x, y, z);
+  return pose;
+}
+
+Eigen::Matrix<double, 6, 1> XyzRpyFromPose(const Eigen::Isometry3d& pose) {
+  const Eigen::Matrix3d r = pose.rotation();
+  const double pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  const double roll = std::atan2(r(2, 1), r(2, 2));
+  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  Eigen::Matrix<double, 6, 1> v;
+  v << pose.translation(), roll, pitch, yaw;
+  return v;
+}
+
+Eigen::Isometry3d LevelForwardCamera(double forward, double height) {
+  return PoseFromXyzRpy(forward, 0.0, height, -std::numbers::pi / 2, 0.0, -std::numbers::pi / 2);
+}
+
+std::optional<SensorSetup> CameraPreset(const std::string& name) {
+  SensorSetup setup;
+  setup.camera_in_base = LevelForwardCamera(0.0, kPresetCameraHeight);
+  setup.groundtruth_frame = SensorSetup::Frame::kCamera;
+  setup.description = "camera preset " + name;
+  CameraIntrinsics& c = setup.camera;
+  // vision.in.tum.de/data/datasets/rgbd-dataset/file_formats#intrinsic_camera_calibration
+  if (name == "fr1") {
+    c.fx = 517.3, c.fy = 516.5, c.cx = 318.6, c.cy = 255.3;
+  } else if (name == "fr2") {
+    c.fx = 520.9, c.fy = 521.0, c.cx = 325.1, c.cy = 249.7;
+  } else if (name == "fr3") {
+    c.fx = 535.4, c.fy = 539.2, c.cx = 320.1, c.cy = 247.6;
+  } else if (name == "ros") {
+    c.fx = 525.0, c.fy = 525.0, c.cx = 319.5, c.cy = 239.5;
+  } else {
+    return std::nullopt;
+  }
+  c.width = 640, c.height = 480, c.depth_factor = 5000.0;
+  return setup;
+}
+
+std::vector<std::string> CameraPresetNames() { return {"fr1", "fr2", "fr3", "ros"}; }
+
+SensorSetup ReadSensorSetup(const std::filesystem::path& path) {
+  const JsonNode root = JsonNode::ParseFile(path);
+  if (!root.IsObject()) root.Fail("expected a JSON object");
+  SensorSetup setup;
+  setup.description = path.string();
+  const JsonNode camera = root["camera"];
+  CameraIntrinsics& c = setup.camera;
+  c.fx = camera["fx"].PositiveNumber();
+  c.fy = camera["fy"].PositiveNumber();
+  c.cx = camera["cx"].Number();
+  c.cy = camera["cy"].Number();
+  c.width = camera["width"].Integer();
+  c.height = camera["height"].Integer();
+  if (c.width <= 0 || c.width > 16384) camera["width"].Fail("expected 1 to 16384 pixels");
+  if (c.height <= 0 || c.height > 16384) camera["height"].Fail("expected 1 to 16384 pixels");
+  c.depth_factor = camera.Find("depth_factor") ? camera["depth_factor"].PositiveNumber() : 5000.0;
+  if (const auto pose = root.Find("camera_pose")) {
+    const JsonNode& p = *pose;
+    setup.camera_in_base = PoseFromXyzRpy(p["x"].Number(), p["y"].Number(), p["z"].Number(),
+                                          p["roll"].Number(), p["pitch"].Number(),
+                                          p["yaw"].Number());
+  } else {
+    setup.camera_in_base = LevelForwardCamera(0.0, kPresetCameraHeight);
+  }
+  if (const auto frame = root.Find("groundtruth_frame")) {
+    const std::string value = frame->String();
+    if (value == "base") {
+      setup.groundtruth_frame = SensorSetup::Frame::kBase;
+    } else if (value == "camera") {
+      setup.groundtruth_frame = SensorSetup::Frame::kCamera;
+    } else {
+      frame->Fail("expected \"base\" or \"camera\"");
+    }
+  }
+  return setup;
+}
+
+void WriteSensorSetup(const std::filesystem::path& path, const SensorSetup& setup,
+                      const std::string& extra_json_object) {
+  const CameraIntrinsics& c = setup.camera;
+  const auto xyzrpy = XyzRpyFromPose(setup.camera_in_base);
+  Json root = extra_json_object.empty() ? Json::object() : Json::parse(extra_json_object);
+  root["format"] = "roomslam-sequence/1";
+  root["camera"] = {{"fx", c.fx},         {"fy", c.fy},         {"cx", c.cx},
+                    {"cy", c.cy},         {"width", c.width},   {"height", c.height},
+                    {"depth_factor", c.depth_factor}};
+  root["camera_pose"] = {{"x", xyzrpy[0]},    {"y", xyzrpy[1]},     {"z", xyzrpy[2]},
+                         {"roll", xyzrpy[3]}, {"pitch", xyzrpy[4]}, {"yaw", xyzrpy[5]}};
+  root["groundtruth_frame"] =
+      setup.groundtruth_frame == SensorSetup::Frame::kBase ? "base" : "camera";
+  WriteFileAtomically(path, root.dump(2) + "\n");
+}
+
+}  // namespace roomslam

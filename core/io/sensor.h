@@ -1,0 +1,49 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace roomslam {
+
+// Pinhole intrinsics of the depth-registered colour camera. depth value / depth_factor = metres.
+struct CameraIntrinsics {
+  double fx = 525.0, fy = 525.0, cx = 319.5, cy = 239.5;
+  int width = 640, height = 480;
+  double depth_factor = 5000.0;
+};
+
+// Where the camera sits on the robot and what groundtruth.txt describes.
+struct SensorSetup {
+  CameraIntrinsics camera;
+  // The optical frame (z forward, x right, y down) in the robot base frame (x forward, z up).
+  Eigen::Isometry3d camera_in_base = Eigen::Isometry3d::Identity();
+  // Simulated sequences describe the robot base; real TUM sequences describe the camera.
+  enum class Frame { kBase, kCamera };
+  Frame groundtruth_frame = Frame::kBase;
+  std::string description;  // where the setup came from, for messages and file headers
+};
+
+// The camera pose on the base as `x y z roll pitch yaw`, R = Rz(yaw) Ry(pitch) Rx(roll).
+Eigen::Isometry3d PoseFromXyzRpy(double x, double y, double z, double roll, double pitch,
+                                 double yaw);
+Eigen::Matrix<double, 6, 1> XyzRpyFromPose(const Eigen::Isometry3d& pose);
+
+// A forward-looking camera at `height` m, `forward` m ahead of the base origin, optical axis level.
+Eigen::Isometry3d LevelForwardCamera(double forward, double height);
+
+// Published TUM RGB-D intrinsics: "fr1", "fr2", "fr3", and "ros" (the ROS default 525/319.5/239.5).
+// Depth factor 5000. The camera is assumed level and forward-looking at `kPresetCameraHeight`.
+std::optional<SensorSetup> CameraPreset(const std::string& name);
+std::vector<std::string> CameraPresetNames();
+inline constexpr double kPresetCameraHeight = 1.0;
+
+// sequence.json (`roomslam-sequence/1`). Extra keys (the simulator's settings) are kept as JSON
+// text in `extra_json` and written back verbatim.
+SensorSetup ReadSensorSetup(const std::filesystem::path& path);
+void WriteSensorSetup(const std::filesystem::path& path, const SensorSetup& setup,
+                      const std::string& extra_json_object);
+
+}  // namespace roomslam

@@ -1,0 +1,209 @@
+#include "core/io/sequence.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.h"
+#include "core/io/detections_file.h"
+#include "core/io/text_table.h"
+
+namespace roomslam {
+namespace {
+
+namespace fs = std::filesystem;
+
+Eigen::Isometry3d InterpolateIsometry(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b,
+                                      double s) {
+  const Eigen::Quaterniond qa(a.rotation()), qb(b.rotation());
+  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
+  result.linear() = qa.slerp(s, qb).toRotationMatrix();
+  result.translation() = (1.0 - s) * a.translation() + s * b.translation();
+  return result;
+}
+
+SensorSetup LoadSensor(const fs::path& folder, const SequenceOptions& options) {
+  const fs::path json = folder / "sequence.json";
+  if (fs::exists(json)) return ReadSensorSetup(json);
+  if (options.camera_preset.empty()) {
+    throw InputError(json.string(), 0,
+                     "no such file; for a sequence without one (a real TUM sequence) choose a "
+                     "camera preset with --camera fr1|fr2|fr3|ros");
+  }
+  if (auto preset = CameraPreset(options.camera_preset)) return *preset;
+  throw InputError("--camera", 0, "unknown camera preset '" + options.camera_preset +
+                                      "' (known: fr1, fr2, fr3, ros)");
+}
+
+}  // namespace
+
+std::vector<ImageIndexEntry> ReadImageIndex(const fs::path& path) {
+  const std::string file = path.string();
+  std::vector<ImageIndexEntry> entries;
+  for (const TextRow& row : ReadTextTable(path)) {
+    ExpectFieldCount(file, row, 2, "timestamp path");
+    ImageIndexEntry entry{ParseFiniteDouble(file, row, 0, "timestamp"), row.fields[1], row.line};
+    if (!entries.empty() && entry.timestamp <= entries.back().timestamp) {
+      throw InputError(file, row.line,
+                       "timestamps must increase: " + row.fields[0] + " is not after line " +
+                           std::to_string(entries.back().line));
+    }
+    entries.push_back(std::move(entry));
+  }
+  return entries;
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> AssociateTimestamps(
+    const std::vector<double>& first, const std::vector<double>& second, double tolerance) {
+  // Candidate pairs inside the tolerance (both lists are sorted, so a sliding window suffices),
+  // then greedily the closest, as associate.py does.
+  struct Candidate {
+    double difference;
+    std::size_t i, j;
+  };
+  std::vector<Candidate> candidates;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    while (start < second.size() && second[start] < first[i] - tolerance) ++start;
+    for (std::size_t j = start; j < second.size() && second[j] < first[i] + tolerance; ++j) {
+      candidates.push_back({std::fabs(first[i] - second[j]), i, j});
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.difference < b.difference; });
+  std::vector<bool> used_first(first.size()), used_second(second.size());
+  std::vector<std::pair<std::size_t, std::size_t>> matches;
+  for (const Candidate& c : candidates) {
+    if (used_first[c.i] || used_second[c.j]) continue;
+    used_first[c.i] = used_second[c.j] = true;
+    matches.emplace_back(c.i, c.j);
+  }
+  std::sort(matches.begin(), matches.end());
+  return matches;
+}
+
+std::optional<Eigen::Isometry3d> PoseAtTime(const std::vector<StampedPose>& trajectory, double t,
+                                            double tolerance, double max_gap) {
+  if (trajectory.empty()) return std::nullopt;
+  const auto after = std::lower_bound(
+      trajectory.begin(), trajectory.end(), t,
+      [](const StampedPose& pose, double time) { return pose.timestamp < time; });
+  if (after != trajectory.end() && after->timestamp == t) return after->pose;
+  if (after != trajectory.begin() && after != trajectory.end()) {
+    const StampedPose& before = *(after - 1);
+    const double gap = after->timestamp - before.timestamp;
+    if (gap <= max_gap) {
+      return InterpolateIsometry(before.pose, after->pose, (t - before.timestamp) / gap);
+    }
+  }
+  const StampedPose* nearest = nullptr;
+  if (after != trajectory.end()) nearest = &*after;
+  if (after != trajectory.begin()) {
+    const StampedPose& before = *(after - 1);
+    if (!nearest || t - before.timestamp < nearest->timestamp - t) nearest = &before;
+  }
+  if (nearest && std::fabs(nearest->timestamp - t) <= tolerance) return nearest->pose;
+  return std::nullopt;
+}
+
+Sequence Sequence::Open(const fs::path& folder, const SequenceOptions& options) {
+  if (!fs::is_directory(folder)) {
+    throw InputError(folder.string(), 0,
+                     fs::exists(folder) ? "is not a folder" : "no such sequence folder");
+  }
+  Sequence sequence;
+  sequence.folder_ = folder;
+  sequence.sensor_ = LoadSensor(folder, options);
+
+  const fs::path rgb_txt = folder / "rgb.txt", depth_txt = folder / "depth.txt";
+  const std::vector<ImageIndexEntry> rgb = ReadImageIndex(rgb_txt);
+  const std::vector<ImageIndexEntry> depth = ReadImageIndex(depth_txt);
+
+  const fs::path odometry_path =
+      options.odometry_file.empty() ? folder / "odometry.txt" : options.odometry_file;
+  if (!fs::exists(odometry_path)) {
+    throw InputError(odometry_path.string(), 0,
+                     "no such file; RoomSLAM needs the robot's odometry (pass --odometry FILE "
+                     "for a sequence that keeps it elsewhere)");
+  }
+  const std::vector<StampedPose> odometry = ReadTumTrajectory(odometry_path);
+  if (fs::exists(folder / "groundtruth.txt")) {
+    sequence.groundtruth_ = ReadTumTrajectory(folder / "groundtruth.txt");
+  }
+
+  std::vector<double> rgb_times, depth_times;
+  for (const auto& e : rgb) rgb_times.push_back(e.timestamp);
+  for (const auto& e : depth) depth_times.push_back(e.timestamp);
+  const auto pairs = AssociateTimestamps(rgb_times, depth_times, options.association_tolerance_s);
+
+  const Eigen::Isometry3d base_in_camera = sequence.sensor_.camera_in_base.inverse();
+  for (const auto& [i, j] : pairs) {
+    const auto odom = PoseAtTime(odometry, rgb[i].timestamp, options.association_tolerance_s,
+                                 options.interpolation_max_gap_s);
+    if (!odom) continue;
+    SequenceFrame frame;
+    frame.index = static_cast<int>(sequence.frames_.size());
+    frame.timestamp = rgb[i].timestamp;
+    frame.depth_timestamp = depth[j].timestamp;
+    frame.rgb_path = folder / rgb[i].path;
+    frame.depth_path = folder / depth[j].path;
+    for (const auto& [path, entry, index] :
+         {std::tuple{frame.rgb_path, &rgb[i], &rgb_txt}, std::tuple{frame.depth_path, &depth[j], &depth_txt}}) {
+      if (!fs::is_regular_file(path)) {
+        throw InputError(index->string(), entry->line, "image " + entry->path + " does not exist");
+      }
+    }
+    frame.odometry = ToPose2(*odom);
+    if (const auto gt = PoseAtTime(sequence.groundtruth_, frame.timestamp,
+                                   options.association_tolerance_s, options.interpolation_max_gap_s)) {
+      frame.groundtruth_base = ToPose2(sequence.sensor_.groundtruth_frame == SensorSetup::Frame::kBase
+                                           ? *gt
+                                           : *gt * base_in_camera);
+    }
+    sequence.frames_.push_back(std::move(frame));
+  }
+  sequence.dropped_frames_ = static_cast<int>(rgb.size() - sequence.frames_.size());
+  if (sequence.frames_.empty()) {
+    throw InputError(folder.string(), 0,
+                     rgb.empty() ? "empty sequence: rgb.txt lists no images"
+                                 : "no usable frame: no colour image has a depth image and an "
+                                   "odometry reading within " +
+                                       std::to_string(options.association_tolerance_s) + " s");
+  }
+
+  const fs::path detections_path = folder / "detections.txt";
+  if (fs::exists(detections_path)) {
+    sequence.has_detections_ = true;
+    std::vector<double> frame_times;
+    for (const auto& f : sequence.frames_) frame_times.push_back(f.timestamp);
+    for (StampedDetection& d : ReadDetectionsFile(detections_path)) {
+      const auto it = std::lower_bound(frame_times.begin(), frame_times.end(), d.timestamp);
+      std::size_t best = frame_times.size();
+      double best_gap = options.association_tolerance_s;
+      for (auto candidate : {it, it == frame_times.begin() ? it : it - 1}) {
+        if (candidate == frame_times.end()) continue;
+        const double gap = std::fabs(*candidate - d.timestamp);
+        if (gap <= best_gap) best_gap = gap, best = static_cast<std::size_t>(candidate - frame_times.begin());
+      }
+      if (best < frame_times.size()) sequence.frames_[best].detections.push_back(std::move(d.detection));
+    }
+  }
+  return sequence;
+}
+
+DepthImage Sequence::ReadDepth(const SequenceFrame& frame) const {
+  DepthImage depth = ReadDepthPng(frame.depth_path);
+  if (depth.width != sensor_.camera.width || depth.height != sensor_.camera.height) {
+    throw InputError(frame.depth_path.string(), 0,
+                     "is " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
+                         " but the camera (" + sensor_.description + ") is " +
+                         std::to_string(sensor_.camera.width) + "x" +
+                         std::to_string(sensor_.camera.height));
+  }
+  return depth;
+}
+
+ColorImage Sequence::ReadColor(const SequenceFrame& frame) const {
+  return ReadColorImage(frame.rgb_path);
+}
+
+}  // namespace roomslam

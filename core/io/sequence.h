@@ -1,0 +1,84 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/pose2.h"
+#include "core/frontend/detection.h"
+#include "core/io/image.h"
+#include "core/io/sensor.h"
+#include "core/io/tum_trajectory.h"
+
+namespace roomslam {
+
+// How to open a sequence folder that lacks some of roomslam's own files (a real TUM sequence).
+struct SequenceOptions {
+  std::string camera_preset;                  // used when there is no sequence.json
+  std::filesystem::path odometry_file;        // replaces odometry.txt when set
+  double association_tolerance_s = 0.02;      // rgb/depth and pose look-ups, as TUM's tools
+  double interpolation_max_gap_s = 0.2;       // poses are interpolated across shorter gaps
+};
+
+// One frame: a colour image and the depth image nearest in time, with the robot's odometry and
+// (when the sequence has it) ground truth at the colour image's timestamp.
+struct SequenceFrame {
+  int index = 0;
+  double timestamp = 0.0;       // of the colour image
+  double depth_timestamp = 0.0;
+  std::filesystem::path rgb_path, depth_path;
+  Pose2 odometry;               // planar odometry reading z_r|i, in the odometry's frame
+  std::optional<Pose2> groundtruth_base;  // planar ground-truth pose of the robot base
+  std::vector<Detection> detections;      // from detections.txt, when present
+};
+
+// A sequence folder in the TUM RGB-D layout (docs: formats.md). Open() reads and checks every
+// index file up front, so that bad input fails before any output is written; images are read
+// one frame at a time by the caller.
+class Sequence {
+ public:
+  static Sequence Open(const std::filesystem::path& folder, const SequenceOptions& options);
+
+  const std::filesystem::path& folder() const { return folder_; }
+  const SensorSetup& sensor() const { return sensor_; }
+  const std::vector<SequenceFrame>& frames() const { return frames_; }
+  // groundtruth.txt as read (empty when absent), in the frame sensor().groundtruth_frame says.
+  const std::vector<StampedPose>& groundtruth() const { return groundtruth_; }
+  bool has_detections() const { return has_detections_; }
+  // Number of colour images dropped: no depth within the tolerance, or outside the odometry.
+  int dropped_frames() const { return dropped_frames_; }
+
+  // Reads and checks the frame's images (bit depth, size against the intrinsics).
+  DepthImage ReadDepth(const SequenceFrame& frame) const;
+  ColorImage ReadColor(const SequenceFrame& frame) const;
+
+ private:
+  std::filesystem::path folder_;
+  SensorSetup sensor_;
+  std::vector<SequenceFrame> frames_;
+  std::vector<StampedPose> groundtruth_;
+  bool has_detections_ = false;
+  int dropped_frames_ = 0;
+};
+
+// One `timestamp path` line of rgb.txt or depth.txt.
+struct ImageIndexEntry {
+  double timestamp = 0.0;
+  std::string path;
+  int line = 0;
+};
+// Reads rgb.txt or depth.txt; timestamps must increase.
+std::vector<ImageIndexEntry> ReadImageIndex(const std::filesystem::path& path);
+
+// TUM's associate.py: pairs (first index, second index) whose timestamps differ by less than
+// `tolerance`, each entry used at most once, closest pairs first; sorted by the first index.
+std::vector<std::pair<std::size_t, std::size_t>> AssociateTimestamps(
+    const std::vector<double>& first, const std::vector<double>& second, double tolerance);
+
+// The pose at time `t` from a sorted trajectory: interpolated between neighbours less than
+// `max_gap` apart, else the nearest sample within `tolerance`; nullopt when neither exists.
+std::optional<Eigen::Isometry3d> PoseAtTime(const std::vector<StampedPose>& trajectory, double t,
+                                            double tolerance, double max_gap);
+
+}  // namespace roomslam

@@ -1,0 +1,65 @@
+#include "core/io/tum_trajectory.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/io/text_table.h"
+
+namespace roomslam {
+
+std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::vector<StampedPose> poses;
+  for (const TextRow& row : ReadTextTable(path)) {
+    ExpectFieldCount(file, row, 8, "timestamp tx ty tz qx qy qz qw");
+    double v[8];
+    static constexpr const char* kNames[8] = {"timestamp", "tx", "ty", "tz",
+                                              "qx",        "qy", "qz", "qw"};
+    for (int i = 0; i < 8; ++i) v[i] = ParseFiniteDouble(file, row, i, kNames[i]);
+    Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
+    if (q.norm() < 1e-9) throw InputError(file, row.line, "the quaternion is zero");
+    if (!poses.empty() && v[0] <= poses.back().timestamp) {
+      throw InputError(file, row.line, "timestamps must increase (this line is not after the one before)");
+    }
+    StampedPose pose;
+    pose.timestamp = v[0];
+    pose.pose.linear() = q.normalized().toRotationMatrix();
+    pose.pose.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
+std::string FormatTumLine(const StampedPose& pose) {
+  const Eigen::Vector3d t = pose.pose.translation();
+  Eigen::Quaterniond q(pose.pose.rotation());
+  if (q.w() < 0.0) q.coeffs() = -q.coeffs();  // one of the two equal quaternions, for diffs
+  char line[256];
+  std::snprintf(line, sizeof(line), "%.6f %.6f %.6f %.6f %.9f %.9f %.9f %.9f\n", pose.timestamp,
+                t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+  return line;
+}
+
+void WriteTumTrajectory(const std::filesystem::path& path, const std::vector<StampedPose>& poses,
+                        const std::vector<std::string>& header) {
+  std::string text;
+  for (const std::string& line : header) text += "# " + line + "\n";
+  for (const StampedPose& pose : poses) text += FormatTumLine(pose);
+  WriteFileAtomically(path, text);
+}
+
+Eigen::Isometry3d ToIsometry(const Pose2& pose) {
+  Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
+  result.linear() = Eigen::AngleAxisd(pose.theta(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  result.translation() = Eigen::Vector3d(pose.x(), pose.y(), 0.0);
+  return result;
+}
+
+Pose2 ToPose2(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d x_axis = pose.rotation().col(0);
+  return Pose2(pose.translation().x(), pose.translation().y(), std::atan2(x_axis.y(), x_axis.x()));
+}
+
+}  // namespace roomslam

@@ -1,0 +1,70 @@
+#include "core/pipeline/run.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include "core/common/atomic_file.h"
+#include "core/common/progress.h"
+#include "core/io/map_json.h"
+
+namespace roomslam {
+
+RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
+                       const StepObserver& observer) {
+  RunResult result;
+  result.method = estimator->Name();
+  const auto& frames = sequence.frames();
+  Progress progress("run " + estimator->Name(), static_cast<long>(frames.size()));
+  DepthImage depth;
+  ColorImage color;
+  for (const SequenceFrame& frame : frames) {
+    FrameInput input{&frame, nullptr, nullptr};
+    if (estimator->NeedsImages()) {
+      depth = sequence.ReadDepth(frame);
+      color = sequence.ReadColor(frame);
+      input.depth = &depth;
+      input.color = &color;
+    }
+    const StepResult step = estimator->Step(input);
+    FrameRecord record{frame.index, frame.timestamp, step.pose, step.room, step.nodes,
+                       step.edges,  step.frontend_ms, step.backend_ms};
+    result.frames.push_back(record);
+    if (observer) observer(record, *estimator);
+    progress.Update(frame.index + 1);
+  }
+  result.map = estimator->Snapshot();
+  return result;
+}
+
+std::vector<StampedPose> TrajectoryInGroundTruthFrame(const RunResult& result,
+                                                      const SensorSetup& sensor) {
+  std::vector<StampedPose> trajectory;
+  for (const FrameRecord& f : result.frames) {
+    Eigen::Isometry3d pose = ToIsometry(f.pose);
+    if (sensor.groundtruth_frame == SensorSetup::Frame::kCamera) pose = pose * sensor.camera_in_base;
+    trajectory.push_back({f.timestamp, pose});
+  }
+  return trajectory;
+}
+
+void WriteRunOutputs(const std::filesystem::path& folder, const RunResult& result,
+                     const Sequence& sequence) {
+  const char* frame_name =
+      sequence.sensor().groundtruth_frame == SensorSetup::Frame::kBase ? "robot base" : "camera";
+  WriteTumTrajectory(folder / "trajectory.txt", TrajectoryInGroundTruthFrame(result, sequence.sensor()),
+                     {"roomslam trajectory, estimator: " + result.method,
+                      std::string("pose of the ") + frame_name +
+                          " (the frame groundtruth.txt describes); the first pose is the origin",
+                      "timestamp tx ty tz qx qy qz qw"});
+  WriteMapJson(folder / "map.json", result.map);
+  std::string csv = "frame,timestamp,room,nodes,edges,frontend_ms,backend_ms\n";
+  char line[160];
+  for (const FrameRecord& f : result.frames) {
+    std::snprintf(line, sizeof(line), "%d,%.6f,%d,%d,%d,%.3f,%.3f\n", f.frame, f.timestamp, f.room,
+                  f.nodes, f.edges, f.frontend_ms, f.backend_ms);
+    csv += line;
+  }
+  WriteFileAtomically(folder / "stats.csv", csv);
+}
+
+}  // namespace roomslam

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "core/io/sequence.h"
+#include "core/io/tum_trajectory.h"
+#include "core/pipeline/estimator.h"
+
+namespace roomslam {
+
+// One row of stats.csv.
+struct FrameRecord {
+  int frame = 0;
+  double timestamp = 0.0;
+  Pose2 pose;
+  int room = -1;
+  int nodes = 0, edges = 0;
+  double frontend_ms = 0.0, backend_ms = 0.0;
+};
+
+struct RunResult {
+  std::string method;
+  std::vector<FrameRecord> frames;
+  MapSnapshot map;
+};
+
+// Called after every frame with the frame's record and the estimator (for snapshots).
+using StepObserver = std::function<void(const FrameRecord&, const Estimator&)>;
+
+// Drives `estimator` over every frame of `sequence`. Bad images throw InputError.
+RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
+                       const StepObserver& observer = {});
+
+// The trajectory in the frame that the sequence's groundtruth.txt describes (robot base, or
+// camera for real TUM sequences), as trajectory.txt holds it.
+std::vector<StampedPose> TrajectoryInGroundTruthFrame(const RunResult& result,
+                                                      const SensorSetup& sensor);
+
+// Writes trajectory.txt, map.json and stats.csv into `folder` (each atomically).
+void WriteRunOutputs(const std::filesystem::path& folder, const RunResult& result,
+                     const Sequence& sequence);
+
+}  // namespace roomslam

@@ -1,0 +1,199 @@
+#!/usr/bin/env python3
+"""Writes the bundled worlds of assets/worlds/ (roomslam-world/1, see docs/formats.md).
+
+The worlds are data; this script only keeps their geometry readable and consistent (doorways as
+gaps, rooms as rectangles, an optional rotation of the whole building). Run it from the repository
+root: python3 scripts/make_worlds.py
+"""
+import json
+import math
+import os
+
+
+class Builder:
+    def __init__(self, name):
+        self.name = name
+        self.walls, self.objects, self.rooms, self.path = [], [], [], []
+
+    def wall(self, a, b, glass=False, doors=()):
+        """A straight wall from a to b with doorways given as (start, end) distances along it."""
+        length = math.dist(a, b)
+        ux, uy = (b[0] - a[0]) / length, (b[1] - a[1]) / length
+        cuts = [0.0]
+        for start, end in sorted(doors):
+            cuts += [start, end]
+        cuts.append(length)
+        for s, e in zip(cuts[0::2], cuts[1::2]):
+            if e - s > 1e-6:
+                self.walls.append({"from": [a[0] + ux * s, a[1] + uy * s],
+                                   "to": [a[0] + ux * e, a[1] + uy * e],
+                                   "height": 2.5, "glass": glass})
+
+    def obj(self, cls, x, y, size, yaw=0.0):
+        self.objects.append({"class": cls, "position": [x, y], "size": size, "yaw": yaw})
+
+    def room(self, name, x0, y0, x1, y1):
+        self.rooms.append({"name": name, "polygon": [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]})
+
+    def rotated(self, angle, origin=(0.0, 0.0)):
+        c, s = math.cos(angle), math.sin(angle)
+
+        def r(p):
+            x, y = p[0] - origin[0], p[1] - origin[1]
+            return [round(origin[0] + c * x - s * y, 4), round(origin[1] + s * x + c * y, 4)]
+
+        for w in self.walls:
+            w["from"], w["to"] = r(w["from"]), r(w["to"])
+        for o in self.objects:
+            o["position"] = r(o["position"])
+            o["yaw"] = round(o["yaw"] + angle, 6)
+        for room in self.rooms:
+            room["polygon"] = [r(p) for p in room["polygon"]]
+        self.path = [r(p) for p in self.path]
+        return self
+
+    def write(self, folder):
+        world = {"format": "roomslam-world/1", "name": self.name, "walls": self.walls,
+                 "objects": self.objects, "rooms": self.rooms, "path": self.path}
+        # One wall, object, room or waypoint per line keeps the files readable and diffable.
+        lines = []
+        for key, value in world.items():
+            if isinstance(value, list):
+                items = ",\n    ".join(json.dumps(v) for v in value)
+                lines.append(f'  "{key}": [\n    {items}\n  ]')
+            else:
+                lines.append(f'  "{key}": {json.dumps(value)}')
+        with open(os.path.join(folder, self.name + ".json"), "w") as f:
+            f.write("{\n" + ",\n".join(lines) + "\n}\n")
+
+
+def demo():
+    """An office floor: a corridor with three rooms north of it, a kitchen south of it."""
+    b = Builder("demo")
+    b.wall((0, 0), (16, 0), doors=[(6.5, 7.5)])                      # corridor, south side
+    b.wall((0, 2), (16, 2), doors=[(2, 3), (7, 8), (12.5, 13.5)])    # corridor, north side
+    b.walls[-1]["glass"] = True                                      # lounge front is glass
+    b.wall((0, 0), (0, 7))
+    b.wall((16, 0), (16, 7))
+    b.wall((0, 7), (16, 7))
+    b.wall((5, 2), (5, 7))
+    b.wall((10, 2), (10, 7))
+    b.wall((3, 0), (3, -5))
+    b.wall((11, 0), (11, -5))
+    b.wall((3, -5), (11, -5))
+    b.room("corridor", 0, 0, 16, 2)
+    b.room("office", 0, 2, 5, 7)
+    b.room("meeting", 5, 2, 10, 7)
+    b.room("lounge", 10, 2, 16, 7)
+    b.room("kitchen", 3, -5, 11, 0)
+    # office
+    b.obj("dining table", 3.9, 6.3, [1.4, 0.7, 0.75])
+    b.obj("chair", 3.9, 5.6, [0.5, 0.5, 0.9])
+    b.obj("tvmonitor", 3.9, 6.7, [0.6, 0.2, 1.2])
+    b.obj("pottedplant", 0.5, 6.5, [0.5, 0.5, 1.1])
+    # meeting room
+    b.obj("dining table", 7.5, 6.0, [2.0, 0.9, 0.75])
+    b.obj("chair", 6.8, 5.3, [0.5, 0.5, 0.9])
+    b.obj("chair", 8.2, 5.3, [0.5, 0.5, 0.9])
+    b.obj("tvmonitor", 9.7, 4.5, [0.2, 1.0, 1.5])
+    # lounge
+    b.obj("sofa", 14.8, 6.4, [1.8, 0.8, 0.8])
+    b.obj("refrigerator", 10.5, 6.5, [0.7, 0.7, 1.8])
+    b.obj("pottedplant", 15.5, 2.6, [0.5, 0.5, 1.1])
+    # kitchen
+    b.obj("refrigerator", 3.5, -4.5, [0.7, 0.7, 1.8])
+    b.obj("sink", 6.0, -4.6, [0.9, 0.6, 0.9])
+    b.obj("microwave", 8.0, -4.7, [0.6, 0.5, 1.1])
+    b.obj("dining table", 9.5, -2.0, [1.2, 0.8, 0.75])
+    b.obj("chair", 9.5, -1.2, [0.5, 0.5, 0.9])
+    # corridor
+    b.obj("bench", 10.5, 0.3, [1.2, 0.4, 0.45])
+    b.path = [[1.0, 1.0], [2.5, 1.0], [2.5, 4.0], [3.5, 4.5], [1.5, 5.0], [1.5, 3.2],
+              [2.5, 3.0], [2.5, 1.0], [7.5, 1.0], [7.5, 4.0], [8.8, 4.2], [6.2, 4.5],
+              [6.2, 3.2], [7.5, 3.0], [7.5, 1.0], [13.0, 1.0], [13.0, 4.0], [14.5, 5.0],
+              [11.5, 5.0], [11.5, 3.5], [13.0, 3.0], [13.0, 1.0], [7.0, 1.0], [7.0, -2.0],
+              [9.0, -3.5], [5.0, -3.5], [4.5, -1.5], [7.0, -1.0], [7.0, 1.0], [1.5, 1.0]]
+    return b
+
+
+def l_shape():
+    """An L-shaped corridor with two rooms off each leg, the whole building turned by 25 deg."""
+    b = Builder("l_shape")
+    b.wall((0, 0), (12, 0), doors=[(2.5, 3.5)])                  # long leg, south side
+    b.wall((0, 2), (10, 2), doors=[(4.0, 5.0)])                  # long leg, north side
+    b.wall((0, 0), (0, 2))
+    b.wall((12, 0), (12, 12))                                    # short leg, east side
+    b.wall((10, 2), (10, 12), doors=[(3.0, 4.0), (7.0, 8.0)])    # short leg, west side
+    b.wall((10, 12), (12, 12))
+    b.wall((1, 0), (1, -5)), b.wall((6, 0), (6, -5)), b.wall((1, -5), (6, -5))   # room S
+    b.wall((2, 2), (2, 7)), b.wall((2, 7), (10, 7))                              # room N
+    b.wall((5, 7), (5, 12)), b.wall((5, 12), (10, 12))                           # room NE
+    b.room("corridor long", 0, 0, 12, 2)
+    b.room("corridor short", 10, 2, 12, 12)
+    b.room("store", 1, -5, 6, 0)
+    b.room("lab", 2, 2, 10, 7)
+    b.room("library", 5, 7, 10, 12)
+    b.obj("refrigerator", 1.5, -4.4, [0.7, 0.7, 1.8])
+    b.obj("bench", 4.5, -4.6, [1.4, 0.5, 0.45])
+    b.obj("chair", 5.4, -1.0, [0.5, 0.5, 0.9])
+    b.obj("dining table", 6.0, 5.8, [1.8, 0.9, 0.75])
+    b.obj("chair", 6.0, 5.0, [0.5, 0.5, 0.9])
+    b.obj("tvmonitor", 2.4, 5.0, [0.2, 0.9, 1.4])
+    b.obj("laptop", 8.8, 6.4, [0.4, 0.3, 0.9])
+    b.obj("book", 5.6, 11.4, [0.8, 0.4, 1.8])
+    b.obj("book", 7.6, 11.4, [0.8, 0.4, 1.8])
+    b.obj("sofa", 6.0, 8.0, [0.8, 1.6, 0.8])
+    b.obj("pottedplant", 11.5, 11.4, [0.5, 0.5, 1.1])
+    b.path = [[0.8, 1.0], [3.0, 1.0], [3.0, -2.5], [4.5, -3.2], [2.2, -3.5], [2.2, -1.5],
+              [3.0, -0.8], [3.0, 1.0], [4.5, 1.0], [4.5, 3.8], [7.5, 4.2], [8.5, 3.2],
+              [4.5, 3.2], [4.5, 1.0], [11.0, 1.0], [11.0, 9.5], [8.5, 9.5], [8.0, 10.5],
+              [6.5, 9.8], [8.0, 9.2], [11.0, 9.5], [11.0, 1.0], [1.5, 1.0]]
+    return b.rotated(math.radians(25.0))
+
+
+def ring():
+    """A corridor around a central block, with rooms outside it: the corridor is revisited."""
+    b = Builder("ring")
+    # outer boundary of the corridor ring: x 0..14, y 0..10, corridor 1.8 wide, block in middle
+    b.wall((0, 0), (14, 0), doors=[(3.0, 4.0), (10.0, 11.0)])     # ring, south outer
+    b.wall((14, 0), (14, 10), doors=[(4.5, 5.5)])                 # ring, east outer
+    b.wall((14, 10), (0, 10), doors=[(6.5, 7.5)])                 # ring, north outer
+    b.wall((0, 10), (0, 0))
+    b.wall((1.8, 1.8), (12.2, 1.8)), b.wall((12.2, 1.8), (12.2, 8.2))   # central block
+    b.wall((12.2, 8.2), (1.8, 8.2)), b.wall((1.8, 8.2), (1.8, 1.8))
+    b.wall((0, 0), (0, -5)), b.wall((7, 0), (7, -5)), b.wall((0, -5), (7, -5))    # room SW
+    b.wall((14, 0), (14, -5)), b.wall((7, -5), (14, -5))                          # room SE
+    b.wall((14, 2), (19, 2)), b.wall((19, 2), (19, 8)), b.wall((14, 8), (19, 8))  # room E
+    b.wall((4, 10), (4, 15)), b.wall((10, 10), (10, 15)), b.wall((4, 15), (10, 15))  # room N
+    b.room("ring south", 0, 0, 14, 1.8)
+    b.room("ring east", 12.2, 1.8, 14, 8.2)
+    b.room("ring north", 0, 8.2, 14, 10)
+    b.room("ring west", 0, 1.8, 1.8, 8.2)
+    b.room("room sw", 0, -5, 7, 0)
+    b.room("room se", 7, -5, 14, 0)
+    b.room("room e", 14, 2, 19, 8)
+    b.room("room n", 4, 10, 10, 15)
+    b.obj("chair", 1.2, -4.2, [0.5, 0.5, 0.9])
+    b.obj("dining table", 2.2, -4.2, [1.2, 0.7, 0.75])
+    b.obj("pottedplant", 6.4, -0.6, [0.5, 0.5, 1.1])
+    b.obj("sofa", 12.5, -4.4, [1.8, 0.8, 0.8])
+    b.obj("tvmonitor", 8.0, -4.8, [1.0, 0.2, 1.4])
+    b.obj("bench", 18.5, 5.0, [0.4, 1.4, 0.45])
+    b.obj("refrigerator", 18.4, 7.4, [0.7, 0.7, 1.8])
+    b.obj("chair", 16.5, 2.6, [0.5, 0.5, 0.9])
+    b.obj("bed", 7.0, 14.0, [2.0, 1.4, 0.6])
+    b.obj("clock", 4.5, 14.6, [0.4, 0.4, 1.9])
+    b.obj("pottedplant", 9.5, 10.6, [0.5, 0.5, 1.1])
+    b.path = [[3.5, 0.9], [10.5, 0.9], [10.5, -2.5], [12.0, -3.0], [9.0, -3.2], [9.0, -1.0],
+              [10.5, -0.5], [10.5, 0.9], [13.1, 0.9], [13.1, 5.0], [16.5, 5.0], [17.5, 6.5],
+              [16.0, 7.0], [15.5, 3.5], [16.5, 5.0], [13.1, 5.0], [13.1, 9.1], [7.0, 9.1],
+              [7.0, 12.5], [8.5, 13.0], [5.5, 12.8], [7.0, 12.0], [7.0, 9.1], [0.9, 9.1],
+              [0.9, 0.9], [3.5, 0.9], [3.5, -2.5], [5.0, -3.5], [2.0, -3.0], [3.5, -1.0],
+              [3.5, 0.9], [10.5, 0.9]]
+    return b
+
+
+if __name__ == "__main__":
+    folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "assets", "worlds")
+    for builder in (demo(), l_shape(), ring()):
+        builder.write(folder)
