@@ -1,1 +1,35 @@
+find_package(GTest REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
+include(GoogleTest)
 
+# roomslam_add_test(NAME LABEL <label> SOURCES <files...> LIBS <targets...>)
+function(roomslam_add_test name)
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main roomslam_warnings)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    ROOMSLAM_BINARY="$<TARGET_FILE:roomslam>"
+    ROOMSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+roomslam_add_test(core_common_test LABEL core
+  SOURCES core/pose2_test.cc core/random_test.cc core/atomic_file_test.cc core/object_class_test.cc
+  LIBS roomslam::core)
+roomslam_add_test(core_io_test LABEL core
+  SOURCES core/world_test.cc core/text_io_test.cc core/sequence_test.cc core/map_json_test.cc
+  LIBS roomslam::core ${OpenCV_LIBS})
+roomslam_add_test(core_sim_test LABEL core
+  SOURCES core/raycaster_test.cc core/simulator_test.cc
+  LIBS roomslam::core)
+roomslam_add_test(core_eval_test LABEL core
+  SOURCES core/trajectory_error_test.cc
+  LIBS roomslam::core)
+roomslam_add_test(render_test LABEL render
+  SOURCES render/floorplan_test.cc render/svg_test.cc
+  LIBS roomslam::render)
+roomslam_add_test(cli_test LABEL integration
+  SOURCES integration/cli_test.cc
+  LIBS roomslam::core ${OpenCV_LIBS})
+add_dependencies(cli_test roomslam)

@@ -29,8 +29,6 @@ class Estimator {
  public:
   virtual ~Estimator() = default;
   virtual std::string Name() const = 0;
-  // Whether Step() reads the images; the runner decodes them only when it does.
-  virtual bool NeedsImages() const = 0;
   virtual StepResult Step(const FrameInput& input) = 0;
   virtual MapSnapshot Snapshot() const = 0;
 };
@@ -39,7 +37,6 @@ class Estimator {
 class OdometryEstimator final : public Estimator {
  public:
   std::string Name() const override { return "odometry"; }
-  bool NeedsImages() const override { return false; }
   StepResult Step(const FrameInput& input) override;
   MapSnapshot Snapshot() const override;
 

@@ -18,13 +18,11 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
   DepthImage depth;
   ColorImage color;
   for (const SequenceFrame& frame : frames) {
-    FrameInput input{&frame, nullptr, nullptr};
-    if (estimator->NeedsImages()) {
-      depth = sequence.ReadDepth(frame);
-      color = sequence.ReadColor(frame);
-      input.depth = &depth;
-      input.color = &color;
-    }
+    // Every frame's images are decoded and checked, whatever the estimator reads of them, so
+    // that a bad image is reported (exit 2) before any output is written.
+    depth = sequence.ReadDepth(frame);
+    color = sequence.ReadColor(frame);
+    const FrameInput input{&frame, &depth, &color};
     const StepResult step = estimator->Step(input);
     FrameRecord record{frame.index, frame.timestamp, step.pose, step.room, step.nodes,
                        step.edges,  step.frontend_ms, step.backend_ms};

@@ -1,0 +1,101 @@
+#include <gtest/gtest.h>
+
+#include "core/common/error.h"
+#include "core/io/detections_file.h"
+#include "core/io/sequence.h"
+#include "core/io/tum_trajectory.h"
+#include "tests/test_util.h"
+
+namespace roomslam {
+namespace {
+
+using testing::TempDir;
+using testing::WriteText;
+
+std::string ErrorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(TumTrajectory, RoundTripsPoses) {
+  TempDir dir;
+  std::vector<StampedPose> poses = {{1.5, ToIsometry(Pose2(1, 2, 0.3))},
+                                    {1.6, ToIsometry(Pose2(-1, 0.5, -2.0))}};
+  WriteTumTrajectory(dir / "t.txt", poses, {"a comment"});
+  const auto read = ReadTumTrajectory(dir / "t.txt");
+  ASSERT_EQ(read.size(), 2u);
+  EXPECT_DOUBLE_EQ(read[1].timestamp, 1.6);
+  EXPECT_TRUE(read[1].pose.isApprox(poses[1].pose, 1e-6));
+  EXPECT_NEAR(ToPose2(read[0].pose).theta(), 0.3, 1e-8);
+}
+
+TEST(TumTrajectory, ReportsTheLineOfBadInput) {
+  TempDir dir;
+  WriteText(dir / "a.txt", "# c\n1 0 0 0 0 0 0 1\n2 0 0 0 0 0 0\n");
+  EXPECT_NE(ErrorOf([&] { ReadTumTrajectory(dir / "a.txt"); }).find("a.txt:3: expected 8 fields"),
+            std::string::npos);
+  WriteText(dir / "b.txt", "1 0 0 0 0 0 0 1\n2 nan 0 0 0 0 0 1\n");
+  EXPECT_NE(ErrorOf([&] { ReadTumTrajectory(dir / "b.txt"); }).find("b.txt:2: expected a finite number for the tx"),
+            std::string::npos);
+  WriteText(dir / "c.txt", "2 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n");
+  EXPECT_NE(ErrorOf([&] { ReadTumTrajectory(dir / "c.txt"); }).find("c.txt:2: timestamps must increase"),
+            std::string::npos);
+  WriteText(dir / "d.txt", "1 0 0 0 0 0 0 0\n");
+  EXPECT_NE(ErrorOf([&] { ReadTumTrajectory(dir / "d.txt"); }).find("quaternion is zero"),
+            std::string::npos);
+}
+
+TEST(Detections, ParsesUnderscoresAsSpacesAndChecksBoxes) {
+  TempDir dir;
+  WriteText(dir / "d.txt", "# t c s x y x y\n1.0 dining_table 0.9 10 20 110 80\n");
+  const auto d = ReadDetectionsFile(dir / "d.txt");
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].detection.class_name, "dining table");
+  EXPECT_DOUBLE_EQ(d[0].detection.x_max, 110);
+  EXPECT_EQ(FormatDetectionLine(d[0]), "1.000000 dining_table 0.900 10.0 20.0 110.0 80.0\n");
+  WriteText(dir / "bad.txt", "1.0 chair 0.9 50 20 10 80\n");
+  EXPECT_NE(ErrorOf([&] { ReadDetectionsFile(dir / "bad.txt"); }).find("bad.txt:1: the box"),
+            std::string::npos);
+  WriteText(dir / "score.txt", "1.0 chair 1.5 5 5 10 10\n");
+  EXPECT_NE(ErrorOf([&] { ReadDetectionsFile(dir / "score.txt"); }).find("score"), std::string::npos);
+}
+
+TEST(ImageIndex, RejectsUnsortedAndUnparsableLines) {
+  TempDir dir;
+  WriteText(dir / "rgb.txt", "# color\n1.0 rgb/1.png\n0.5 rgb/0.png\n");
+  EXPECT_NE(ErrorOf([&] { ReadImageIndex(dir / "rgb.txt"); }).find("rgb.txt:3: timestamps must increase"),
+            std::string::npos);
+  WriteText(dir / "rgb2.txt", "1.0 rgb/1.png\nabc rgb/2.png\n");
+  EXPECT_NE(ErrorOf([&] { ReadImageIndex(dir / "rgb2.txt"); }).find("rgb2.txt:2: expected a finite number for the timestamp"),
+            std::string::npos);
+  WriteText(dir / "rgb3.txt", "1.0\n");
+  EXPECT_NE(ErrorOf([&] { ReadImageIndex(dir / "rgb3.txt"); }).find("rgb3.txt:1: expected 2 fields"),
+            std::string::npos);
+}
+
+TEST(AssociateTimestamps, PairsClosestFirstAndEachOnce) {
+  // 1.00 could pair with 0.99 or 1.015; 1.01 is closest to 1.015 and takes it.
+  const auto pairs = AssociateTimestamps({1.00, 1.01, 2.0}, {0.99, 1.015, 2.5}, 0.02);
+  ASSERT_EQ(pairs.size(), 2u);
+  EXPECT_EQ(pairs[0], std::make_pair(std::size_t{0}, std::size_t{0}));
+  EXPECT_EQ(pairs[1], std::make_pair(std::size_t{1}, std::size_t{1}));
+}
+
+TEST(PoseAtTime, InterpolatesInsideGapsAndSnapsNearTheEnds) {
+  const std::vector<StampedPose> trajectory = {{1.0, ToIsometry(Pose2(0, 0, 0))},
+                                               {2.0, ToIsometry(Pose2(1, 0, 1.0))}};
+  const auto mid = PoseAtTime(trajectory, 1.5, 0.02, 1.5);
+  ASSERT_TRUE(mid);
+  EXPECT_NEAR(ToPose2(*mid).x(), 0.5, 1e-12);
+  EXPECT_NEAR(ToPose2(*mid).theta(), 0.5, 1e-9);
+  EXPECT_FALSE(PoseAtTime(trajectory, 1.5, 0.02, 0.5));  // gap too long to interpolate
+  EXPECT_TRUE(PoseAtTime(trajectory, 2.01, 0.02, 0.5));
+  EXPECT_FALSE(PoseAtTime(trajectory, 2.05, 0.02, 0.5));
+}
+
+}  // namespace
+}  // namespace roomslam

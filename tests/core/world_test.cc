@@ -1,0 +1,81 @@
+#include "core/io/world.h"
+
+#include <gtest/gtest.h>
+
+#include "core/common/assets.h"
+#include "core/common/error.h"
+#include "tests/test_util.h"
+
+namespace roomslam {
+namespace {
+
+// Expects ParseWorld to fail with a message containing every fragment.
+void ExpectError(const std::string& json, std::initializer_list<const char*> fragments) {
+  try {
+    ParseWorld(json, "w.json");
+    FAIL() << "no error for " << json;
+  } catch (const InputError& error) {
+    for (const char* fragment : fragments) {
+      EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos)
+          << error.what() << " lacks " << fragment;
+    }
+  }
+}
+
+TEST(World, ParsesTheExampleWithDefaults) {
+  const World world = ParseWorld(testing::kBoxWorldJson, "box.json");
+  EXPECT_EQ(world.name, "box");
+  ASSERT_EQ(world.walls.size(), 5u);
+  EXPECT_DOUBLE_EQ(world.walls[0].height, 2.5);
+  EXPECT_FALSE(world.walls[0].glass);
+  ASSERT_EQ(world.objects.size(), 2u);
+  EXPECT_EQ(world.objects[1].class_name, "dining table");
+  EXPECT_DOUBLE_EQ(world.objects[1].yaw, 0.0);
+  EXPECT_EQ(world.path.size(), 4u);
+  EXPECT_EQ(world.rooms.at(0).polygon.size(), 4u);
+}
+
+TEST(World, RoundTripsThroughJson) {
+  const World world = ParseWorld(testing::kBoxWorldJson, "box.json");
+  const World again = ParseWorld(WorldToJson(world), "copy.json");
+  EXPECT_EQ(WorldToJson(again), WorldToJson(world));
+}
+
+TEST(World, NamesTheKeyOfEveryMistake) {
+  ExpectError("{", {"w.json", "not valid JSON", "line 1"});
+  ExpectError(R"({"format": "roomslam-world/2", "walls": [], "path": [[0,0],[1,0]]})",
+              {"w.json", "'format'", "roomslam-world/1"});
+  ExpectError(R"({"format": "roomslam-world/1", "path": [[0,0],[1,0]]})", {"'walls'", "missing"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [{"from": [0,0], "to": [1]}],
+                  "path": [[0,0],[1,0]]})",
+              {"'walls[0].to'", "2 numbers"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [{"from": [0,0], "to": [1,0], "height": -1}],
+                  "path": [[0,0],[1,0]]})",
+              {"'walls[0].height'", "positive"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [],
+                  "objects": [{"class": "spaceship", "position": [0,0], "size": [1,1,1]}],
+                  "path": [[0,0],[1,0]]})",
+              {"'objects[0].class'", "spaceship", "COCO"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [], "path": [[0,0]]})",
+              {"'path'", "at least 2"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [], "path": [[0,0],[0,0]]})",
+              {"'path[1]'", "repeats"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [], "path": [[0,"x"],[1,0]]})",
+              {"'path[0][1]'", "number"});
+}
+
+TEST(World, MissingFileIsAnInputError) {
+  EXPECT_THROW(LoadWorld("/nonexistent/world.json"), InputError);
+}
+
+TEST(World, BundledWorldsParseAndHaveRoomsObjectsAndPaths) {
+  for (const char* name : {"worlds/demo.json", "worlds/l_shape.json", "worlds/ring.json"}) {
+    const World world = ParseWorld(std::string(BundledAsset(name)), name);
+    EXPECT_GE(world.rooms.size(), 4u) << name;
+    EXPECT_GE(world.objects.size(), 8u) << name;
+    EXPECT_GE(world.path.size(), 10u) << name;
+  }
+}
+
+}  // namespace
+}  // namespace roomslam

@@ -1,0 +1,146 @@
+// Runs the roomslam executable the way a user or an outside script would, with no X display.
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+
+#include "core/io/map_json.h"
+#include "core/io/tum_trajectory.h"
+#include "tests/test_util.h"
+
+namespace roomslam {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::TempDir;
+using testing::WriteText;
+
+struct Outcome {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome RunRoomslam(const std::string& arguments) {
+  const std::string command = "env -u DISPLAY " + std::string(ROOMSLAM_BINARY) + " " + arguments + " 2>&1";
+  Outcome outcome;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  char buffer[4096];
+  while (const std::size_t n = std::fread(buffer, 1, sizeof(buffer), pipe)) outcome.output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  return outcome;
+}
+
+bool Contains(const Outcome& outcome, const std::string& text) {
+  return outcome.output.find(text) != std::string::npos;
+}
+
+TEST(Cli, HelpAndUsage) {
+  EXPECT_EQ(RunRoomslam("--help").status, 0);
+  for (const char* command : {"demo", "simulate", "run", "view", "eval"}) {
+    EXPECT_EQ(RunRoomslam(std::string(command) + " --help").status, 0) << command;
+  }
+  EXPECT_EQ(RunRoomslam("").status, 2);
+  EXPECT_EQ(RunRoomslam("frobnicate").status, 2);
+  EXPECT_EQ(RunRoomslam("simulate w.json").status, 2);  // -o is required
+  EXPECT_EQ(RunRoomslam("simulate w.json -o x --rate banana").status, 2);
+}
+
+TEST(Cli, BadWorldFilesExitWithStatusTwoAndNameTheProblem) {
+  TempDir dir;
+  Outcome missing = RunRoomslam("simulate " + (dir / "none.json").string() + " -o " + (dir / "s").string());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_TRUE(Contains(missing, "none.json: no such file")) << missing.output;
+
+  WriteText(dir / "bad.json", R"({"format": "roomslam-world/1", "walls": [{"from": [0, 0]}],
+                                  "path": [[0, 0], [1, 0]]})");
+  Outcome bad = RunRoomslam("simulate " + (dir / "bad.json").string() + " -o " + (dir / "s").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_TRUE(Contains(bad, "bad.json: key 'walls[0].to': missing")) << bad.output;
+  EXPECT_FALSE(fs::exists(dir / "s"));
+
+  Outcome option = RunRoomslam("simulate " + (dir / "bad.json").string() + " -o x --rate -3");
+  EXPECT_EQ(option.status, 2);
+}
+
+class CliSequence : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    WriteText(dir_ / "box.json", testing::kBoxWorldJson);
+    const Outcome sim = RunRoomslam("simulate " + (dir_ / "box.json").string() + " -o " + seq_.string() +
+                            " --width 96 --height 72 --rate 3");
+    ASSERT_EQ(sim.status, 0) << sim.output;
+  }
+  TempDir dir_;
+  fs::path seq_ = dir_ / "seq";
+  fs::path out_ = dir_ / "out";
+};
+
+TEST_F(CliSequence, RunWritesEveryOutputWithoutADisplay) {
+  const Outcome run = RunRoomslam("run " + seq_.string() + " -o " + out_.string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_TRUE(Contains(run, "ate_rmse_m=")) << run.output;
+  for (const char* name : {"trajectory.txt", "map.json", "stats.csv", "floorplan.png", "floorplan.svg"}) {
+    EXPECT_TRUE(fs::is_regular_file(out_ / name)) << name;
+  }
+  const auto trajectory = ReadTumTrajectory(out_ / "trajectory.txt");
+  const auto groundtruth = ReadTumTrajectory(seq_ / "groundtruth.txt");
+  EXPECT_EQ(trajectory.size(), groundtruth.size());
+  EXPECT_NO_THROW(ReadMapJson(out_ / "map.json"));
+  const std::string stats = testing::ReadText(out_ / "stats.csv");
+  EXPECT_EQ(stats.rfind("frame,timestamp,room,nodes,edges,frontend_ms,backend_ms\n", 0), 0u);
+  const cv::Mat png = cv::imread((out_ / "floorplan.png").string());
+  EXPECT_GT(png.cols, 300);
+  EXPECT_NE(testing::ReadText(out_ / "floorplan.svg").find("<svg"), std::string::npos);
+
+  const Outcome eval = RunRoomslam("eval --gt " + (seq_ / "groundtruth.txt").string() + " --est " +
+                           (out_ / "trajectory.txt").string());
+  EXPECT_EQ(eval.status, 0) << eval.output;
+  EXPECT_TRUE(Contains(eval, "ate_rmse_m=")) << eval.output;
+}
+
+TEST_F(CliSequence, BadDepthImageFailsWithStatusTwoAndWritesNoOutput) {
+  const std::string depth_line = testing::ReadText(seq_ / "depth.txt");
+  // The fifth frame's depth image becomes an 8-bit PNG.
+  const auto frames = ReadTumTrajectory(seq_ / "groundtruth.txt");
+  char name[64];
+  std::snprintf(name, sizeof(name), "depth/%.6f.png", frames[4].timestamp);
+  cv::imwrite((seq_ / name).string(), cv::Mat(72, 96, CV_8UC3, cv::Scalar(1, 2, 3)));
+  const Outcome run = RunRoomslam("run " + seq_.string() + " -o " + out_.string());
+  EXPECT_EQ(run.status, 2) << run.output;
+  EXPECT_TRUE(Contains(run, name)) << run.output;
+  EXPECT_TRUE(Contains(run, "16-bit")) << run.output;
+  if (fs::exists(out_)) {
+    for (const auto& entry : fs::directory_iterator(out_)) ADD_FAILURE() << "left " << entry.path();
+  }
+}
+
+TEST_F(CliSequence, UnsortedRgbTxtFailsWithTheLine) {
+  std::string rgb = testing::ReadText(seq_ / "rgb.txt");
+  rgb += "0.000000 rgb/0.000000.png\n";
+  WriteText(seq_ / "rgb.txt", rgb);
+  const Outcome run = RunRoomslam("run " + seq_.string() + " -o " + out_.string());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(Contains(run, "rgb.txt:")) << run.output;
+  EXPECT_FALSE(fs::exists(out_ / "trajectory.txt"));
+}
+
+TEST_F(CliSequence, MissingSequenceFolder) {
+  const Outcome run = RunRoomslam("run " + (dir_ / "nothing").string() + " -o " + out_.string());
+  EXPECT_EQ(run.status, 2);
+  EXPECT_TRUE(Contains(run, "no such sequence folder")) << run.output;
+}
+
+TEST_F(CliSequence, EvalRejectsAMalformedTrajectory) {
+  WriteText(dir_ / "est.txt", "1.0 0 0 0 0 0 0 1\n2.0 0 0\n");
+  const Outcome eval = RunRoomslam("eval --gt " + (seq_ / "groundtruth.txt").string() + " --est " +
+                           (dir_ / "est.txt").string());
+  EXPECT_EQ(eval.status, 2);
+  EXPECT_TRUE(Contains(eval, "est.txt:2: expected 8 fields")) << eval.output;
+}
+
+}  // namespace
+}  // namespace roomslam

@@ -1,0 +1,113 @@
+#include "render/floorplan.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/common/object_class.h"
+#include "core/io/image.h"
+#include "tests/test_util.h"
+
+namespace roomslam {
+namespace {
+
+// A 4 m x 3 m room: walls 0 and 1 real, 2 and 3 virtual; a chair inside; a short trajectory.
+// Corner k is the intersection of walls k and k+1, so wall k runs from corner k-1 to corner k.
+FloorPlanInput KnownMap() {
+  FloorPlanInput input;
+  RoomSnapshot room;
+  room.id = 0;
+  room.polygon = {Eigen::Vector2d(4, 0), Eigen::Vector2d(4, 3), Eigen::Vector2d(0, 3),
+                  Eigen::Vector2d(0, 0)};
+  room.walls[0] = {0, 0.0, -M_PI / 2, true};  // y = 0, from corner 3 (0,0) to corner 0 (4,0)
+  room.walls[1] = {1, 4.0, 0.0, true};        // x = 4
+  room.walls[2] = {2, 3.0, M_PI / 2, false};  // y = 3
+  room.walls[3] = {3, 0.0, M_PI, false};      // x = 0
+  input.map.rooms.push_back(room);
+  input.map.objects.push_back({0, "chair", {1.0, 1.0}, 0, 5});
+  input.estimate = {{2.0, 1.5}, {3.0, 1.5}, {3.0, 2.5}};
+  input.title = "known map";
+  return input;
+}
+
+struct Pixel {
+  int r, g, b;
+};
+
+Pixel At(const ColorImage& image, const Eigen::Vector2d& p) {
+  const int u = static_cast<int>(std::lround(p.x())), v = static_cast<int>(std::lround(p.y()));
+  const std::size_t i = (static_cast<std::size_t>(v) * image.width + u) * 3;
+  return {image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]};
+}
+
+bool Greenish(const Pixel& p) { return p.g > p.r + 60 && p.g > p.b + 40; }
+bool Reddish(const Pixel& p) { return p.r > p.g + 80 && p.r > p.b + 80; }
+
+// Fraction of sample points along the world segment a-b whose pixel passes `test`.
+double FractionAlong(const ColorImage& image, const FloorPlanFrame& frame, Eigen::Vector2d a,
+                     Eigen::Vector2d b, bool (*test)(const Pixel&)) {
+  int hits = 0, samples = 0;
+  for (double s = 0.1; s <= 0.9; s += 0.01, ++samples) {
+    hits += test(At(image, frame.ToPixel(a + s * (b - a))));
+  }
+  return static_cast<double>(hits) / samples;
+}
+
+class FloorPlanImage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    WriteFloorPlan(dir_ / "plan.png", dir_ / "plan.svg", input_);
+    image_ = ReadColorImage(dir_ / "plan.png");
+    frame_ = FloorPlanFrameOf(input_);
+  }
+  void TearDown() override {
+    if (HasFailure()) {
+      // Keep the candidate image for review.
+      std::filesystem::copy_file(dir_ / "plan.png", "floorplan_test_failure.png",
+                                 std::filesystem::copy_options::overwrite_existing);
+    }
+  }
+  testing::TempDir dir_;
+  FloorPlanInput input_ = KnownMap();
+  ColorImage image_;
+  FloorPlanFrame frame_;
+};
+
+TEST_F(FloorPlanImage, HasTheSizeOfTheLayout) {
+  const Drawing drawing = BuildFloorPlan(input_);
+  EXPECT_EQ(image_.width, drawing.width);
+  EXPECT_EQ(image_.height, drawing.height);
+}
+
+TEST_F(FloorPlanImage, RealWallsAreGreenWhereTheWallsAre) {
+  EXPECT_GT(FractionAlong(image_, frame_, {0, 0}, {4, 0}, Greenish), 0.9);
+  EXPECT_GT(FractionAlong(image_, frame_, {4, 0}, {4, 3}, Greenish), 0.9);
+  // ... and not elsewhere: half a metre inside the room there is no wall.
+  EXPECT_LT(FractionAlong(image_, frame_, {0.5, 0.5}, {3.5, 0.5}, Greenish), 0.05);
+}
+
+TEST_F(FloorPlanImage, VirtualWallsAreRedAndDashed) {
+  const double top = FractionAlong(image_, frame_, {0, 3}, {4, 3}, Reddish);
+  const double left = FractionAlong(image_, frame_, {0, 0}, {0, 3}, Reddish);
+  for (const double fraction : {top, left}) {
+    EXPECT_GT(fraction, 0.35);  // dashes...
+    EXPECT_LT(fraction, 0.85);  // ...with gaps
+  }
+  EXPECT_LT(FractionAlong(image_, frame_, {0, 0}, {4, 0}, Reddish), 0.05);
+}
+
+TEST_F(FloorPlanImage, ObjectMarkerHasItsClassColour) {
+  const Rgb c = ObjectClassColor("chair");
+  const Pixel p = At(image_, frame_.ToPixel({1.0, 1.0}));
+  EXPECT_NEAR(p.r, c.r, 12);
+  EXPECT_NEAR(p.g, c.g, 12);
+  EXPECT_NEAR(p.b, c.b, 12);
+}
+
+TEST_F(FloorPlanImage, TrajectoryIsBlue) {
+  const Pixel p = At(image_, frame_.ToPixel({2.5, 1.5}));
+  EXPECT_GT(p.b, p.r + 80);
+}
+
+}  // namespace
+}  // namespace roomslam
