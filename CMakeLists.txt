@@ -16,8 +16,10 @@ option(ROOMSLAM_BUILD_TESTS "Build the test suite" ON)
 
 # Warnings for our own targets only; third-party headers are included as SYSTEM.
 add_library(roomslam_warnings INTERFACE)
+# GCC 12 reports false -Wstringop-overread/-Wrestrict positives inside Eigen and libstdc++.
 target_compile_options(roomslam_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-                       -Wnon-virtual-dtor -Wno-deprecated-declarations)
+                       -Wnon-virtual-dtor -Wno-deprecated-declarations
+                       -Wno-stringop-overread -Wno-restrict)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)

@@ -16,7 +16,9 @@ void AddSequenceOptions(CLI::App* command, RunJob* job) {
                       "camera preset for a folder without sequence.json: fr1, fr2, fr3, ros");
   command->add_option("--odometry", job->sequence_options.odometry_file,
                       "odometry file (TUM format) to use instead of SEQ/odometry.txt");
-  command->add_option("--estimator", job->estimator, "odometry")->capture_default_str();
+  command->add_option("--config", job->config, "configuration file (roomslam-config/1 JSON)");
+  command->add_option("--estimator", job->estimator, "roomslam, or odometry (dead reckoning)")
+      ->capture_default_str();
   command->add_option("--snapshot-every", job->snapshot_every,
                       "write a rendered 3D view every N frames into OUT/snapshots/");
 }
@@ -27,6 +29,12 @@ void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
   if (summary.ate_rmse_m) {
     std::printf("ate_rmse_m=%.4f (odometry alone: %.4f)\n", *summary.ate_rmse_m,
                 summary.odometry_ate_rmse_m.value_or(0.0));
+  }
+  if (const auto& e = summary.map_evaluation) {
+    std::printf("map vs world: %d rooms mapped for %d true; worst room overlap %.1f %%; %d objects, "
+                "median error %.3f m, %d duplicates\n",
+                e->mapped_rooms, e->true_rooms, 100.0 * e->worst_overlap, e->mapped_objects,
+                e->median_object_error_m, e->duplicate_objects);
   }
   const std::string out = job.output.string();
   std::printf("floor plan: %s/floorplan.png and %s/floorplan.svg\n", out.c_str(), out.c_str());

@@ -18,5 +18,6 @@ Command AddRunCommand(CLI::App& parent);
 Command AddDemoCommand(CLI::App& parent);
 Command AddEvalCommand(CLI::App& parent);
 Command AddViewCommand(CLI::App& parent);
+Command AddConfigCommand(CLI::App& parent);
 
 }  // namespace roomslam::app

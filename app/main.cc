@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   using namespace roomslam::app;
   const std::vector<Command> commands = {AddDemoCommand(app), AddSimulateCommand(app),
                                          AddRunCommand(app), AddViewCommand(app),
-                                         AddEvalCommand(app)};
+                                         AddEvalCommand(app), AddConfigCommand(app)};
 
   try {
     app.parse(argc, argv);

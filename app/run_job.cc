@@ -5,8 +5,13 @@
 #include <memory>
 
 #include "core/common/error.h"
+#include "core/eval/map_evaluation.h"
 #include "core/eval/trajectory_error.h"
+#include "core/io/world.h"
+#include "core/frontend/object_detector.h"
 #include "core/pipeline/run.h"
+#include "core/slam/room_slam.h"
+#include "core/slam/slam_options.h"
 #include "render/floorplan.h"
 
 namespace roomslam::app {
@@ -14,29 +19,38 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::unique_ptr<Estimator> MakeEstimator(const std::string& name) {
-  if (name == "odometry") return std::make_unique<OdometryEstimator>();
-  throw InputError("--estimator", 0, "unknown estimator '" + name + "' (known: odometry)");
+std::unique_ptr<Estimator> MakeEstimator(const RunJob& job, const Sequence& sequence) {
+  const SlamOptions options = job.config.empty() ? SlamOptions() : SlamOptions::FromFile(job.config);
+  if (job.estimator == "odometry") return std::make_unique<OdometryEstimator>();
+  if (job.estimator == "roomslam") {
+    return std::make_unique<RoomSlam>(options, sequence.sensor(),
+                                      MakeObjectDetector(options.detector, sequence));
+  }
+  throw InputError("--estimator", 0,
+                   "unknown estimator '" + job.estimator + "' (known: roomslam, odometry)");
 }
 
-// Ground truth drawn in the map's frame: the rigid 2D fit of the estimate onto it, inverted.
-std::vector<Eigen::Vector2d> GroundTruthInMapFrame(const Sequence& sequence,
-                                                   const RunResult& result) {
-  std::vector<Eigen::Vector2d> estimate, truth;
+// The rigid 2D fit of the estimated robot positions onto the ground truth's: the map frame in
+// the world frame. Empty without ground truth.
+struct Alignment {
+  Eigen::Matrix3d map_to_world = Eigen::Matrix3d::Identity();
+  std::vector<Eigen::Vector2d> truth;  // ground-truth positions of the frames that have one
+};
+
+std::optional<Alignment> AlignToGroundTruth(const Sequence& sequence, const RunResult& result) {
+  Alignment alignment;
+  std::vector<Eigen::Vector2d> estimate;
   for (std::size_t i = 0; i < result.frames.size(); ++i) {
     const auto& gt = sequence.frames()[i].groundtruth_base;
     if (!gt) continue;
     estimate.push_back(result.frames[i].pose.translation());
-    truth.push_back(gt->translation());
+    alignment.truth.push_back(gt->translation());
   }
-  if (truth.size() < 3) return {};
-  Eigen::Matrix2Xd src(2, estimate.size()), dst(2, truth.size());
-  for (std::size_t k = 0; k < truth.size(); ++k) src.col(k) = estimate[k], dst.col(k) = truth[k];
-  const Eigen::Matrix3d estimate_to_truth = Eigen::umeyama(src, dst, false);
-  const Eigen::Matrix3d truth_to_map = estimate_to_truth.inverse();
-  std::vector<Eigen::Vector2d> drawn;
-  for (const auto& p : truth) drawn.push_back((truth_to_map * p.homogeneous()).head<2>());
-  return drawn;
+  if (estimate.size() < 3) return std::nullopt;
+  Eigen::Matrix2Xd src(2, estimate.size()), dst(2, estimate.size());
+  for (std::size_t k = 0; k < estimate.size(); ++k) src.col(k) = estimate[k], dst.col(k) = alignment.truth[k];
+  alignment.map_to_world = Eigen::umeyama(src, dst, false);
+  return alignment;
 }
 
 }  // namespace
@@ -47,7 +61,7 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
     throw InputError("--snapshot-every", 0, "3D snapshots are not available in this build yet");
   }
   const Sequence sequence = Sequence::Open(job.sequence, job.sequence_options);
-  std::unique_ptr<Estimator> estimator = MakeEstimator(job.estimator);
+  std::unique_ptr<Estimator> estimator = MakeEstimator(job, sequence);
   fs::create_directories(job.output);
 
   const RunResult result = RunEstimator(sequence, estimator.get());
@@ -61,7 +75,11 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
     plan.estimate.push_back(result.frames[i].pose.translation());
     plan.odometry.push_back((odometry_origin_inverse * sequence.frames()[i].odometry).translation());
   }
-  plan.groundtruth = GroundTruthInMapFrame(sequence, result);
+  const std::optional<Alignment> alignment = AlignToGroundTruth(sequence, result);
+  if (alignment) {
+    const Eigen::Matrix3d world_to_map = alignment->map_to_world.inverse();
+    for (const auto& p : alignment->truth) plan.groundtruth.push_back((world_to_map * p.homogeneous()).head<2>());
+  }
   WriteFloorPlan(job.output / "floorplan.png", job.output / "floorplan.svg", plan);
 
   RunJobSummary summary;
@@ -77,6 +95,11 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
     const AteResult odometry_ate = ComputeAte(
         sequence.groundtruth(), TrajectoryInGroundTruthFrame(dead_reckoning, sequence.sensor()));
     if (odometry_ate.matched >= 3) summary.odometry_ate_rmse_m = odometry_ate.rmse;
+  }
+  // A simulated sequence keeps its world: the map can be checked against it.
+  if (alignment && fs::exists(job.sequence / "world.json")) {
+    summary.map_evaluation =
+        EvaluateMap(result.map, LoadWorld(job.sequence / "world.json"), alignment->map_to_world);
   }
   return summary;
 }

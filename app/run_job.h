@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "core/eval/map_evaluation.h"
 #include "core/io/sequence.h"
 
 namespace roomslam::app {
@@ -12,7 +13,8 @@ namespace roomslam::app {
 struct RunJob {
   std::filesystem::path sequence, output;
   SequenceOptions sequence_options;
-  std::string estimator = "odometry";
+  std::string estimator = "roomslam";
+  std::filesystem::path config;  // empty: the defaults (assets/config/default.json)
   int snapshot_every = 0;
   std::string title;
 };
@@ -21,6 +23,7 @@ struct RunJobSummary {
   int frames = 0;
   int rooms = 0, objects = 0;
   std::optional<double> ate_rmse_m, odometry_ate_rmse_m;
+  std::optional<MapEvaluation> map_evaluation;  // when the sequence has its world.json
 };
 
 RunJobSummary ExecuteRunJob(const RunJob& job);

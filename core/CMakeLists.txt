@@ -1,10 +1,14 @@
 # roomslam_core: the SLAM method, the simulator, file formats. Eigen in public headers only;
 # OpenCV, PCL and Ceres stay inside .cc files. No VTK.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc dnn)
+find_package(Ceres 2.1 REQUIRED)
+# Only the PCL parts without VTK (docs/headless.md): pcl_io would drag in VTK and Qt.
+find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus)
 
 # The text assets, compiled in so that the executable works from any folder.
 set(ROOMSLAM_ASSET_FILES
     classes/coco.names
+    config/default.json
     worlds/demo.json
     worlds/l_shape.json
     worlds/ring.json)
@@ -28,7 +32,13 @@ add_library(roomslam_core
   common/pose2.cc
   common/progress.cc
   common/random.cc
+  eval/map_evaluation.cc
   eval/trajectory_error.cc
+  frontend/cloud_builder.cc
+  frontend/front_end.cc
+  frontend/object_measurement.cc
+  frontend/wall_detector.cc
+  frontend/yolo_detector.cc
   io/detections_file.cc
   io/image_io.cc
   io/json_util.cc
@@ -43,10 +53,18 @@ add_library(roomslam_core
   sim/raycaster.cc
   sim/robot_path.cc
   sim/simulator.cc
+  slam/data_association.cc
+  slam/room_graph.cc
+  slam/room_slam.cc
+  slam/rooms.cc
+  slam/slam_map.cc
+  slam/slam_options.cc
+  slam/wall_line.cc
   ${bundled_assets_cc})
 add_library(roomslam::core ALIAS roomslam_core)
 target_include_directories(roomslam_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(roomslam_core
   PUBLIC Eigen3::Eigen
-  PRIVATE roomslam_warnings nlohmann_json::nlohmann_json ${OpenCV_LIBS} Threads::Threads)
-target_include_directories(roomslam_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  PRIVATE roomslam_warnings nlohmann_json::nlohmann_json ${OpenCV_LIBS} Ceres::ceres
+          pcl_common pcl_sample_consensus Threads::Threads)
+target_include_directories(roomslam_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})

@@ -4,11 +4,12 @@ namespace roomslam {
 
 StepResult OdometryEstimator::Step(const FrameInput& input) {
   const Pose2& odometry = input.frame->odometry;
-  pose_ = started_ ? ApplyOdometry(pose_, last_odometry_, odometry) : Pose2();
-  started_ = true;
+  trajectory_.push_back(trajectory_.empty()
+                            ? Pose2()
+                            : ApplyOdometry(trajectory_.back(), last_odometry_, odometry));
   last_odometry_ = odometry;
   StepResult result;
-  result.pose = pose_;
+  result.pose = trajectory_.back();
   return result;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "core/common/pose2.h"
 #include "core/io/image.h"
@@ -30,7 +31,12 @@ class Estimator {
   virtual ~Estimator() = default;
   virtual std::string Name() const = 0;
   virtual StepResult Step(const FrameInput& input) = 0;
+  // After the last frame: lets the estimator finish pending work (a last optimisation).
+  virtual void Finish() {}
   virtual MapSnapshot Snapshot() const = 0;
+  // The best estimate of every processed frame's pose so far, in processing order (after
+  // Finish(), the trajectory that trajectory.txt holds).
+  virtual std::vector<Pose2> Trajectory() const = 0;
 };
 
 // Dead reckoning: odometry composed with eq. (3) from the origin. It builds no map.
@@ -39,10 +45,11 @@ class OdometryEstimator final : public Estimator {
   std::string Name() const override { return "odometry"; }
   StepResult Step(const FrameInput& input) override;
   MapSnapshot Snapshot() const override;
+  std::vector<Pose2> Trajectory() const override { return trajectory_; }
 
  private:
-  bool started_ = false;
-  Pose2 pose_, last_odometry_;
+  std::vector<Pose2> trajectory_;
+  Pose2 last_odometry_;
 };
 
 }  // namespace roomslam

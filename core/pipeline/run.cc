@@ -30,6 +30,12 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
     if (observer) observer(record, *estimator);
     progress.Update(frame.index + 1);
   }
+  estimator->Finish();
+  // The trajectory after every optimisation, not the poses as they were known online.
+  const std::vector<Pose2> trajectory = estimator->Trajectory();
+  for (std::size_t i = 0; i < result.frames.size() && i < trajectory.size(); ++i) {
+    result.frames[i].pose = trajectory[i];
+  }
   result.map = estimator->Snapshot();
   return result;
 }

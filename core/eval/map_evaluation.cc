@@ -1,0 +1,105 @@
+#include "core/eval/map_evaluation.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "core/common/object_class.h"
+
+namespace roomslam {
+namespace {
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+std::vector<Eigen::Vector2d> CounterClockwise(std::vector<Eigen::Vector2d> polygon) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) twice += Cross(polygon[i], polygon[(i + 1) % polygon.size()]);
+  if (twice < 0.0) std::reverse(polygon.begin(), polygon.end());
+  return polygon;
+}
+
+}  // namespace
+
+double PolygonArea(const std::vector<Eigen::Vector2d>& polygon) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) twice += Cross(polygon[i], polygon[(i + 1) % polygon.size()]);
+  return 0.5 * std::fabs(twice);
+}
+
+double ConvexIntersectionArea(const std::vector<Eigen::Vector2d>& a_in, const std::vector<Eigen::Vector2d>& b_in) {
+  std::vector<Eigen::Vector2d> subject = CounterClockwise(a_in);
+  const std::vector<Eigen::Vector2d> clip = CounterClockwise(b_in);
+  for (std::size_t e = 0; e < clip.size() && !subject.empty(); ++e) {
+    const Eigen::Vector2d p = clip[e], q = clip[(e + 1) % clip.size()];
+    auto inside = [&](const Eigen::Vector2d& x) { return Cross(q - p, x - p) >= 0.0; };
+    std::vector<Eigen::Vector2d> output;
+    for (std::size_t i = 0; i < subject.size(); ++i) {
+      const Eigen::Vector2d current = subject[i], next = subject[(i + 1) % subject.size()];
+      const bool in_current = inside(current), in_next = inside(next);
+      if (in_current) output.push_back(current);
+      if (in_current != in_next) {
+        const Eigen::Vector2d d = next - current;
+        const double t = Cross(q - p, p - current) / Cross(q - p, d);
+        output.push_back(current + t * d);
+      }
+    }
+    subject = std::move(output);
+  }
+  return subject.size() >= 3 ? PolygonArea(subject) : 0.0;
+}
+
+MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eigen::Matrix3d& map_to_world) {
+  MapEvaluation e;
+  e.true_rooms = static_cast<int>(world.rooms.size());
+  e.mapped_rooms = static_cast<int>(map.rooms.size());
+  auto to_world = [&](const Eigen::Vector2d& p) { return (map_to_world * p.homogeneous()).head<2>().eval(); };
+
+  std::vector<std::vector<Eigen::Vector2d>> polygons;
+  for (const RoomSnapshot& room : map.rooms) {
+    std::vector<Eigen::Vector2d> polygon;
+    for (const auto& corner : room.polygon) polygon.push_back(to_world(corner));
+    polygons.push_back(polygon);
+  }
+  for (std::size_t i = 0; i < polygons.size(); ++i) {
+    for (std::size_t j = i + 1; j < polygons.size(); ++j) {
+      const double smaller = std::min(PolygonArea(polygons[i]), PolygonArea(polygons[j]));
+      if (smaller <= 1e-9) continue;
+      const double overlap = ConvexIntersectionArea(polygons[i], polygons[j]) / smaller;
+      e.worst_overlap = std::max(e.worst_overlap, overlap);
+      e.overlapping_pairs += overlap > 0.10;
+    }
+  }
+
+  // Objects: nearest true object of the same class; duplicates are further mapped objects of
+  // one true instance within one mapped room.
+  std::map<std::pair<int, std::size_t>, int> instances;  // (room, true index) -> count
+  std::vector<bool> seen(world.objects.size(), false);
+  for (const ObjectSnapshot& object : map.objects) {
+    const Eigen::Vector2d p = to_world(object.position);
+    double best = std::numeric_limits<double>::infinity();
+    std::size_t best_index = 0;
+    for (std::size_t t = 0; t < world.objects.size(); ++t) {
+      if (ObjectClassKey(world.objects[t].class_name) != ObjectClassKey(object.class_name)) continue;
+      const double d = (world.objects[t].position - p).norm();
+      if (d < best) best = d, best_index = t;
+    }
+    if (!std::isfinite(best)) continue;  // a class the world does not have
+    ++e.mapped_objects;
+    e.object_errors_m.push_back(best);
+    seen[best_index] = true;
+    if (++instances[{object.room, best_index}] > 1) ++e.duplicate_objects;
+  }
+  e.true_objects_seen = static_cast<int>(std::count(seen.begin(), seen.end(), true));
+  if (!e.object_errors_m.empty()) {
+    std::vector<double> sorted = e.object_errors_m;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t mid = sorted.size() / 2;
+    e.median_object_error_m = sorted.size() % 2 ? sorted[mid] : 0.5 * (sorted[mid - 1] + sorted[mid]);
+    e.max_object_error_m = sorted.back();
+  }
+  return e;
+}
+
+}  // namespace roomslam

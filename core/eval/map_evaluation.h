@@ -1,0 +1,31 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/io/world.h"
+#include "core/map/map_snapshot.h"
+
+namespace roomslam {
+
+// How a map compares with the world it was built in (the simulator's ground truth). The map is
+// first moved into the world frame by `map_to_world` (the rigid fit of the trajectory).
+struct MapEvaluation {
+  int true_rooms = 0, mapped_rooms = 0;
+  double worst_overlap = 0.0;          // largest intersection / smaller area over room pairs
+  int overlapping_pairs = 0;           // pairs above 10 %
+  int mapped_objects = 0, true_objects_seen = 0;
+  double median_object_error_m = 0.0;  // each mapped object to the nearest true one of its class
+  double max_object_error_m = 0.0;
+  int duplicate_objects = 0;           // extra mapped objects of one true instance in one room
+  std::vector<double> object_errors_m;
+};
+
+MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eigen::Matrix3d& map_to_world);
+
+// The area shared by two convex polygons (Sutherland-Hodgman clipping).
+double ConvexIntersectionArea(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b);
+double PolygonArea(const std::vector<Eigen::Vector2d>& polygon);
+
+}  // namespace roomslam

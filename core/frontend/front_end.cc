@@ -1,0 +1,78 @@
+#include "core/frontend/front_end.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/frontend/internal/organized_cloud.h"
+
+namespace roomslam {
+
+struct FrontEnd::Impl {
+  Impl(const SlamOptions& o, const SensorSetup& s) : options(o), sensor(s), builder(s, o.cloud) {}
+
+  SlamOptions options;
+  SensorSetup sensor;
+  frontend_internal::CloudBuilder builder;
+  frontend_internal::Frame frame;
+  std::vector<std::uint8_t> mask;
+};
+
+FrontEnd::FrontEnd(const SlamOptions& options, const SensorSetup& sensor)
+    : impl_(std::make_unique<Impl>(options, sensor)) {}
+
+FrontEnd::~FrontEnd() = default;
+
+FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& color,
+                                 const std::vector<Detection>& detections, int cloud_step) {
+  Impl& s = *impl_;
+  s.builder.Build(depth, color, &s.frame);
+  const int width = depth.width, height = depth.height;
+  FrontEndOutput out;
+
+  // Object boxes are masked out of the wall rows: a tall cupboard is not a wall.
+  s.mask.clear();
+  if (s.options.walls.mask_detected_objects) {
+    s.mask.assign(static_cast<std::size_t>(width) * height, 0);
+    for (const Detection& d : detections) {
+      if (d.score < s.options.objects.min_score) continue;
+      const int u0 = std::clamp(static_cast<int>(std::floor(d.x_min)), 0, width - 1);
+      const int u1 = std::clamp(static_cast<int>(std::ceil(d.x_max)), 0, width - 1);
+      const int v0 = std::clamp(static_cast<int>(std::floor(d.y_min)), 0, height - 1);
+      const int v1 = std::clamp(static_cast<int>(std::ceil(d.y_max)), 0, height - 1);
+      for (int v = v0; v <= v1; ++v) {
+        std::fill_n(s.mask.begin() + static_cast<std::ptrdiff_t>(v) * width + u0, u1 - u0 + 1, 1);
+      }
+    }
+  }
+  out.walls = frontend_internal::DetectWalls(s.frame, s.mask, s.options.walls);
+  std::vector<frontend_internal::ObjectCandidate> candidates;
+  for (const Detection& d : detections) {
+    if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, s.options.objects)) {
+      candidates.push_back(std::move(*c));
+    }
+  }
+  for (const auto& candidate : candidates) {
+    std::vector<const frontend_internal::ObjectCandidate*> occluders;
+    for (const auto& other : candidates) {
+      if (&other != &candidate && other.front < candidate.front - 0.1) occluders.push_back(&other);
+    }
+    if (auto m = frontend_internal::MeasureObject(s.frame, candidate, occluders,
+                                                  s.sensor.camera_in_base.translation(), s.options.objects)) {
+      out.objects.push_back(std::move(*m));
+    }
+  }
+  for (const float z : s.frame.depth_m) out.valid_points += z > 0.0f;
+  if (cloud_step > 0) {
+    for (int v = 0; v < height; v += cloud_step) {
+      for (int u = 0; u < width; u += cloud_step) {
+        const auto& p = s.frame.cloud.points[static_cast<std::size_t>(v) * width + u];
+        if (!std::isfinite(p.x)) continue;
+        out.cloud.xyz.emplace_back(p.x, p.y, p.z);
+        out.cloud.rgb.push_back({p.r, p.g, p.b});
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace roomslam

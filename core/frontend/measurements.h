@@ -1,0 +1,49 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/frontend/detection.h"
+#include "core/slam/wall_line.h"
+
+namespace roomslam {
+
+// A wall measured in one frame (paper, Section III-D), in the robot base frame.
+struct WallMeasurement {
+  WallLine line;                       // canonical: rho >= 0 from the robot
+  Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();  // seen extent
+  int lines = 0;                       // row lines grouped into this wall
+  int points = 0;
+};
+
+// An object measured in one frame (paper, Section III-C), in the robot base frame.
+struct ObjectMeasurement {
+  std::string class_name;
+  double score = 0.0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the points' centroid on the floor
+  // The spread of the points: the "point covariance", used in optimisation.
+  Eigen::Matrix2d point_covariance = Eigen::Matrix2d::Identity();
+  // Diagonal, variances twice the object's dimensions, dimensions twice the point standard
+  // deviation: the "rigid-body covariance", used in data association.
+  Eigen::Matrix2d rigid_covariance = Eigen::Matrix2d::Identity();
+  int points = 0;
+  Detection box;
+};
+
+// A thinned copy of the frame's cloud in the base frame, for display.
+struct CloudPoints {
+  std::vector<Eigen::Vector3f> xyz;
+  std::vector<std::array<std::uint8_t, 3>> rgb;
+};
+
+struct FrontEndOutput {
+  std::vector<WallMeasurement> walls;
+  std::vector<ObjectMeasurement> objects;
+  CloudPoints cloud;
+  int valid_points = 0;
+};
+
+}  // namespace roomslam

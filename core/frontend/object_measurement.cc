@@ -1,0 +1,168 @@
+#include <algorithm>
+#include <cmath>
+
+#include "core/frontend/internal/organized_cloud.h"
+
+namespace roomslam::frontend_internal {
+namespace {
+
+double Percentile(std::vector<double> values, double q) {
+  const std::size_t k = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+bool InBox(const Detection& box, int u, int v) {
+  return u >= box.x_min && u <= box.x_max && v >= box.y_min && v <= box.y_max;
+}
+
+}  // namespace
+
+std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Detection& box,
+                                                   const CameraIntrinsics& camera,
+                                                   const std::vector<WallMeasurement>& walls,
+                                                   const ObjectMeasurementOptions& options) {
+  if (box.score < options.min_score) return std::nullopt;
+  const int width = static_cast<int>(frame.cloud.width), height = static_cast<int>(frame.cloud.height);
+  // A box cut by the image border shows part of the object: its points would place the object
+  // off-centre. Not in the paper.
+  const double border = options.border_margin_px;
+  if (box.x_min < border || box.y_min < border || box.x_max > width - 1 - border ||
+      box.y_max > height - 1 - border) {
+    return std::nullopt;
+  }
+  if (box.x_max - box.x_min < options.min_box_px || box.y_max - box.y_min < options.min_box_px) {
+    return std::nullopt;
+  }
+  // The box's inner part: its jittered sides and the background around the object stay out.
+  // Little is trimmed at the top, where the far part of a table or bench top appears.
+  const double margin_u = options.box_margin * (box.x_max - box.x_min);
+  const double margin_v = 0.3 * options.box_margin * (box.y_max - box.y_min);
+  ObjectCandidate c;
+  c.box = box;
+  c.u0 = std::clamp(static_cast<int>(std::ceil(box.x_min + margin_u)), 0, width - 1);
+  c.u1 = std::clamp(static_cast<int>(std::floor(box.x_max - margin_u)), 0, width - 1);
+  c.v0 = std::clamp(static_cast<int>(std::ceil(box.y_min + margin_v)), 0, height - 1);
+  c.v1 = std::clamp(static_cast<int>(std::floor(box.y_max - margin_v)), 0, height - 1);
+  if (c.u1 < c.u0 || c.v1 < c.v0) return std::nullopt;
+  for (int v = c.v0; v <= c.v1; v += options.pixel_step) {
+    for (int u = c.u0; u <= c.u1; u += options.pixel_step) {
+      const std::size_t i = static_cast<std::size_t>(v) * width + u;
+      if (frame.depth_m[i] <= 0.0f) continue;
+      const auto& p = frame.cloud.points[i];
+      if (p.z < 0.03f) continue;  // the floor is not the object
+      bool on_wall = false;       // nor is the wall behind it (not in the paper)
+      for (const WallMeasurement& w : walls) {
+        on_wall = on_wall || std::fabs(w.line.SignedDistance({p.x, p.y})) < options.wall_exclusion_m;
+      }
+      if (on_wall) continue;
+      c.pixels.push_back(i);
+      c.depths.push_back(frame.depth_m[i]);
+    }
+  }
+  if (static_cast<int>(c.pixels.size()) < options.min_points) return std::nullopt;
+  // The front face: a low percentile of the depths (robust to a few stray nearer points).
+  std::vector<double> depths(c.depths.begin(), c.depths.end());
+  c.front = Percentile(depths, 0.1);
+  // Far away, depth noise grows and the object's back may lie beyond the sensor's range.
+  if (c.front > options.max_distance_m) return std::nullopt;
+  c.width_m = (box.x_max - box.x_min) * c.front / camera.fx;
+  // The cuboid behind the front face, deep enough for an object seen end-on.
+  c.depth_m = std::clamp(2.0 * c.width_m, options.min_cuboid_depth_m, options.max_cuboid_depth_m);
+  return c;
+}
+
+bool ObjectCandidate::Claims(std::size_t pixel, int width, float depth) const {
+  const int u = static_cast<int>(pixel % static_cast<std::size_t>(width));
+  const int v = static_cast<int>(pixel / static_cast<std::size_t>(width));
+  return InBox(box, u, v) && depth >= front - 0.05 && depth <= front + depth_m;
+}
+
+std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectCandidate& candidate,
+                                               const std::vector<const ObjectCandidate*>& occluders,
+                                               const Eigen::Vector3d& camera_position,
+                                               const ObjectMeasurementOptions& options) {
+  const int width = static_cast<int>(frame.cloud.width);
+  // Something nearer just beside the box (a door frame, a wall's end) hides part of the object,
+  // which would pull its centre sideways, as the image border does. Not in the paper.
+  // Columns from just inside each side of the box to a little outside it are probed, since the
+  // box's sides are only known to a few pixels.
+  const int probe = std::max(3, width / 60);
+  for (const int side : {-1, 1}) {
+    const double edge = side < 0 ? candidate.box.x_min : candidate.box.x_max;
+    for (int offset = -1; offset <= 2 * probe; ++offset) {
+      const int u = static_cast<int>(std::lround(edge)) + side * offset;
+      if (u < 0 || u >= width) continue;
+      int nearer = 0, rows = 0;
+      for (int v = candidate.v0; v <= candidate.v1; ++v, ++rows) {
+        const std::size_t i = static_cast<std::size_t>(v) * width + u;
+        const float z = frame.depth_m[i];
+        bool detected = false;  // a detected object in front is fine: its points are left out
+        for (const ObjectCandidate* o : occluders) detected = detected || o->Claims(i, width, z);
+        nearer += z > 0.0f && z < candidate.front - 0.15 && !detected;
+      }
+      if (rows > 0 && nearer > 0.3 * rows) return std::nullopt;
+    }
+  }
+  std::vector<Eigen::Vector2d> inside;
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (std::size_t k = 0; k < candidate.pixels.size(); ++k) {
+    const float depth = candidate.depths[k];
+    if (depth < candidate.front - 0.05 || depth > candidate.front + candidate.depth_m) continue;
+    // A nearer detected object overlapping this box keeps its own points (a chair before a table).
+    bool occluded = false;
+    for (const ObjectCandidate* o : occluders) occluded = occluded || o->Claims(candidate.pixels[k], width, depth);
+    if (occluded) continue;
+    const auto& p = frame.cloud.points[candidate.pixels[k]];
+    inside.emplace_back(p.x, p.y);
+    sum += inside.back();
+  }
+  const int count = static_cast<int>(inside.size());
+  if (count < options.min_points) return std::nullopt;
+
+  // The points lie on the surfaces facing the camera, so their centroid sits in front of the
+  // object's centre (by about 0.25 m for a chair). The centre is placed half the object's depth
+  // behind its front instead: the depth the points show where they cover it (a top, or a side
+  // seen at an angle), else the box's width. Not in the paper, which takes the centroid.
+  const Eigen::Vector2d camera_xy = camera_position.head<2>();
+  const Eigen::Vector2d centroid = sum / count;
+  const Eigen::Vector2d view = (centroid - camera_xy).normalized();
+  const Eigen::Vector2d side(-view.y(), view.x());
+  std::vector<double> along, across;
+  for (const auto& p : inside) {
+    along.push_back((p - camera_xy).dot(view));
+    across.push_back((p - camera_xy).dot(side));
+  }
+  const double near = Percentile(along, 0.03), far = Percentile(along, 0.98);
+  const double seen_depth = far - near;
+  const double face_only_depth =
+      std::clamp(candidate.width_m, options.min_cuboid_depth_m, options.max_cuboid_depth_m);
+  const double object_depth = seen_depth < 0.3 * candidate.width_m ? face_only_depth : seen_depth;
+  const Eigen::Vector2d centre = camera_xy + (near + 0.5 * object_depth) * view + Percentile(across, 0.5) * side;
+
+  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
+  for (const auto& p : inside) spread += (p - centroid) * (p - centroid).transpose();
+  spread /= count;
+
+  ObjectMeasurement m;
+  m.class_name = candidate.box.class_name;
+  m.score = candidate.box.score;
+  m.box = candidate.box;
+  m.points = count;
+  m.position = centre;
+  // Floor the spread: a flat face seen edge-on would otherwise claim certainty along the view;
+  // the guess of the depth behind the front adds its own uncertainty along the view.
+  const double floor = options.min_sigma_m * options.min_sigma_m;
+  Eigen::Matrix2d covariance = 0.5 * (spread + spread.transpose());
+  covariance += std::pow(0.25 * object_depth, 2) * view * view.transpose();
+  covariance.diagonal() = covariance.diagonal().cwiseMax(floor);
+  if (covariance.determinant() < floor * floor) covariance += floor * Eigen::Matrix2d::Identity();
+  m.point_covariance = covariance;
+  // Paper, Section III-C: dimensions twice the point standard deviation, variances twice the
+  // dimensions, no correlation.
+  const Eigen::Vector2d dimensions = 2.0 * covariance.diagonal().cwiseSqrt();
+  m.rigid_covariance = (2.0 * dimensions).asDiagonal();
+  return m;
+}
+
+}  // namespace roomslam::frontend_internal

@@ -1,0 +1,172 @@
+#include <pcl/sample_consensus/ransac.h>
+#include <pcl/sample_consensus/sac_model_line.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "core/frontend/internal/organized_cloud.h"
+
+namespace roomslam::frontend_internal {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+// A line found in one image row: its points (robot frame, on the floor plane) and fitted line.
+struct RowLine {
+  int row = 0;
+  std::vector<Eigen::Vector2d> points;
+  WallLine line;
+};
+
+// Splits collinear points at gaps wider than `max_gap` and keeps the long, well-supported runs.
+void AddRuns(int row, std::vector<Eigen::Vector2d> points, const WallDetectorOptions& options,
+             std::vector<RowLine>* lines) {
+  const auto fit = FitLine(Eigen::Map<const Eigen::Matrix2Xd>(points.front().data(), 2,
+                                                              static_cast<Eigen::Index>(points.size())));
+  if (!fit) return;
+  const Eigen::Vector2d direction(-std::sin(fit->theta), std::cos(fit->theta));
+  std::sort(points.begin(), points.end(), [&](const auto& a, const auto& b) {
+    return a.dot(direction) < b.dot(direction);
+  });
+  std::size_t start = 0;
+  for (std::size_t i = 1; i <= points.size(); ++i) {
+    const bool gap = i == points.size() ||
+                     (points[i] - points[i - 1]).dot(direction) > options.max_gap_m;
+    if (!gap) continue;
+    const std::size_t count = i - start;
+    const double length = (points[i - 1] - points[start]).dot(direction);
+    if (static_cast<int>(count) >= options.min_inliers && length >= options.min_line_length_m) {
+      RowLine run;
+      run.row = row;
+      run.points.assign(points.begin() + static_cast<std::ptrdiff_t>(start),
+                        points.begin() + static_cast<std::ptrdiff_t>(i));
+      const auto refit = FitLine(Eigen::Map<const Eigen::Matrix2Xd>(
+          run.points.front().data(), 2, static_cast<Eigen::Index>(run.points.size())));
+      if (refit) {
+        run.line = *refit;
+        lines->push_back(std::move(run));
+      }
+    }
+    start = i;
+  }
+}
+
+// RANSAC on one row's points: up to max_lines_per_row lines, each removed before the next.
+void FitRow(int row, std::vector<Eigen::Vector2d> points, const WallDetectorOptions& options,
+            std::vector<RowLine>* lines) {
+  for (int attempt = 0; attempt < options.max_lines_per_row; ++attempt) {
+    if (static_cast<int>(points.size()) < options.min_inliers) return;
+    auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
+    cloud->points.reserve(points.size());
+    for (const auto& p : points) {
+      cloud->points.emplace_back(static_cast<float>(p.x()), static_cast<float>(p.y()), 0.0f);
+    }
+    cloud->width = static_cast<std::uint32_t>(cloud->points.size());
+    cloud->height = 1;
+    // random = false: PCL seeds its generator with a constant, so runs are repeatable.
+    auto model = std::make_shared<pcl::SampleConsensusModelLine<pcl::PointXYZ>>(cloud, false);
+    pcl::RandomSampleConsensus<pcl::PointXYZ> ransac(model);
+    ransac.setDistanceThreshold(options.ransac_distance_m);
+    ransac.setMaxIterations(options.ransac_iterations);
+    if (!ransac.computeModel()) return;
+    pcl::Indices inliers;
+    ransac.getInliers(inliers);
+    if (static_cast<int>(inliers.size()) < options.min_inliers) return;
+    std::vector<bool> is_inlier(points.size(), false);
+    std::vector<Eigen::Vector2d> line_points, rest;
+    for (const auto index : inliers) is_inlier[static_cast<std::size_t>(index)] = true;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      (is_inlier[i] ? line_points : rest).push_back(points[i]);
+    }
+    AddRuns(row, std::move(line_points), options, lines);
+    points = std::move(rest);
+  }
+}
+
+struct Group {
+  std::vector<const RowLine*> members;
+  WallLine mean;
+};
+
+bool Near(const WallLine& a, const WallLine& b, const WallDetectorOptions& options) {
+  return std::fabs(a.rho - b.rho) < options.group_rho_m &&
+         AngleDistance(a.theta, b.theta) < options.group_theta_deg * kDegree;
+}
+
+}  // namespace
+
+std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<std::uint8_t>& mask,
+                                         const WallDetectorOptions& options) {
+  const auto& cloud = frame.cloud;
+  const int height = static_cast<int>(cloud.height), width = static_cast<int>(cloud.width);
+  std::vector<RowLine> lines;
+  for (int k = 0; k < options.rows_sampled; ++k) {
+    const double fraction =
+        options.rows_sampled == 1
+            ? options.top_row_fraction
+            : options.top_row_fraction + (options.bottom_row_fraction - options.top_row_fraction) *
+                                             k / (options.rows_sampled - 1);
+    const int v = std::clamp(static_cast<int>(std::lround(fraction * (height - 1))), 0, height - 1);
+    std::vector<Eigen::Vector2d> points;
+    for (int u = 0; u < width; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * width + u;
+      const pcl::PointXYZRGB& p = cloud.points[i];
+      if (!std::isfinite(p.x) || (!mask.empty() && mask[i])) continue;
+      if (p.z < options.min_point_height_m || p.z > options.max_point_height_m) continue;
+      points.emplace_back(p.x, p.y);
+    }
+    FitRow(v, std::move(points), options, &lines);
+  }
+
+  // Group the row lines by parameter proximity, longest evidence first.
+  std::vector<const RowLine*> order;
+  for (const RowLine& line : lines) order.push_back(&line);
+  std::stable_sort(order.begin(), order.end(), [](const RowLine* a, const RowLine* b) {
+    return a->points.size() > b->points.size();
+  });
+  std::vector<Group> groups;
+  for (const RowLine* line : order) {
+    Group* home = nullptr;
+    for (Group& g : groups) {
+      if (Near(g.mean, line->line, options)) {
+        home = &g;
+        break;
+      }
+    }
+    if (!home) {
+      groups.push_back({{line}, line->line});
+    } else {
+      home->members.push_back(line);
+    }
+  }
+
+  std::vector<WallMeasurement> walls;
+  for (const Group& group : groups) {
+    if (static_cast<int>(group.members.size()) < options.min_group_lines) continue;
+    // The wall's parameters from all of the group's points together (the paper averages the
+    // lines' parameters; a joint fit weighs each row by its evidence).
+    std::vector<Eigen::Vector2d> points;
+    for (const RowLine* member : group.members) {
+      points.insert(points.end(), member->points.begin(), member->points.end());
+    }
+    const Eigen::Map<const Eigen::Matrix2Xd> matrix(points.front().data(), 2,
+                                                    static_cast<Eigen::Index>(points.size()));
+    const auto fit = FitLine(matrix);
+    if (!fit) continue;
+    WallMeasurement wall;
+    wall.line = *fit;
+    wall.lines = static_cast<int>(group.members.size());
+    wall.points = static_cast<int>(points.size());
+    const Eigen::Vector2d direction(-std::sin(fit->theta), std::cos(fit->theta));
+    double low = 1e18, high = -1e18;
+    for (const auto& p : points) low = std::min(low, p.dot(direction)), high = std::max(high, p.dot(direction));
+    const Eigen::Vector2d foot = fit->rho * fit->normal();
+    wall.from = foot + low * direction;
+    wall.to = foot + high * direction;
+    walls.push_back(wall);
+  }
+  return walls;
+}
+
+}  // namespace roomslam::frontend_internal

@@ -1,0 +1,56 @@
+#include "core/slam/data_association.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "core/common/object_class.h"
+
+namespace roomslam {
+
+std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pose2& robot,
+                                 const WallMeasurement& measurement, const WallGates& gates) {
+  std::optional<int> best_real, best_virtual;
+  double best_real_cost = 1e18, best_virtual_cost = 1e18;
+  for (int k = 0; k < 4; ++k) {
+    const Wall& wall = map.walls[room.walls[k]];
+    const WallLine predicted = WallInRobotFrame(wall.line, robot).Canonical();  // eq. (2)
+    const double d_rho = std::fabs(predicted.rho - measurement.line.rho);      // eq. (6)
+    const double d_theta = AngleDistance(predicted.theta, measurement.line.theta);
+    if (d_theta >= gates.theta_rad) continue;
+    if (wall.real) {
+      if (d_rho >= gates.rho_m) continue;
+      const double cost = d_rho / gates.rho_m + d_theta / gates.theta_rad;
+      if (cost < best_real_cost) best_real_cost = cost, best_real = k;
+    } else if (d_theta < best_virtual_cost) {
+      best_virtual_cost = d_theta;
+      best_virtual = k;
+    }
+  }
+  return best_real ? best_real : best_virtual;
+}
+
+double SquaredMahalanobis(const Object& object, const Pose2& robot,
+                          const ObjectMeasurement& measurement) {
+  const Eigen::Matrix2d r_inverse = robot.rotation().transpose();
+  const Eigen::Vector2d predicted = r_inverse * (object.position - robot.translation());  // eq. (1)
+  const Eigen::Matrix2d s = r_inverse * object.covariance * r_inverse.transpose() +
+                            measurement.rigid_covariance;  // eq. (5)
+  const Eigen::Vector2d innovation = predicted - measurement.position;
+  return innovation.dot(s.ldlt().solve(innovation));  // eq. (4)
+}
+
+std::optional<int> AssociateObject(const SlamMap& map, const Room& room, const Pose2& robot,
+                                   const ObjectMeasurement& measurement, double chi2) {
+  const std::string key = ObjectClassKey(measurement.class_name);
+  std::optional<int> best;
+  double best_distance = chi2;
+  for (const int id : room.objects) {
+    const Object& object = map.objects[id];
+    if (object.class_key != key) continue;
+    const double d2 = SquaredMahalanobis(object, robot, measurement);
+    if (d2 < best_distance) best_distance = d2, best = id;
+  }
+  return best;
+}
+
+}  // namespace roomslam

@@ -1,0 +1,173 @@
+#include "core/slam/room_graph.h"
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <unordered_set>
+
+#include "core/slam/internal/residuals.h"
+
+namespace roomslam {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+}  // namespace
+
+struct GraphJob::Data {
+  std::map<int, std::array<double, 3>> poses;
+  std::map<int, std::array<double, 2>> walls, objects;
+  std::unordered_set<int> constant_poses;  // context keyframes: never written back
+  ceres::Problem problem;
+};
+
+Eigen::Vector3d OdometrySigma(const Pose2& motion, const MotionOptions& o) {
+  const double d = motion.translation().norm();
+  const double a = std::fabs(motion.theta());
+  const double translation = std::max(o.min_translation_sigma_m, o.translation_sigma_per_m * d);
+  const double rotation =
+      std::max(o.min_rotation_sigma_rad, o.rotation_sigma_per_rad * a + o.rotation_sigma_per_m * d);
+  return {translation, translation, rotation};
+}
+
+GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection) {
+  GraphSummary summary;
+  const std::unordered_set<int> in(selection.keyframes.begin(), selection.keyframes.end());
+  const std::unordered_set<int> walls(selection.walls.begin(), selection.walls.end());
+  const std::unordered_set<int> objects(selection.objects.begin(), selection.objects.end());
+  summary.nodes = static_cast<int>(selection.keyframes.size() + walls.size() + objects.size());
+  for (const int k : selection.keyframes) {
+    const Keyframe& kf = map.keyframes[k];
+    summary.edges += in.count(k - 1) > 0 || !selection.fixed_keyframes.count(k);
+    for (const auto& o : kf.walls) summary.edges += walls.count(o.wall) > 0;
+    for (const auto& o : kf.objects) summary.edges += objects.count(o.object) > 0;
+  }
+  return summary;
+}
+
+GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const SlamOptions& options)
+    : data_(std::make_unique<Data>()), max_iterations_(options.backend.max_iterations) {
+  if (selection.keyframes.empty()) return;
+  Data& d = *data_;
+  const std::unordered_set<int> in(selection.keyframes.begin(), selection.keyframes.end());
+  const std::unordered_set<int> selected_walls(selection.walls.begin(), selection.walls.end());
+  const std::unordered_set<int> selected_objects(selection.objects.begin(), selection.objects.end());
+  newest_keyframe_ = *std::max_element(selection.keyframes.begin(), selection.keyframes.end());
+  newest_before_ = map.keyframes[newest_keyframe_].pose;
+
+  auto pose_block = [&](int k) {
+    auto [it, added] = d.poses.try_emplace(k);
+    if (added) {
+      const Pose2& p = map.keyframes[k].pose;
+      it->second = {p.x(), p.y(), p.theta()};
+    }
+    return it->second.data();
+  };
+  auto wall_block = [&](int w) {
+    auto [it, added] = d.walls.try_emplace(w);
+    if (added) it->second = {map.walls[w].line.rho, map.walls[w].line.theta};
+    return it->second.data();
+  };
+  auto object_block = [&](int o) {
+    auto [it, added] = d.objects.try_emplace(o);
+    if (added) it->second = {map.objects[o].position.x(), map.objects[o].position.y()};
+    return it->second.data();
+  };
+  // One loss object per residual block; the problem owns and deletes them.
+  auto loss = [&]() -> ceres::LossFunction* { return new ceres::HuberLoss(options.backend.huber_delta); };
+  const double sigma_rho = options.walls.sigma_rho_m;
+  const double sigma_theta = options.walls.sigma_theta_deg * kDegree;
+  const Eigen::Vector3d prior_sigma(options.backend.entry_prior_sigma_m,
+                                    options.backend.entry_prior_sigma_m,
+                                    options.backend.entry_prior_sigma_deg * kDegree);
+
+  // Poses: odometry between consecutive keyframes; where the one before is not in the
+  // selection, the prior that holds a visit's first pose where the previous room left it.
+  for (const int k : selection.keyframes) {
+    const Keyframe& kf = map.keyframes[k];
+    double* pose = pose_block(k);
+    if (in.count(k - 1)) {
+      const Pose2 motion = map.keyframes[k - 1].odometry.inverse() * kf.odometry;
+      d.problem.AddResidualBlock(
+          backend::OdometryResidual::Create(motion, OdometrySigma(motion, options.motion)), nullptr,
+          pose_block(k - 1), pose);
+      ++summary_.edges;
+    } else if (!selection.fixed_keyframes.count(k)) {
+      const Pose2 prior = kf.entry ? kf.entry_prior : kf.pose;
+      d.problem.AddResidualBlock(backend::PosePriorResidual::Create(prior, prior_sigma), nullptr, pose);
+      ++summary_.edges;
+    }
+  }
+
+  auto add_observations = [&](int k) {
+    const Keyframe& kf = map.keyframes[k];
+    for (const WallObservation& o : kf.walls) {
+      if (!selected_walls.count(o.wall)) continue;
+      d.problem.AddResidualBlock(
+          backend::WallResidual::Create(o.measured, o.sign, sigma_rho, sigma_theta), loss(),
+          pose_block(k), wall_block(o.wall));
+      ++summary_.edges;
+    }
+    for (const ObjectObservation& o : kf.objects) {
+      if (!selected_objects.count(o.object)) continue;
+      d.problem.AddResidualBlock(backend::ObjectResidual::Create(o.position, o.covariance), loss(),
+                                 pose_block(k), object_block(o.object));
+      ++summary_.edges;
+    }
+  };
+  for (const int k : selection.keyframes) add_observations(k);
+  // Other keyframes that observed a selected landmark, found through the landmarks' observer
+  // lists so that building the job does not grow with the length of the run.
+  std::set<int> observers;
+  for (const int w : selection.walls) observers.insert(map.walls[w].observers.begin(), map.walls[w].observers.end());
+  for (const int o : selection.objects) {
+    observers.insert(map.objects[o].observers.begin(), map.objects[o].observers.end());
+  }
+  for (const int k : observers) {
+    if (in.count(k)) continue;
+    add_observations(k);
+    d.constant_poses.insert(k);
+    d.problem.SetParameterBlockConstant(d.poses.at(k).data());
+  }
+  for (const int k : selection.fixed_keyframes) {
+    if (d.poses.count(k)) d.problem.SetParameterBlockConstant(d.poses.at(k).data());
+  }
+  summary_.nodes = static_cast<int>(selection.keyframes.size() + d.walls.size() + d.objects.size());
+}
+
+GraphJob::~GraphJob() = default;
+
+void GraphJob::Solve() {
+  const auto start = std::chrono::steady_clock::now();
+  if (data_->poses.empty()) return;
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.max_num_iterations = max_iterations_;
+  options.num_threads = 1;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &data_->problem, &summary);
+  summary_.iterations = static_cast<int>(summary.iterations.size());
+  summary_.initial_cost = summary.initial_cost;
+  summary_.final_cost = summary.final_cost;
+  summary_.milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void GraphJob::Apply(SlamMap* map) const {
+  for (const auto& [k, p] : data_->poses) {
+    if (!data_->constant_poses.count(k)) map->keyframes[k].pose = Pose2(p[0], p[1], p[2]);
+  }
+  for (const auto& [w, p] : data_->walls) map->walls[w].line = {p[0], WrapAngle(p[1])};
+  for (const auto& [o, p] : data_->objects) map->objects[o].position = Eigen::Vector2d(p[0], p[1]);
+}
+
+GraphSummary OptimiseGraph(SlamMap* map, const GraphSelection& selection, const SlamOptions& options) {
+  GraphJob job(*map, selection, options);
+  job.Solve();
+  job.Apply(map);
+  return job.summary();
+}
+
+}  // namespace roomslam

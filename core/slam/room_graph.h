@@ -1,0 +1,69 @@
+#pragma once
+
+#include <memory>
+#include <set>
+#include <vector>
+
+#include "core/slam/slam_map.h"
+#include "core/slam/slam_options.h"
+
+namespace roomslam {
+
+// Which part of the map one optimisation covers (paper, Section III-I). Per-room optimisation
+// selects a room's keyframes, walls and objects; loop closure selects a range of keyframes across
+// the rooms involved.
+struct GraphSelection {
+  std::vector<int> keyframes;      // optimised poses
+  std::vector<int> walls;          // optimised walls (real ones only are useful)
+  std::vector<int> objects;        // optimised objects
+  std::set<int> fixed_keyframes;   // keyframes of the selection held constant (loop anchors)
+};
+
+struct GraphSummary {
+  int nodes = 0;                   // optimised poses, walls and objects
+  int edges = 0;                   // residual blocks
+  int iterations = 0;
+  double milliseconds = 0.0;
+  double initial_cost = 0.0, final_cost = 0.0;
+};
+
+// The odometry noise assumed for a motion: the back-end's Q_r (docs/configuration.md).
+Eigen::Vector3d OdometrySigma(const Pose2& motion, const MotionOptions& options);
+
+// The Ceres problem of eq. (7) for a selection: built from the map, solved on its own copy of
+// the parameters (so a worker thread can solve it while the front-end goes on), then applied back
+// to the map. Observations of the selected landmarks from keyframes outside the selection (a wall
+// shared with a neighbouring room) enter with those keyframes held constant, so that a shared
+// wall is not pulled back and forth between two rooms' graphs. One thread: deterministic.
+class GraphJob {
+ public:
+  GraphJob(const SlamMap& map, const GraphSelection& selection, const SlamOptions& options);
+  ~GraphJob();
+  GraphJob(const GraphJob&) = delete;
+  GraphJob& operator=(const GraphJob&) = delete;
+
+  void Solve();
+  // Writes the solution into the map. newest_keyframe() and its pose before the job let the
+  // caller carry the correction on to keyframes added while the job was solving.
+  void Apply(SlamMap* map) const;
+  const GraphSummary& summary() const { return summary_; }
+  int newest_keyframe() const { return newest_keyframe_; }
+  const Pose2& newest_keyframe_before() const { return newest_before_; }
+
+ private:
+  struct Data;
+  std::unique_ptr<Data> data_;
+  GraphSummary summary_;
+  int newest_keyframe_ = -1;
+  Pose2 newest_before_;
+  int max_iterations_ = 10;
+};
+
+// Prepare, solve and apply in one go.
+GraphSummary OptimiseGraph(SlamMap* map, const GraphSelection& selection,
+                           const SlamOptions& options);
+
+// The size the selection's graph would have, without solving.
+GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection);
+
+}  // namespace roomslam

@@ -1,0 +1,98 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/common/pose2.h"
+#include "core/map/map_snapshot.h"
+#include "core/slam/wall_line.h"
+
+namespace roomslam {
+
+// The mutable state of RoomSLAM (paper, Section III-A): walls, objects, rooms and the keyframes
+// (graph poses) with the measurements associated to them. Ids are indices into the vectors.
+
+struct Wall {
+  int id = -1;
+  WallLine line;            // world frame; kept as optimised (not re-canonicalised)
+  bool real = false;        // has a measurement associated
+  int observations = 0;
+  std::vector<int> observers;  // keyframes that measured it, in order
+};
+
+struct Object {
+  int id = -1;
+  std::string class_name;
+  std::string class_key;    // ObjectClassKey(class_name)
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  // Sigma_o of eq. (5)
+  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();  // of all measurements, world frame
+  int room = -1;
+  int observations = 0;
+  std::vector<int> observers;
+};
+
+struct Room {
+  int id = -1;
+  std::array<int, 4> walls{-1, -1, -1, -1};  // in order; corner k = walls k and k+1
+  bool corridor = false;
+  int merged_into = -1;     // a room found to be a known corridor again points to it
+  std::vector<int> keyframes;
+  std::vector<int> objects;
+  int visits = 0;
+};
+
+struct WallObservation {
+  int wall = -1;
+  WallLine measured;        // robot frame, canonical
+  int sign = 1;             // +1 when eq. (2) gives rho >= 0 at association, else -1
+};
+
+struct ObjectObservation {
+  int object = -1;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();        // robot frame
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  // point covariance
+};
+
+struct Keyframe {
+  int id = -1;
+  int frame = 0;
+  double timestamp = 0.0;
+  Pose2 pose;               // r_i, world frame
+  Pose2 odometry;           // z_r|i
+  int room = -1;
+  bool entry = false;       // first keyframe of a visit to its room
+  Pose2 entry_prior;        // where the previous room left the robot (entry keyframes)
+  std::vector<WallObservation> walls;
+  std::vector<ObjectObservation> objects;
+};
+
+class SlamMap {
+ public:
+  std::vector<Wall> walls;
+  std::vector<Object> objects;
+  std::vector<Room> rooms;
+  std::vector<Keyframe> keyframes;
+
+  int AddWall(const WallLine& line, bool real);
+  int AddRoom(const std::array<int, 4>& walls);
+
+  // Corner k of a room: the intersection of walls k and k+1. Parallel neighbours (a degenerate
+  // room) fall back to the foot of the perpendicular from `fallback`.
+  std::array<Eigen::Vector2d, 4> Corners(const Room& room) const;
+  bool Contains(const Room& room, const Eigen::Vector2d& point) const;
+  // How far inside the room a point is: the smallest distance to its walls (negative outside).
+  double InsideMargin(const Room& room, const Eigen::Vector2d& point) const;
+  double Area(const Room& room) const;
+  // Whether the point lies on the inner side of every real wall of the room, within `margin`.
+  bool InsideRealWalls(const Room& room, const Eigen::Vector2d& point, double margin) const;
+  // The signed distance of a point from wall k, positive towards the room's inside.
+  double InwardDistance(const Room& room, int k, const Eigen::Vector2d& point) const;
+
+  MapSnapshot Snapshot(int current_room, const std::string& method) const;
+};
+
+}  // namespace roomslam
