@@ -47,9 +47,7 @@ std::optional<Alignment> AlignToGroundTruth(const Sequence& sequence, const RunR
     alignment.truth.push_back(gt->translation());
   }
   if (estimate.size() < 3) return std::nullopt;
-  Eigen::Matrix2Xd src(2, estimate.size()), dst(2, estimate.size());
-  for (std::size_t k = 0; k < estimate.size(); ++k) src.col(k) = estimate[k], dst.col(k) = alignment.truth[k];
-  alignment.map_to_world = Eigen::umeyama(src, dst, false);
+  alignment.map_to_world = FitMapToWorld(estimate, alignment.truth);
   return alignment;
 }
 
@@ -70,10 +68,10 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   FloorPlanInput plan;
   plan.map = result.map;
   plan.title = job.title.empty() ? job.sequence.filename().string() : job.title;
-  const Pose2 odometry_origin_inverse = sequence.frames().front().odometry.inverse();
+  const std::vector<Pose2> dead_reckoning = DeadReckoning(sequence);
   for (std::size_t i = 0; i < result.frames.size(); ++i) {
     plan.estimate.push_back(result.frames[i].pose.translation());
-    plan.odometry.push_back((odometry_origin_inverse * sequence.frames()[i].odometry).translation());
+    plan.odometry.push_back(dead_reckoning[i].translation());
   }
   const std::optional<Alignment> alignment = AlignToGroundTruth(sequence, result);
   if (alignment) {
@@ -90,10 +88,8 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
     const AteResult ate = ComputeAte(sequence.groundtruth(),
                                      TrajectoryInGroundTruthFrame(result, sequence.sensor()));
     if (ate.matched >= 3) summary.ate_rmse_m = ate.rmse;
-    OdometryEstimator odometry;
-    const RunResult dead_reckoning = RunEstimator(sequence, &odometry);
     const AteResult odometry_ate = ComputeAte(
-        sequence.groundtruth(), TrajectoryInGroundTruthFrame(dead_reckoning, sequence.sensor()));
+        sequence.groundtruth(), TrajectoryInGroundTruthFrame(sequence, dead_reckoning));
     if (odometry_ate.matched >= 3) summary.odometry_ate_rmse_m = odometry_ate.rmse;
   }
   // A simulated sequence keeps its world: the map can be checked against it.

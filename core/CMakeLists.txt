@@ -53,6 +53,7 @@ add_library(roomslam_core
   sim/raycaster.cc
   sim/robot_path.cc
   sim/simulator.cc
+  sim/world_generator.cc
   slam/data_association.cc
   slam/room_graph.cc
   slam/room_slam.cc

@@ -20,11 +20,24 @@ roomslam_add_test(core_common_test LABEL core
 roomslam_add_test(core_io_test LABEL core
   SOURCES core/world_test.cc core/text_io_test.cc core/sequence_test.cc core/map_json_test.cc
   LIBS roomslam::core ${OpenCV_LIBS})
+find_package(Ceres 2.1 REQUIRED)
+find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus)
+roomslam_add_test(core_slam_test LABEL core
+  SOURCES core/wall_line_test.cc core/residuals_test.cc core/association_test.cc
+          core/rooms_test.cc core/room_graph_test.cc core/slam_options_test.cc
+  LIBS roomslam::core Ceres::ceres)
+roomslam_add_test(core_frontend_test LABEL core
+  SOURCES core/front_end_test.cc core/yolo_detector_test.cc
+  LIBS roomslam::core pcl_common)
+target_include_directories(core_frontend_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+roomslam_add_test(slam_accuracy_test LABEL integration
+  SOURCES integration/slam_accuracy_test.cc
+  LIBS roomslam::core)
 roomslam_add_test(core_sim_test LABEL core
   SOURCES core/raycaster_test.cc core/simulator_test.cc
   LIBS roomslam::core)
 roomslam_add_test(core_eval_test LABEL core
-  SOURCES core/trajectory_error_test.cc
+  SOURCES core/trajectory_error_test.cc core/map_evaluation_test.cc
   LIBS roomslam::core)
 roomslam_add_test(render_test LABEL render
   SOURCES render/floorplan_test.cc render/svg_test.cc

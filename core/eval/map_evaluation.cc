@@ -50,6 +50,13 @@ double ConvexIntersectionArea(const std::vector<Eigen::Vector2d>& a_in, const st
   return subject.size() >= 3 ? PolygonArea(subject) : 0.0;
 }
 
+Eigen::Matrix3d FitMapToWorld(const std::vector<Eigen::Vector2d>& estimate,
+                              const std::vector<Eigen::Vector2d>& truth) {
+  Eigen::Matrix2Xd src(2, estimate.size()), dst(2, truth.size());
+  for (std::size_t k = 0; k < estimate.size(); ++k) src.col(k) = estimate[k], dst.col(k) = truth[k];
+  return Eigen::umeyama(src, dst, false);
+}
+
 MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eigen::Matrix3d& map_to_world) {
   MapEvaluation e;
   e.true_rooms = static_cast<int>(world.rooms.size());

@@ -22,6 +22,11 @@ struct MapEvaluation {
   std::vector<double> object_errors_m;
 };
 
+// The rigid 2D fit (Umeyama, no scale) of estimated positions onto true ones: the map frame in
+// the world frame. Needs at least 3 pairs.
+Eigen::Matrix3d FitMapToWorld(const std::vector<Eigen::Vector2d>& estimate,
+                              const std::vector<Eigen::Vector2d>& truth);
+
 MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eigen::Matrix3d& map_to_world);
 
 // The area shared by two convex polygons (Sutherland-Hodgman clipping).

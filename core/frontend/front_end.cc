@@ -6,6 +6,21 @@
 #include "core/frontend/internal/organized_cloud.h"
 
 namespace roomslam {
+namespace {
+
+// Whether the sight line from the robot (the base origin) to `point` passes through the seen
+// extent of `wall` before reaching it: the point lies beyond the wall, seen through a gap in it.
+bool SeenThrough(const WallMeasurement& wall, const Eigen::Vector2d& point) {
+  const double beyond = wall.line.SignedDistance(point);  // > 0: farther than the wall
+  if (beyond < 0.15) return false;
+  const double at = wall.line.rho / wall.line.normal().dot(point);  // fraction along the sight line
+  const Eigen::Vector2d crossing = at * point;
+  const Eigen::Vector2d direction = (wall.to - wall.from).normalized();
+  const double s = (crossing - wall.from).dot(direction);
+  return s > 0.0 && s < (wall.to - wall.from).norm();
+}
+
+}  // namespace
 
 struct FrontEnd::Impl {
   Impl(const SlamOptions& o, const SensorSetup& s) : options(o), sensor(s), builder(s, o.cloud) {}
@@ -45,6 +60,15 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
     }
   }
   out.walls = frontend_internal::DetectWalls(s.frame, s.mask, s.options.walls);
+  // A wall that reaches past another wall's line (a corner is where a wall should end) or is
+  // seen through a gap in it bounds another room.
+  for (WallMeasurement& w : out.walls) {
+    for (const WallMeasurement& nearer : out.walls) {
+      if (&nearer == &w) continue;
+      w.beyond_wall = w.beyond_wall || SeenThrough(nearer, 0.5 * (w.from + w.to)) ||
+                      nearer.line.SignedDistance(w.from) > 0.3 || nearer.line.SignedDistance(w.to) > 0.3;
+    }
+  }
   std::vector<frontend_internal::ObjectCandidate> candidates;
   for (const Detection& d : detections) {
     if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, s.options.objects)) {
@@ -58,6 +82,7 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
     }
     if (auto m = frontend_internal::MeasureObject(s.frame, candidate, occluders,
                                                   s.sensor.camera_in_base.translation(), s.options.objects)) {
+      for (const WallMeasurement& w : out.walls) m->beyond_wall = m->beyond_wall || SeenThrough(w, m->position);
       out.objects.push_back(std::move(*m));
     }
   }

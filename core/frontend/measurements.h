@@ -17,6 +17,9 @@ struct WallMeasurement {
   Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();  // seen extent
   int lines = 0;                       // row lines grouped into this wall
   int points = 0;
+  // Seen through a gap (a doorway) of a nearer wall measured in the same frame: it bounds
+  // another room, not the one the robot is in.
+  bool beyond_wall = false;
 };
 
 // An object measured in one frame (paper, Section III-C), in the robot base frame.
@@ -30,6 +33,7 @@ struct ObjectMeasurement {
   // deviation: the "rigid-body covariance", used in data association.
   Eigen::Matrix2d rigid_covariance = Eigen::Matrix2d::Identity();
   int points = 0;
+  bool beyond_wall = false;            // seen through a doorway, as for walls
   Detection box;
 };
 

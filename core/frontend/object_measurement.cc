@@ -105,6 +105,7 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
     }
   }
   std::vector<Eigen::Vector2d> inside;
+  std::vector<double> inside_heights;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (std::size_t k = 0; k < candidate.pixels.size(); ++k) {
     const float depth = candidate.depths[k];
@@ -115,15 +116,18 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
     if (occluded) continue;
     const auto& p = frame.cloud.points[candidate.pixels[k]];
     inside.emplace_back(p.x, p.y);
+    inside_heights.push_back(p.z);
     sum += inside.back();
   }
   const int count = static_cast<int>(inside.size());
   if (count < options.min_points) return std::nullopt;
 
   // The points lie on the surfaces facing the camera, so their centroid sits in front of the
-  // object's centre (by about 0.25 m for a chair). The centre is placed half the object's depth
-  // behind its front instead: the depth the points show where they cover it (a top, or a side
-  // seen at an angle), else the box's width. Not in the paper, which takes the centroid.
+  // object's centre (by about 0.25 m for a chair). The centre along the view is placed from what
+  // the points show instead: where the camera looks down on the top, halfway along the top;
+  // where two sides recede from a front corner, at the sides' far end (a box's centre lines up
+  // with its side corners); behind a lone face, half the box's width, capped at a furniture-like
+  // depth. Not in the paper, which takes the centroid.
   const Eigen::Vector2d camera_xy = camera_position.head<2>();
   const Eigen::Vector2d centroid = sum / count;
   const Eigen::Vector2d view = (centroid - camera_xy).normalized();
@@ -133,12 +137,28 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
     along.push_back((p - camera_xy).dot(view));
     across.push_back((p - camera_xy).dot(side));
   }
-  const double near = Percentile(along, 0.03), far = Percentile(along, 0.98);
-  const double seen_depth = far - near;
-  const double face_only_depth =
-      std::clamp(candidate.width_m, options.min_cuboid_depth_m, options.max_cuboid_depth_m);
-  const double object_depth = seen_depth < 0.3 * candidate.width_m ? face_only_depth : seen_depth;
-  const Eigen::Vector2d centre = camera_xy + (near + 0.5 * object_depth) * view + Percentile(across, 0.5) * side;
+  const double near = Percentile(along, 0.03), far = Percentile(along, 0.97);
+  const double top = Percentile(inside_heights, 0.98);
+  std::vector<double> top_along;
+  for (std::size_t k = 0; k < inside.size(); ++k) {
+    if (inside_heights[k] > top - 0.04) top_along.push_back(along[k]);
+  }
+  double centre_along = 0.0, object_depth = 0.0;
+  // The top is only read where the camera looks down on it steeply enough for it to span rows.
+  const double top_depth = (camera_position.z() - top) / near > 0.05 && top_along.size() >= 15
+                               ? Percentile(top_along, 0.97) - Percentile(top_along, 0.03)
+                               : 0.0;
+  if (top_depth >= 0.15) {
+    object_depth = top_depth;
+    centre_along = near + 0.5 * top_depth;
+  } else if (far - near >= 0.3 * candidate.width_m) {
+    object_depth = 2.0 * (far - near);
+    centre_along = far;
+  } else {
+    object_depth = std::clamp(candidate.width_m, options.min_cuboid_depth_m, options.max_guessed_depth_m);
+    centre_along = near + 0.5 * object_depth;
+  }
+  const Eigen::Vector2d centre = camera_xy + centre_along * view + Percentile(across, 0.5) * side;
 
   Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
   for (const auto& p : inside) spread += (p - centroid) * (p - centroid).transpose();

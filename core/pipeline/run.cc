@@ -40,13 +40,35 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
   return result;
 }
 
+std::vector<Pose2> DeadReckoning(const Sequence& sequence) {
+  std::vector<Pose2> poses;
+  const Pose2 origin_inverse = sequence.frames().front().odometry.inverse();
+  for (const SequenceFrame& frame : sequence.frames()) poses.push_back(origin_inverse * frame.odometry);
+  return poses;
+}
+
+namespace {
+
+Eigen::Isometry3d InGroundTruthFrame(const Pose2& pose, const SensorSetup& sensor) {
+  Eigen::Isometry3d result = ToIsometry(pose);
+  if (sensor.groundtruth_frame == SensorSetup::Frame::kCamera) result = result * sensor.camera_in_base;
+  return result;
+}
+
+}  // namespace
+
 std::vector<StampedPose> TrajectoryInGroundTruthFrame(const RunResult& result,
                                                       const SensorSetup& sensor) {
   std::vector<StampedPose> trajectory;
-  for (const FrameRecord& f : result.frames) {
-    Eigen::Isometry3d pose = ToIsometry(f.pose);
-    if (sensor.groundtruth_frame == SensorSetup::Frame::kCamera) pose = pose * sensor.camera_in_base;
-    trajectory.push_back({f.timestamp, pose});
+  for (const FrameRecord& f : result.frames) trajectory.push_back({f.timestamp, InGroundTruthFrame(f.pose, sensor)});
+  return trajectory;
+}
+
+std::vector<StampedPose> TrajectoryInGroundTruthFrame(const Sequence& sequence,
+                                                      const std::vector<Pose2>& poses) {
+  std::vector<StampedPose> trajectory;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    trajectory.push_back({sequence.frames()[i].timestamp, InGroundTruthFrame(poses[i], sequence.sensor())});
   }
   return trajectory;
 }

@@ -33,10 +33,16 @@ using StepObserver = std::function<void(const FrameRecord&, const Estimator&)>;
 RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
                        const StepObserver& observer = {});
 
+// Odometry alone composed with eq. (3) from the origin, for every frame: the baseline that
+// RoomSLAM improves on.
+std::vector<Pose2> DeadReckoning(const Sequence& sequence);
+
 // The trajectory in the frame that the sequence's groundtruth.txt describes (robot base, or
 // camera for real TUM sequences), as trajectory.txt holds it.
 std::vector<StampedPose> TrajectoryInGroundTruthFrame(const RunResult& result,
                                                       const SensorSetup& sensor);
+std::vector<StampedPose> TrajectoryInGroundTruthFrame(const Sequence& sequence,
+                                                      const std::vector<Pose2>& poses);
 
 // Writes trajectory.txt, map.json and stats.csv into `folder` (each atomically).
 void WriteRunOutputs(const std::filesystem::path& folder, const RunResult& result,

@@ -215,6 +215,7 @@ struct RoomSlam::Impl {
                           options.association.wall_theta_deg * kDegree};
     std::array<const WallMeasurement*, 4> chosen{};
     for (const WallMeasurement& m : walls) {
+      if (m.beyond_wall) continue;
       // A wall seen beyond a real wall of this room belongs to another room.
       const Eigen::Vector2d middle = pose * (0.5 * (m.from + m.to));
       if (!map.InsideRealWalls(room, middle, options.rooms.outside_margin_m)) continue;
@@ -251,6 +252,7 @@ struct RoomSlam::Impl {
     Room& room = map.rooms[current_room];
     const Eigen::Matrix2d rotation = pose.rotation();
     for (const ObjectMeasurement& m : objects) {
+      if (m.beyond_wall) continue;
       const Eigen::Vector2d world = pose * m.position;
       if (!map.InsideRealWalls(room, world, options.rooms.outside_margin_m)) continue;
       const Eigen::Matrix2d covariance = rotation * m.point_covariance * rotation.transpose();

@@ -60,6 +60,7 @@ std::vector<Section> Describe(SlamOptions& o) {
         {"box_margin", &o.objects.box_margin, 0.0, 0.45},
         {"min_cuboid_depth_m", &o.objects.min_cuboid_depth_m, 0.01, 10.0},
         {"max_cuboid_depth_m", &o.objects.max_cuboid_depth_m, 0.01, 10.0},
+        {"max_guessed_depth_m", &o.objects.max_guessed_depth_m, 0.01, 10.0},
         {"border_margin_px", &o.objects.border_margin_px, -1.0, 1000.0},
         {"min_box_px", &o.objects.min_box_px, 0.0, 10000.0},
         {"max_distance_m", &o.objects.max_distance_m, 0.1, 100.0},

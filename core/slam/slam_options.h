@@ -22,7 +22,7 @@ struct WallDetectorOptions {            // paper, Section III-D
   double max_point_height_m = 2.3;
   double ransac_distance_m = 0.03;
   int ransac_iterations = 100;
-  int max_lines_per_row = 2;
+  int max_lines_per_row = 3;            // the paper finds 0 to 2; a corner view can show 3
   int min_inliers = 12;
   double min_line_length_m = 0.6;       // shorter lines are discarded
   double max_gap_m = 0.4;               // a line's inliers are split at larger gaps
@@ -39,6 +39,7 @@ struct ObjectMeasurementOptions {       // paper, Section III-C
   double box_margin = 0.15;             // fraction of the box trimmed at each side
   double min_cuboid_depth_m = 0.4;      // the cuboid behind the box's front face is twice as deep
   double max_cuboid_depth_m = 1.5;      // as the box is wide, within these bounds
+  double max_guessed_depth_m = 0.8;     // an object showing one face is taken this deep at most
   double border_margin_px = 4.0;        // boxes this close to the image border are cut: skipped
   double min_box_px = 8.0;              // narrower or lower boxes are skipped
   double max_distance_m = 4.0;          // objects whose front is farther are skipped

@@ -1,0 +1,145 @@
+#include "core/sim/world_generator.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <string>
+
+#include "core/common/random.h"
+
+namespace roomslam {
+namespace {
+
+struct ObjectKind {
+  const char* name;
+  double width, depth, height;
+};
+
+constexpr ObjectKind kKinds[] = {
+    {"chair", 0.5, 0.5, 0.9},        {"dining table", 1.2, 0.8, 0.75},
+    {"sofa", 1.8, 0.8, 0.8},         {"refrigerator", 0.7, 0.7, 1.8},
+    {"pottedplant", 0.5, 0.5, 1.1},  {"tvmonitor", 0.9, 0.25, 1.4},
+    {"bench", 1.2, 0.4, 0.45},       {"sink", 0.8, 0.6, 0.9},
+};
+
+// Adds the wall from a to b, leaving the doorway [door_from, door_to] (distances along it).
+void AddWall(World* world, Eigen::Vector2d a, Eigen::Vector2d b, double door_from = -1, double door_to = -1) {
+  const double length = (b - a).norm();
+  const Eigen::Vector2d u = (b - a) / length;
+  if (door_from < 0) {
+    world->walls.push_back({a, b, 2.5, false});
+    return;
+  }
+  if (door_from > 1e-6) world->walls.push_back({a, a + door_from * u, 2.5, false});
+  if (door_to < length - 1e-6) world->walls.push_back({a + door_to * u, b, 2.5, false});
+}
+
+}  // namespace
+
+World GenerateCorridorWorld(const GeneratedWorldOptions& o) {
+  Random random(o.seed);
+  World world;
+  world.name = "corridor_" + std::to_string(o.rooms) + "_rooms";
+  const double half = 0.5 * o.corridor_width_m;
+  // Rooms alternate sides; each side is a row of rooms placed edge to edge.
+  std::vector<double> widths;
+  for (int i = 0; i < o.rooms; ++i) widths.push_back(random.Uniform(o.min_room_width_m, o.max_room_width_m));
+  double north_x = 0.0, south_x = 1.0;  // the sides start staggered
+  struct Placed {
+    double x0, x1;
+    bool north;
+    double door;  // doorway centre along x
+  };
+  std::vector<Placed> rooms;
+  for (int i = 0; i < o.rooms; ++i) {
+    const bool north = i % 2 == 0;
+    double& x = north ? north_x : south_x;
+    const double door = x + random.Uniform(1.2, widths[i] - 1.2);
+    rooms.push_back({x, x + widths[i], north, door});
+    x += widths[i];
+  }
+  const double length = std::max(north_x, south_x) + 1.0;
+
+  // Corridor side walls, with the doorways; closed ends.
+  for (const bool north : {true, false}) {
+    const double y = north ? half : -half;
+    double from = 0.0;
+    for (const Placed& r : rooms) {
+      if (r.north != north) continue;
+      AddWall(&world, {from, y}, {r.door - 0.5, y});
+      from = r.door + 0.5;
+    }
+    AddWall(&world, {from, y}, {length, y});
+  }
+  AddWall(&world, {0.0, -half}, {0.0, half});
+  AddWall(&world, {length, -half}, {length, half});
+  world.rooms.push_back({"corridor", {{0, -half}, {length, -half}, {length, half}, {0, half}}});
+
+  // The rooms: the far wall and the side walls (shared walls are drawn once per room; two
+  // coincident segments render and raycast the same as one).
+  for (std::size_t i = 0; i < rooms.size(); ++i) {
+    const Placed& r = rooms[i];
+    const double y0 = r.north ? half : -half;
+    const double y1 = r.north ? half + o.room_depth_m : -half - o.room_depth_m;
+    AddWall(&world, {r.x0, y0}, {r.x0, y1});
+    AddWall(&world, {r.x1, y0}, {r.x1, y1});
+    AddWall(&world, {r.x0, y1}, {r.x1, y1});
+    world.rooms.push_back({"room " + std::to_string(i),
+                           {{r.x0, std::min(y0, y1)}, {r.x1, std::min(y0, y1)},
+                            {r.x1, std::max(y0, y1)}, {r.x0, std::max(y0, y1)}}});
+    // Objects along the far wall and the side walls, clear of the path in the middle.
+    const double sign = r.north ? 1.0 : -1.0;
+    for (int k = 0; k < o.objects_per_room; ++k) {
+      const ObjectKind& kind = kKinds[static_cast<std::size_t>(random.Uniform() * std::size(kKinds)) % std::size(kKinds)];
+      Eigen::Vector2d position;
+      double yaw = 0.0;
+      switch (k % 3) {
+        case 0:  // far wall
+          position = {r.x0 + random.Uniform(1.0, r.x1 - r.x0 - 1.0), y1 - sign * (0.15 + kind.depth / 2)};
+          break;
+        case 1:  // left wall
+          position = {r.x0 + 0.15 + kind.depth / 2, y0 + sign * random.Uniform(2.2, o.room_depth_m - 1.0)};
+          yaw = M_PI / 2;
+          break;
+        default:  // right wall
+          position = {r.x1 - 0.15 - kind.depth / 2, y0 + sign * random.Uniform(2.2, o.room_depth_m - 1.0)};
+          yaw = M_PI / 2;
+          break;
+      }
+      world.objects.push_back({kind.name, position, {kind.width, kind.depth, kind.height}, yaw});
+    }
+  }
+
+  // The path: along the corridor's middle, into each room and around a triangle inside it.
+  world.path.push_back({0.8, 0.0});
+  for (const Placed& r : rooms) {
+    const double sign = r.north ? 1.0 : -1.0;
+    const double y0 = sign * half;
+    const double middle_x = 0.5 * (r.x0 + r.x1);
+    world.path.push_back({r.door, 0.0});
+    world.path.push_back({r.door, y0 + sign * 1.5});
+    world.path.push_back({middle_x + 0.8, y0 + sign * (o.room_depth_m - 2.0)});
+    world.path.push_back({middle_x - 0.8, y0 + sign * (o.room_depth_m - 2.2)});
+    world.path.push_back({r.door, y0 + sign * 1.2});
+    world.path.push_back({r.door, 0.0});
+  }
+  if (o.return_along_corridor) world.path.push_back({1.5, 0.0});
+  // Drop repeated waypoints (a door at the same x as the previous exit).
+  std::vector<Eigen::Vector2d> path;
+  for (const auto& p : world.path) {
+    if (path.empty() || (p - path.back()).norm() > 1e-3) path.push_back(p);
+  }
+  world.path = path;
+
+  if (o.rotation_rad != 0.0) {
+    const Eigen::Rotation2Dd rotation(o.rotation_rad);
+    for (auto& w : world.walls) w.from = rotation * w.from, w.to = rotation * w.to;
+    for (auto& obj : world.objects) obj.position = rotation * obj.position, obj.yaw += o.rotation_rad;
+    for (auto& room : world.rooms) {
+      for (auto& p : room.polygon) p = rotation * p;
+    }
+    for (auto& p : world.path) p = rotation * p;
+  }
+  return world;
+}
+
+}  // namespace roomslam

@@ -1,0 +1,109 @@
+#include "core/slam/data_association.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/common/object_class.h"
+#include "core/slam/rooms.h"
+
+namespace roomslam {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+// A 6 m x 4 m room around the origin: walls x = 3 (real), y = 2 (real), x = -3, y = -2 (virtual).
+struct Fixture {
+  SlamMap map;
+  int room;
+  Fixture() {
+    const int e = map.AddWall({3.0, 0.0}, true);
+    const int n = map.AddWall({2.0, M_PI / 2}, true);
+    const int w = map.AddWall({3.0, M_PI}, false);
+    const int s = map.AddWall({2.0, -M_PI / 2}, false);
+    room = map.AddRoom({e, n, w, s});
+  }
+  WallMeasurement Seen(double rho, double theta) const {
+    WallMeasurement m;
+    m.line = {rho, theta};
+    return m;
+  }
+};
+
+const WallGates kGates{0.2, 25 * kDegree};
+
+TEST(WallAssociation, MatchesARealWallWithinBothGates) {
+  Fixture f;
+  const Pose2 robot(1.0, 0.0, 0.0);  // the east wall is 2 m ahead
+  EXPECT_EQ(AssociateWall(f.map, f.map.rooms[f.room], robot, f.Seen(2.15, 0.1), kGates), 0);
+  // Out of the rho gate there is no real match, and no virtual wall faces that way.
+  EXPECT_FALSE(AssociateWall(f.map, f.map.rooms[f.room], robot, f.Seen(2.3, 0.0), kGates));
+  // Out of the angle gate.
+  EXPECT_FALSE(AssociateWall(f.map, f.map.rooms[f.room], robot, f.Seen(2.0, 30 * kDegree), kGates));
+}
+
+TEST(WallAssociation, AnglesAreComparedInTheRobotFrameAndWrapped) {
+  Fixture f;
+  // The robot faces west: the east wall is behind it, at theta = pi in its frame.
+  const Pose2 robot(1.0, 0.0, M_PI);
+  EXPECT_EQ(AssociateWall(f.map, f.map.rooms[f.room], robot, f.Seen(2.05, -M_PI + 0.05), kGates), 0);
+}
+
+TEST(WallAssociation, AVirtualWallMatchesByDirectionOnly) {
+  Fixture f;
+  const Pose2 robot(0.0, 0.0, 0.0);
+  // A wall 4.5 m to the west: far from the virtual wall's made-up 3 m, but facing the same way.
+  EXPECT_EQ(AssociateWall(f.map, f.map.rooms[f.room], robot, f.Seen(4.5, M_PI - 0.1), kGates), 2);
+}
+
+TEST(ObjectAssociation, MahalanobisWithTheRigidBodyCovariance) {
+  Fixture f;
+  Object chair;
+  chair.id = 0;
+  chair.class_name = "chair";
+  chair.class_key = ObjectClassKey("chair");
+  chair.position = {2.0, 1.0};
+  chair.covariance = 0.01 * Eigen::Matrix2d::Identity();
+  chair.room = f.room;
+  f.map.objects.push_back(chair);
+  f.map.rooms[f.room].objects.push_back(0);
+
+  const Pose2 robot(0.0, 0.0, M_PI / 2);  // facing +y: the chair is at (1, -2) in robot frame
+  ObjectMeasurement m;
+  m.class_name = "chair";
+  m.position = {1.2, -1.9};
+  m.rigid_covariance = 0.2 * Eigen::Matrix2d::Identity();
+  // Eq. (4)-(5) by hand: innovation (-0.2, -0.1), S = 0.01 I + 0.2 I.
+  EXPECT_NEAR(SquaredMahalanobis(f.map.objects[0], robot, m), (0.04 + 0.01) / 0.21, 1e-9);
+  EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], robot, m, 5.99), 0);
+
+  m.class_name = "sofa";  // another class never matches
+  EXPECT_FALSE(AssociateObject(f.map, f.map.rooms[f.room], robot, m, 5.99));
+  m.class_name = "Chair";  // the same class spelt otherwise does
+  EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], robot, m, 5.99), 0);
+  m.position = {3.0, 0.5};  // 2 m off: beyond the chi-square gate
+  EXPECT_FALSE(AssociateObject(f.map, f.map.rooms[f.room], robot, m, 5.99));
+}
+
+TEST(ObjectAssociation, TheSmallestDistanceWins) {
+  Fixture f;
+  for (int i = 0; i < 2; ++i) {
+    Object o;
+    o.id = i;
+    o.class_name = "chair";
+    o.class_key = ObjectClassKey("chair");
+    o.position = {1.0 + i * 0.8, 0.0};
+    o.room = f.room;
+    f.map.objects.push_back(o);
+    f.map.rooms[f.room].objects.push_back(i);
+  }
+  ObjectMeasurement m;
+  m.class_name = "chair";
+  m.position = {1.7, 0.0};
+  m.rigid_covariance = Eigen::Matrix2d::Identity();
+  EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99), 1);
+}
+
+}  // namespace
+}  // namespace roomslam

@@ -1,0 +1,120 @@
+#include "core/frontend/front_end.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/frontend/internal/organized_cloud.h"
+#include "core/sim/raycaster.h"
+#include "core/sim/simulator.h"
+
+namespace roomslam {
+namespace {
+
+// A 6 m x 4 m room; the robot near its west wall looks east at the far wall and both sides.
+World Room() {
+  return ParseWorld(R"({"format": "roomslam-world/1", "name": "room",
+      "walls": [{"from": [0, 0], "to": [6, 0]}, {"from": [6, 0], "to": [6, 4]},
+                {"from": [6, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]}],
+      "objects": [{"class": "chair", "position": [3.5, 1.2], "size": [0.5, 0.5, 0.9]}],
+      "path": [[1.5, 2.0], [2.0, 2.0]]})",
+                    "room.json");
+}
+
+SensorSetup Sensor() {
+  SensorSetup sensor;
+  sensor.camera = {262.5, 262.5, 159.5, 119.5, 320, 240, 5000.0};
+  sensor.camera_in_base = LevelForwardCamera(0.1, 1.0);
+  return sensor;
+}
+
+struct Rendered {
+  DepthImage depth;
+  ColorImage color;
+  RaycastImage truth;
+};
+
+Rendered Render(const World& world, const SensorSetup& sensor, const Pose2& pose) {
+  Rendered r;
+  Raycaster(world, sensor).Render(pose, &r.truth);
+  r.depth.width = r.color.width = r.truth.width;
+  r.depth.height = r.color.height = r.truth.height;
+  for (const float z : r.truth.depth) r.depth.pixels.push_back(QuantizeDepth(z, 5000.0));
+  r.color.rgb = r.truth.rgb;
+  return r;
+}
+
+// The walls of the room in the robot frame at `pose`, canonical.
+std::vector<WallLine> TrueWalls(const World& world, const Pose2& pose) {
+  std::vector<WallLine> lines;
+  for (const auto& w : world.walls) {
+    const Eigen::Vector2d d = (w.to - w.from).normalized(), n(-d.y(), d.x());
+    lines.push_back(WallInRobotFrame(WallLine{n.dot(w.from), std::atan2(n.y(), n.x())}, pose).Canonical());
+  }
+  return lines;
+}
+
+TEST(WallDetector, FindsTheVisibleWallsWithTheirParameters) {
+  const World world = Room();
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(1.5, 2.0, 0.0);
+  const Rendered r = Render(world, sensor, pose);
+  FrontEnd front_end(SlamOptions{}, sensor);
+  const FrontEndOutput out = front_end.Process(r.depth, r.color, {});
+  // Looking east from (1.5, 2) within 4.5 m the camera sees the east wall and both long walls.
+  ASSERT_EQ(out.walls.size(), 3u);
+  const auto truth = TrueWalls(world, pose);
+  for (const WallMeasurement& m : out.walls) {
+    double best_rho = 1e9;
+    for (const WallLine& t : truth) {
+      if (AngleDistance(t.theta, m.line.theta) < 0.02) best_rho = std::min(best_rho, std::fabs(t.rho - m.line.rho));
+    }
+    EXPECT_LT(best_rho, 0.02) << "wall rho " << m.line.rho << " theta " << m.line.theta;
+    EXPECT_GE(m.lines, 2);  // seen in more than one row
+    EXPECT_FALSE(m.beyond_wall);
+  }
+}
+
+TEST(WallDetector, IsRepeatable) {
+  const World world = Room();
+  const SensorSetup sensor = Sensor();
+  const Rendered r = Render(world, sensor, Pose2(2.0, 1.0, 0.5));
+  FrontEnd a(SlamOptions{}, sensor), b(SlamOptions{}, sensor);
+  const auto wa = a.Process(r.depth, r.color, {}).walls, wb = b.Process(r.depth, r.color, {}).walls;
+  ASSERT_EQ(wa.size(), wb.size());
+  for (std::size_t i = 0; i < wa.size(); ++i) EXPECT_EQ(wa[i].line.rho, wb[i].line.rho);
+}
+
+TEST(ObjectMeasurement, PlacesTheChairNearItsCentreWithBothCovariances) {
+  const World world = Room();
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(0.6, 1.2, 0.0);  // the chair is 2.9 m straight ahead, wholly in view
+  const Rendered r = Render(world, sensor, pose);
+  // The box of the chair's pixels, as the simulator's detector gives it.
+  Detection box{"chair", 0.9, 1e9, 1e9, -1e9, -1e9};
+  for (int v = 0; v < r.truth.height; ++v) {
+    for (int u = 0; u < r.truth.width; ++u) {
+      if (r.truth.object[v * r.truth.width + u] != 0) continue;
+      box.x_min = std::min<double>(box.x_min, u), box.x_max = std::max<double>(box.x_max, u);
+      box.y_min = std::min<double>(box.y_min, v), box.y_max = std::max<double>(box.y_max, v);
+    }
+  }
+  FrontEnd front_end(SlamOptions{}, sensor);
+  const FrontEndOutput out = front_end.Process(r.depth, r.color, {box});
+  ASSERT_EQ(out.objects.size(), 1u);
+  const ObjectMeasurement& m = out.objects[0];
+  const Eigen::Vector2d truth = pose.inverse() * Eigen::Vector2d(3.5, 1.2);
+  EXPECT_LT((m.position - truth).norm(), 0.1) << m.position.transpose();
+  // The point covariance reflects the spread (a 0.5 m chair: sigma well under 0.5 m); the
+  // rigid-body covariance is diagonal with variances 4 sigma of the points.
+  EXPECT_LT(std::sqrt(m.point_covariance(1, 1)), 0.25);
+  EXPECT_EQ(m.rigid_covariance(0, 1), 0.0);
+  EXPECT_NEAR(m.rigid_covariance(1, 1), 4.0 * std::sqrt(m.point_covariance(1, 1)), 1e-12);
+  // A box cut by the image border is not measured.
+  Detection cut = box;
+  cut.x_min = 0;
+  EXPECT_TRUE(front_end.Process(r.depth, r.color, {cut}).objects.empty());
+}
+
+}  // namespace
+}  // namespace roomslam

@@ -1,0 +1,60 @@
+#include "core/eval/map_evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+namespace roomslam {
+namespace {
+
+std::vector<Eigen::Vector2d> Box(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+TEST(MapEvaluation, IntersectionOfConvexPolygons) {
+  EXPECT_NEAR(ConvexIntersectionArea(Box(0, 0, 2, 2), Box(1, 1, 3, 3)), 1.0, 1e-12);
+  EXPECT_NEAR(ConvexIntersectionArea(Box(0, 0, 2, 2), Box(2, 0, 3, 2)), 0.0, 1e-12);
+  EXPECT_NEAR(ConvexIntersectionArea(Box(0, 0, 4, 4), Box(1, 1, 2, 2)), 1.0, 1e-12);
+  // Orientation does not matter.
+  auto reversed = Box(1, 1, 3, 3);
+  std::reverse(reversed.begin(), reversed.end());
+  EXPECT_NEAR(ConvexIntersectionArea(Box(0, 0, 2, 2), reversed), 1.0, 1e-12);
+  EXPECT_NEAR(PolygonArea(Box(0, 0, 2, 3)), 6.0, 1e-12);
+}
+
+TEST(MapEvaluation, CountsOverlapsErrorsAndDuplicates) {
+  World world;
+  world.rooms = {{"a", Box(0, 0, 4, 4)}, {"b", Box(4, 0, 8, 4)}};
+  world.objects = {{"chair", {1, 1}, {0.5, 0.5, 0.9}, 0}, {"sofa", {6, 2}, {1.8, 0.8, 0.8}, 0}};
+  MapSnapshot map;
+  for (const auto& [x0, x1] : {std::pair{0.0, 4.5}, std::pair{4.0, 8.0}}) {
+    RoomSnapshot room;
+    const auto box = Box(x0, 0, x1, 4);
+    std::copy(box.begin(), box.end(), room.polygon.begin());
+    map.rooms.push_back(room);
+  }
+  map.objects = {{0, "chair", {1.1, 1.0}, 0, 3}, {1, "chair", {1.3, 1.0}, 0, 2}, {2, "sofa", {6, 2.4}, 1, 4}};
+  const MapEvaluation e = EvaluateMap(map, world, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(e.mapped_rooms, 2);
+  EXPECT_NEAR(e.worst_overlap, 0.5 * 4 / 16.0, 1e-12);  // 0.5 m x 4 m of a 16 m2 room
+  EXPECT_EQ(e.overlapping_pairs, 1);
+  EXPECT_EQ(e.duplicate_objects, 1);
+  EXPECT_EQ(e.true_objects_seen, 2);
+  EXPECT_NEAR(e.median_object_error_m, 0.3, 1e-12);
+  EXPECT_NEAR(e.max_object_error_m, 0.4, 1e-12);
+}
+
+TEST(MapEvaluation, FitsTheMapFrameOntoTheWorld) {
+  const Eigen::Rotation2Dd rotation(0.4);
+  const Eigen::Vector2d shift(3, -1);
+  std::vector<Eigen::Vector2d> estimate = {{0, 0}, {1, 0}, {1, 2}, {-1, 3}}, truth;
+  for (const auto& p : estimate) truth.push_back(rotation * p + shift);
+  const Eigen::Matrix3d fit = FitMapToWorld(estimate, truth);
+  const Eigen::Matrix2d fitted_rotation = fit.topLeftCorner<2, 2>();
+  const Eigen::Vector2d fitted_shift = fit.topRightCorner<2, 1>();
+  EXPECT_TRUE(fitted_rotation.isApprox(rotation.toRotationMatrix(), 1e-12));
+  EXPECT_TRUE(fitted_shift.isApprox(shift, 1e-12));
+}
+
+}  // namespace
+}  // namespace roomslam

@@ -1,0 +1,146 @@
+// End-to-end: simulate worlds at the default noise models, run RoomSLAM, and hold the result to
+// the accuracy the method must reach (issue 3): trajectory error, rooms, objects, graph size.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+
+#include "core/common/assets.h"
+#include "core/eval/map_evaluation.h"
+#include "core/eval/trajectory_error.h"
+#include "core/frontend/object_detector.h"
+#include "core/pipeline/run.h"
+#include "core/sim/simulator.h"
+#include "core/sim/world_generator.h"
+#include "core/slam/room_slam.h"
+#include "tests/test_util.h"
+
+namespace roomslam {
+namespace {
+
+struct Scenario {
+  std::string name;
+  World world;
+};
+
+void PrintTo(const Scenario& scenario, std::ostream* out) { *out << scenario.name; }
+
+std::vector<Scenario> Scenarios() {
+  std::vector<Scenario> scenarios;
+  for (const char* name : {"demo", "l_shape", "ring"}) {
+    const std::string asset = std::string("worlds/") + name + ".json";
+    scenarios.push_back({name, ParseWorld(std::string(BundledAsset(asset)), asset)});
+  }
+  GeneratedWorldOptions three;
+  three.rooms = 3;
+  three.seed = 7;
+  three.rotation_rad = 0.6;  // walls at no convenient angle
+  scenarios.push_back({"corridor_3_rotated", GenerateCorridorWorld(three)});
+  GeneratedWorldOptions five;
+  five.rooms = 5;
+  five.seed = 21;
+  five.corridor_width_m = 1.8;
+  five.min_room_width_m = 3.5;
+  scenarios.push_back({"corridor_5_narrow", GenerateCorridorWorld(five)});
+  return scenarios;
+}
+
+struct Outcome {
+  double ate = 0, odometry_ate = 0;
+  MapEvaluation map;
+  RunResult run;
+  std::vector<StampedPose> trajectory;
+};
+
+Outcome RunScenario(const World& world, const std::filesystem::path& folder, SlamOptions options = {}) {
+  SimulatorOptions simulator;  // the default noise models; a smaller image keeps CI fast
+  simulator.width = 320;
+  simulator.height = 240;
+  simulator.rate_hz = 10.0;
+  if (!std::filesystem::exists(folder)) Simulate(world, folder, simulator);
+  const Sequence sequence = Sequence::Open(folder, {});
+  RoomSlam slam(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
+  Outcome outcome;
+  outcome.run = RunEstimator(sequence, &slam);
+  outcome.trajectory = TrajectoryInGroundTruthFrame(outcome.run, sequence.sensor());
+  outcome.ate = ComputeAte(sequence.groundtruth(), outcome.trajectory).rmse;
+  outcome.odometry_ate =
+      ComputeAte(sequence.groundtruth(), TrajectoryInGroundTruthFrame(sequence, DeadReckoning(sequence))).rmse;
+  std::vector<Eigen::Vector2d> estimate, truth;
+  for (std::size_t i = 0; i < outcome.run.frames.size(); ++i) {
+    estimate.push_back(outcome.run.frames[i].pose.translation());
+    truth.push_back(sequence.frames()[i].groundtruth_base->translation());
+  }
+  outcome.map = EvaluateMap(outcome.run.map, world, FitMapToWorld(estimate, truth));
+  return outcome;
+}
+
+class SlamAccuracy : public ::testing::TestWithParam<Scenario> {};
+
+TEST_P(SlamAccuracy, MeetsTheAccuracyTargets) {
+  testing::TempDir dir;
+  const Scenario& s = GetParam();
+  const Outcome o = RunScenario(s.world, dir / "seq");
+  RecordProperty("ate_m", std::to_string(o.ate));
+  RecordProperty("odometry_ate_m", std::to_string(o.odometry_ate));
+  // Trajectory: at most half the odometry's error and at most 0.25 m.
+  EXPECT_LE(o.ate, 0.5 * o.odometry_ate) << s.name;
+  EXPECT_LE(o.ate, 0.25) << s.name;
+  // Rooms: one per true room, plus or minus one; no two overlapping by more than 10 %.
+  EXPECT_NEAR(o.map.mapped_rooms, o.map.true_rooms, 1) << s.name;
+  EXPECT_LE(o.map.worst_overlap, 0.10) << s.name;
+  // Objects: median error under 0.25 m, no instance mapped twice in one room.
+  EXPECT_GE(o.map.mapped_objects, 3) << s.name;
+  EXPECT_LT(o.map.median_object_error_m, 0.25) << s.name;
+  EXPECT_EQ(o.map.duplicate_objects, 0) << s.name;
+  // The current room's graph stays a room's size: when the robot changes rooms the count
+  // becomes the new room's, far below the whole map's.
+  int total_nodes = 0, changes = 0, fell = 0, largest = 0;
+  for (std::size_t i = 1; i < o.run.frames.size(); ++i) {
+    largest = std::max(largest, o.run.frames[i].nodes);
+    if (o.run.frames[i].room == o.run.frames[i - 1].room) continue;
+    ++changes;
+    fell += o.run.frames[i].nodes < o.run.frames[i - 1].nodes;
+  }
+  for (const auto& f : o.run.frames) total_nodes = std::max(total_nodes, f.frame);
+  EXPECT_GE(changes, 2) << s.name;
+  EXPECT_GE(fell, changes / 2) << s.name;  // entering a smaller room than the one left
+  const int keyframes_and_landmarks = static_cast<int>(o.run.map.rooms.size() + o.run.map.objects.size());
+  EXPECT_LT(largest, 0.8 * (keyframes_and_landmarks + total_nodes / 3)) << s.name;
+}
+
+INSTANTIATE_TEST_SUITE_P(Worlds, SlamAccuracy, ::testing::ValuesIn(Scenarios()),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(SlamDeterminism, TheSynchronousModeGivesTheSameOutputsEveryRun) {
+  testing::TempDir dir;
+  GeneratedWorldOptions world;
+  world.rooms = 2;
+  const World w = GenerateCorridorWorld(world);
+  const Outcome a = RunScenario(w, dir / "seq"), b = RunScenario(w, dir / "seq");
+  ASSERT_EQ(a.trajectory.size(), b.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
+    ASSERT_EQ(FormatTumLine(a.trajectory[i]), FormatTumLine(b.trajectory[i])) << i;
+  }
+  for (std::size_t i = 0; i < a.run.frames.size(); ++i) {
+    ASSERT_EQ(a.run.frames[i].room, b.run.frames[i].room);
+    ASSERT_EQ(a.run.frames[i].nodes, b.run.frames[i].nodes);
+  }
+}
+
+TEST(SlamBackground, TheWorkerThreadModeMapsAsWell) {
+  testing::TempDir dir;
+  GeneratedWorldOptions world;
+  world.rooms = 3;
+  world.seed = 3;
+  SlamOptions options;
+  options.backend.background = true;
+  const Outcome o = RunScenario(GenerateCorridorWorld(world), dir / "seq", options);
+  EXPECT_LE(o.ate, 0.5 * o.odometry_ate);
+  EXPECT_LE(o.ate, 0.25);
+  EXPECT_NEAR(o.map.mapped_rooms, o.map.true_rooms, 1);
+}
+
+}  // namespace
+}  // namespace roomslam
