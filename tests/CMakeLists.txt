@@ -46,3 +46,8 @@ roomslam_add_test(cli_test LABEL integration
   SOURCES integration/cli_test.cc
   LIBS roomslam::core ${OpenCV_LIBS})
 add_dependencies(cli_test roomslam)
+
+# Benchmarks (Google Benchmark): built with the tests, run by hand; see README "Measured".
+find_package(benchmark REQUIRED)
+add_executable(roomslam_benchmarks benchmarks/front_end_benchmark.cc)
+target_link_libraries(roomslam_benchmarks PRIVATE roomslam::core benchmark::benchmark roomslam_warnings)

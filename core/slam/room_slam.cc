@@ -208,6 +208,28 @@ struct RoomSlam::Impl {
     return best;
   }
 
+  // Counts a measured line towards turning a virtual wall real: the same line (within the wall
+  // gates) in confirm_keyframes graph poses. Returns true when the wall has turned real.
+  bool ConfirmVirtualWall(Wall* wall, const WallLine& measured) const {
+    const WallLine m = measured.Canonical();
+    const WallLine c = wall->candidate.Canonical();
+    const bool same = wall->candidate_count > 0 &&
+                      std::fabs(m.rho - c.rho) < options.association.wall_rho_m &&
+                      AngleDistance(m.theta, c.theta) < options.association.wall_theta_deg * kDegree;
+    if (same) {
+      const double n = wall->candidate_count;
+      wall->candidate = {(n * c.rho + m.rho) / (n + 1), c.theta + WrapAngle(m.theta - c.theta) / (n + 1)};
+      ++wall->candidate_count;
+    } else {
+      wall->candidate = m;
+      wall->candidate_count = 1;
+    }
+    if (wall->candidate_count < options.rooms.confirm_keyframes) return false;
+    wall->line = wall->candidate;  // the virtual wall turns real
+    wall->real = true;
+    return true;
+  }
+
   void AssociateWalls(Keyframe* kf, const std::vector<WallMeasurement>& walls) {
     Room& room = map.rooms[current_room];
     const WallGates gates{relocalising > 0 ? options.loop_closure.relocalise_rho_m
@@ -232,9 +254,8 @@ struct RoomSlam::Impl {
         const auto shared = options.rooms.share_walls ? SharedWall(*m, current_room) : std::nullopt;
         if (shared) {
           room.walls[k] = id = *shared;
-        } else {
-          map.walls[id].line = WallInWorldFrame(m->line, pose);  // the virtual wall turns real
-          map.walls[id].real = true;
+        } else if (!ConfirmVirtualWall(&map.walls[id], WallInWorldFrame(m->line, pose))) {
+          continue;  // not yet seen often enough to turn real
         }
       } else if (pending_loop && !map.walls[id].observers.empty() &&
                  map.walls[id].observers.front() < pending_loop->entry_keyframe) {

@@ -21,6 +21,10 @@ struct Wall {
   bool real = false;        // has a measurement associated
   int observations = 0;
   std::vector<int> observers;  // keyframes that measured it, in order
+  // A virtual wall turns real only after the same line was measured in several graph poses
+  // (rooms.confirm_keyframes), so one stray line (a cupboard face the detector missed) does not.
+  WallLine candidate;
+  int candidate_count = 0;
 };
 
 struct Object {

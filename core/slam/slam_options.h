@@ -78,6 +78,8 @@ struct RoomOptions {                    // paper, Section III-F
   double virtual_push_m = 0.5;          // the constant of DetectRoom
   double outside_margin_m = 0.3;        // a wall seen beyond a real wall belongs to another room
   bool share_walls = true;              // a virtual wall turning real may reuse a neighbour's wall
+  int confirm_keyframes = 3;            // graph poses that must see a line before a virtual
+                                        // wall takes it (not in the paper)
 };
 
 struct AssociationOptions {             // paper, Section III-G
