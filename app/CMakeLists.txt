@@ -2,6 +2,7 @@
 add_executable(roomslam
   command_config.cc
   command_eval.cc
+  command_floorplan.cc
   command_run.cc
   command_simulate.cc
   command_view.cc

@@ -13,6 +13,15 @@ Command AddViewCommand(CLI::App& parent) {
   command->add_option("--config", options->config, "configuration file");
   command->add_option("--camera", options->sequence_options.camera_preset,
                       "camera preset for a folder without sequence.json");
+  command->add_option("--odometry", options->sequence_options.odometry_file,
+                      "odometry file (TUM format) to use instead of SEQ/odometry.txt");
+  command->add_option("--screenshots", options->screenshots, "folder for the screenshot key's PNGs")
+      ->capture_default_str();
+  command->add_option("--keys", options->keys,
+                      "keys to press, comma separated, one per tick (wait:S pauses), e.g. "
+                      "\"space,wait:3,s,q\"");
+  command->add_option("--width", options->width, "window width, pixels")->capture_default_str();
+  command->add_option("--height", options->height, "window height, pixels")->capture_default_str();
   return {command, [options] { RunViewer(*options); }};
 }
 

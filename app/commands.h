@@ -19,5 +19,6 @@ Command AddDemoCommand(CLI::App& parent);
 Command AddEvalCommand(CLI::App& parent);
 Command AddViewCommand(CLI::App& parent);
 Command AddConfigCommand(CLI::App& parent);
+Command AddFloorPlanCommand(CLI::App& parent);
 
 }  // namespace roomslam::app

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
   using namespace roomslam::app;
   const std::vector<Command> commands = {AddDemoCommand(app), AddSimulateCommand(app),
                                          AddRunCommand(app), AddViewCommand(app),
-                                         AddEvalCommand(app), AddConfigCommand(app)};
+                                         AddEvalCommand(app), AddConfigCommand(app),
+                                         AddFloorPlanCommand(app)};
 
   try {
     app.parse(argc, argv);

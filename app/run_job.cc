@@ -13,6 +13,8 @@
 #include "core/slam/room_slam.h"
 #include "core/slam/slam_options.h"
 #include "render/floorplan.h"
+#include "render/scene.h"
+#include "render/scene_recorder.h"
 
 namespace roomslam::app {
 namespace {
@@ -55,14 +57,29 @@ std::optional<Alignment> AlignToGroundTruth(const Sequence& sequence, const RunR
 
 RunJobSummary ExecuteRunJob(const RunJob& job) {
   if (job.snapshot_every < 0) throw InputError("--snapshot-every", 0, "must be >= 0");
-  if (job.snapshot_every > 0) {
-    throw InputError("--snapshot-every", 0, "3D snapshots are not available in this build yet");
-  }
   const Sequence sequence = Sequence::Open(job.sequence, job.sequence_options);
   std::unique_ptr<Estimator> estimator = MakeEstimator(job, sequence);
   fs::create_directories(job.output);
 
-  const RunResult result = RunEstimator(sequence, estimator.get());
+  // With --snapshot-every N, the 3D view of every N-th frame, rendered headless.
+  StepObserver observer;
+  std::unique_ptr<SceneRecorder> recorder;
+  std::unique_ptr<SceneRenderer> renderer;
+  if (job.snapshot_every > 0) {
+    fs::create_directories(job.output / "snapshots");
+    recorder = std::make_unique<SceneRecorder>(sequence);
+    renderer = std::make_unique<SceneRenderer>();
+    renderer->SetView(SceneView::kPerspective);
+    observer = [&](const FrameRecord& record, const FrameInput& input, const Estimator& current) {
+      recorder->Record(record, input, current);
+      if (record.frame % job.snapshot_every != 0) return;
+      renderer->Show(recorder->Current(current), SceneLayers{});
+      char name[64];
+      std::snprintf(name, sizeof(name), "frame_%06d.png", record.frame);
+      renderer->WritePng(job.output / "snapshots" / name, 960, 720);
+    };
+  }
+  const RunResult result = RunEstimator(sequence, estimator.get(), observer);
   WriteRunOutputs(job.output, result, sequence);
 
   FloorPlanInput plan;

@@ -34,7 +34,9 @@ add_library(roomslam_core
   common/random.cc
   eval/map_evaluation.cc
   eval/trajectory_error.cc
+  frontend/cloud_accumulator.cc
   frontend/cloud_builder.cc
+  frontend/depth_cloud.cc
   frontend/front_end.cc
   frontend/object_measurement.cc
   frontend/wall_detector.cc

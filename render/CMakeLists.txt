@@ -3,7 +3,8 @@
 find_package(MPI COMPONENTS C)  # VTK's imported targets name MPI::MPI_C (docs/headless.md)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingFreeType
-  RenderingContext2D RenderingContextOpenGL2 IOImage InteractionStyle)
+  RenderingContext2D RenderingContextOpenGL2 IOImage InteractionStyle InteractionWidgets
+  FiltersSources)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(GLEW REQUIRED)
 
@@ -11,6 +12,8 @@ add_library(roomslam_render
   drawing_svg.cc
   drawing_vtk.cc
   floorplan.cc
+  scene.cc
+  scene_recorder.cc
   internal/offscreen_window.cc)
 add_library(roomslam::render ALIAS roomslam_render)
 target_link_libraries(roomslam_render

@@ -40,7 +40,8 @@ roomslam_add_test(core_eval_test LABEL core
   SOURCES core/trajectory_error_test.cc core/map_evaluation_test.cc
   LIBS roomslam::core)
 roomslam_add_test(render_test LABEL render
-  SOURCES render/floorplan_test.cc render/svg_test.cc
+  SOURCES render/floorplan_test.cc render/svg_test.cc render/scene_test.cc
+          render/floorplan_baseline_test.cc
   LIBS roomslam::render)
 roomslam_add_test(cli_test LABEL integration
   SOURCES integration/cli_test.cc
@@ -51,3 +52,8 @@ add_dependencies(cli_test roomslam)
 find_package(benchmark REQUIRED)
 add_executable(roomslam_benchmarks benchmarks/front_end_benchmark.cc)
 target_link_libraries(roomslam_benchmarks PRIVATE roomslam::core benchmark::benchmark roomslam_warnings)
+
+roomslam_add_test(ui_test LABEL ui
+  SOURCES ui/viewer_test.cc
+  LIBS roomslam::ui)
+add_dependencies(ui_test roomslam)

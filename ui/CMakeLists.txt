@@ -1,4 +1,10 @@
-# roomslam_ui: the interactive viewer (windows, keys, timeline, HUD). Depends on render.
-add_library(roomslam_ui viewer.cc)
+# roomslam_ui: the interactive viewer (window, keys, timeline, HUD). Depends on render.
+find_package(VTK 9.1 REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 InteractionStyle
+  InteractionWidgets IOImage)
+add_library(roomslam_ui
+  viewer.cc
+  viewer_controller.cc
+  viewer_session.cc)
 add_library(roomslam::ui ALIAS roomslam_ui)
-target_link_libraries(roomslam_ui PUBLIC roomslam::render PRIVATE roomslam_warnings)
+target_link_libraries(roomslam_ui PUBLIC roomslam::render PRIVATE roomslam_warnings ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS roomslam_ui MODULES ${VTK_LIBRARIES})

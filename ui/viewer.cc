@@ -1,14 +1,230 @@
 #include "ui/viewer.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCommand.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkObjectFactory.h>
+#include <vtkPNGWriter.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkSliderRepresentation2D.h>
+#include <vtkSliderWidget.h>
+#include <vtkTextProperty.h>
+#include <vtkWindowToImageFilter.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <functional>
+#include <sstream>
 #include <stdexcept>
 
+#include "core/common/atomic_file.h"
+#include "render/internal/scene_internal.h"
+#include "ui/viewer_controller.h"
+#include "ui/viewer_session.h"
+
 namespace roomslam {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The trackball camera with VTK's own keys (w, s, r, q, e, ...) replaced by the viewer's.
+class KeyStyle : public vtkInteractorStyleTrackballCamera {
+ public:
+  static KeyStyle* New();
+  vtkTypeMacro(KeyStyle, vtkInteractorStyleTrackballCamera)
+  std::function<void(const std::string&)> on_key;
+  void OnKeyPress() override {
+    if (on_key) on_key(GetInteractor()->GetKeySym());
+  }
+  void OnChar() override {}
+};
+vtkStandardNewMacro(KeyStyle);
+
+// Everything one viewer window holds.
+class Viewer {
+ public:
+  explicit Viewer(const ViewerOptions& options)
+      : options_(options), session_(options), controller_(&session_) {
+    std::stringstream keys(options.keys);
+    for (std::string key; std::getline(keys, key, ',');) {
+      if (!key.empty()) script_.push_back(key);
+    }
+  }
+
+  void Run() {
+    window_ = vtkSmartPointer<vtkRenderWindow>::New();
+    window_->SetSize(options_.width, options_.height);
+    window_->SetWindowName("roomslam view");
+    window_->SetMultiSamples(0);
+    window_->AddRenderer(scene_.internal().renderer);
+    interactor_ = vtkSmartPointer<vtkRenderWindowInteractor>::New();
+    interactor_->SetRenderWindow(window_);
+    auto style = vtkSmartPointer<KeyStyle>::New();
+    style->on_key = [this](const std::string& key) { Apply(controller_.HandleKey(key)); };
+    interactor_->SetInteractorStyle(style);
+    interactor_->Initialize();
+    MakeSlider();
+    scene_.SetView(controller_.state().view);
+    Redraw(/*reset_camera=*/true);
+
+    auto timer = vtkSmartPointer<vtkCallbackCommand>::New();
+    timer->SetClientData(this);
+    timer->SetCallback([](vtkObject*, unsigned long, void* self, void*) { static_cast<Viewer*>(self)->OnTimer(); });
+    interactor_->AddObserver(vtkCommand::TimerEvent, timer);
+    interactor_->CreateRepeatingTimer(33);
+    last_tick_ = Clock::now();
+    interactor_->Start();
+    std::printf("viewer: %d of %d frames processed", session_.processed(), session_.frames());
+    if (playing_renders_ > 1) {
+      std::printf("; while playing, %d renders in %.1f s (%.1f per second), up to %zu points in view",
+                  playing_renders_, playing_seconds_, playing_renders_ / playing_seconds_, most_points_);
+    }
+    std::printf("\n");
+  }
+
+ private:
+  void MakeSlider() {
+    slider_rep_ = vtkSmartPointer<vtkSliderRepresentation2D>::New();
+    slider_rep_->SetMinimumValue(0);
+    slider_rep_->SetMaximumValue(1);
+    slider_rep_->SetValue(0);
+    slider_rep_->SetTitleText("frame");
+    slider_rep_->SetLabelFormat("%.0f");
+    slider_rep_->GetTitleProperty()->SetColor(0.2, 0.2, 0.2);
+    slider_rep_->GetLabelProperty()->SetColor(0.2, 0.2, 0.2);
+    slider_rep_->GetSliderProperty()->SetColor(0.12, 0.35, 0.78);
+    slider_rep_->GetTubeProperty()->SetColor(0.7, 0.7, 0.7);
+    slider_rep_->GetCapProperty()->SetColor(0.5, 0.5, 0.5);
+    slider_rep_->GetPoint1Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+    slider_rep_->GetPoint1Coordinate()->SetValue(0.3, 0.06);
+    slider_rep_->GetPoint2Coordinate()->SetCoordinateSystemToNormalizedDisplay();
+    slider_rep_->GetPoint2Coordinate()->SetValue(0.97, 0.06);
+    slider_ = vtkSmartPointer<vtkSliderWidget>::New();
+    slider_->SetInteractor(interactor_);
+    slider_->SetRepresentation(slider_rep_);
+    slider_->SetAnimationModeToJump();
+    slider_->SetCurrentRenderer(scene_.internal().renderer);
+    slider_->EnabledOn();
+    auto moved = vtkSmartPointer<vtkCallbackCommand>::New();
+    moved->SetClientData(this);
+    moved->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      auto* viewer = static_cast<Viewer*>(self);
+      viewer->session_.Seek(static_cast<int>(std::lround(viewer->slider_rep_->GetValue())));
+      viewer->Redraw(false);
+    });
+    slider_->AddObserver(vtkCommand::InteractionEvent, moved);
+  }
+
+  void Apply(const ViewerController::Effect& effect) {
+    if (effect.quit) {
+      interactor_->TerminateApp();
+      return;
+    }
+    if (effect.view_changed) scene_.SetView(controller_.state().view);
+    if (effect.redraw || effect.view_changed || effect.reset_camera) Redraw(effect.reset_camera || effect.view_changed);
+    if (effect.screenshot) Screenshot();
+  }
+
+  void OnTimer() {
+    const auto now = Clock::now();
+    const double elapsed = std::chrono::duration<double>(now - last_tick_).count();
+    last_tick_ = now;
+    if (!script_.empty() && now >= script_resume_) {
+      const std::string key = script_.front();
+      script_.pop_front();
+      if (key.rfind("wait:", 0) == 0) {
+        script_resume_ = now + std::chrono::milliseconds(static_cast<int>(1000 * std::atof(key.c_str() + 5)));
+      } else {
+        Apply(controller_.HandleKey(key));
+        if (key == "q") return;
+      }
+    }
+    Apply(controller_.Tick(elapsed));
+  }
+
+  void Redraw(bool reset_camera) {
+    SceneFrame frame = session_.Scene();
+    frame.hud.status = controller_.Status();
+    frame.hud.fps = fps_;
+    scene_.SetHelp(controller_.state().help ? ViewerController::HelpText() : "");
+    // The scene places its camera for a new view; otherwise the user's camera is kept.
+    vtkCamera* camera = scene_.internal().renderer->GetActiveCamera();
+    double position[3], focal[3], up[3];
+    camera->GetPosition(position), camera->GetFocalPoint(focal), camera->GetViewUp(up);
+    const double scale = camera->GetParallelScale();
+    scene_.Show(frame, controller_.state().layers);
+    if (!reset_camera && rendered_frames_ > 0) {
+      camera->SetPosition(position), camera->SetFocalPoint(focal), camera->SetViewUp(up);
+      camera->SetParallelScale(scale);
+      scene_.internal().renderer->ResetCameraClippingRange();
+    }
+    slider_rep_->SetMaximumValue(std::max(1, session_.processed() - 1));
+    slider_rep_->SetValue(session_.cursor());
+    window_->Render();
+    const auto now = Clock::now();
+    most_points_ = std::max(most_points_, frame.accumulated_count + frame.cloud.xyz.size());
+    if (controller_.state().playing && rendered_frames_ > 0) {
+      ++playing_renders_;
+      playing_seconds_ += std::chrono::duration<double>(now - last_render_).count();
+    }
+    const double render_seconds = std::chrono::duration<double>(now - last_render_).count();
+    last_render_ = now;
+    fps_ = render_seconds > 0 ? 0.8 * fps_ + 0.2 / render_seconds : fps_;
+    ++rendered_frames_;
+  }
+
+  void Screenshot() {
+    char name[64];
+    std::snprintf(name, sizeof(name), "roomslam-%06d-%d.png", session_.cursor(), ++screenshots_);
+    const std::filesystem::path path = options_.screenshots / name;
+    auto capture = vtkSmartPointer<vtkWindowToImageFilter>::New();
+    capture->SetInput(window_);
+    capture->ReadFrontBufferOff();
+    capture->Update();
+    AtomicFile file(path);
+    auto writer = vtkSmartPointer<vtkPNGWriter>::New();
+    writer->SetFileName(file.temp_path().c_str());
+    writer->SetInputConnection(capture->GetOutputPort());
+    writer->Write();
+    file.Commit();
+    std::printf("viewer: screenshot %s\n", path.c_str());
+  }
+
+  ViewerOptions options_;
+  ViewerSession session_;
+  ViewerController controller_;
+  SceneRenderer scene_;
+  vtkSmartPointer<vtkRenderWindow> window_;
+  vtkSmartPointer<vtkRenderWindowInteractor> interactor_;
+  vtkSmartPointer<vtkSliderRepresentation2D> slider_rep_;
+  vtkSmartPointer<vtkSliderWidget> slider_;
+  std::deque<std::string> script_;
+  Clock::time_point script_resume_ = Clock::now(), last_tick_, last_render_ = Clock::now();
+  double fps_ = 0.0;
+  int rendered_frames_ = 0;
+  int screenshots_ = 0;
+  int playing_renders_ = 0;
+  double playing_seconds_ = 0.0;
+  std::size_t most_points_ = 0;
+};
+
+}  // namespace
 
 void RunViewer(const ViewerOptions& options) {
-  // Open the sequence first so that bad input is reported as such (exit 2).
-  (void)Sequence::Open(options.sequence, options.sequence_options);
-  throw std::runtime_error(
-      "the interactive viewer is not built yet (issue 4); use `roomslam run` for headless output");
+  const char* display = std::getenv("DISPLAY");
+  Viewer viewer(options);  // opens the sequence first: bad input is reported as such (exit 2)
+  if (!display || !*display) {
+    throw std::runtime_error(
+        "roomslam view needs an X display; on a headless machine use `xvfb-run -a roomslam view "
+        "...`, or `roomslam run SEQ -o OUT --snapshot-every N` for pictures");
+  }
+  viewer.Run();
 }
 
 }  // namespace roomslam

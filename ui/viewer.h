@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 #include "core/io/sequence.h"
 
@@ -10,9 +11,15 @@ struct ViewerOptions {
   std::filesystem::path sequence;
   std::filesystem::path config;
   SequenceOptions sequence_options;
+  std::filesystem::path screenshots = ".";  // where the screenshot key writes
+  // Keys to press, comma separated, one per tick (about 33 ms): for scripted sessions and tests.
+  // "wait:S" waits S seconds. The viewer quits after the last one when the list ends with "q".
+  std::string keys;
+  int width = 1280, height = 800;
 };
 
-// Opens the interactive viewer on a sequence and returns when its window is closed.
+// Opens the interactive viewer on a sequence and returns when its window is closed. Needs an
+// X display (a real one or Xvfb); without one it says so and fails.
 void RunViewer(const ViewerOptions& options);
 
 }  // namespace roomslam

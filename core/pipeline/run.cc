@@ -27,7 +27,7 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
     FrameRecord record{frame.index, frame.timestamp, step.pose, step.room, step.nodes,
                        step.edges,  step.frontend_ms, step.backend_ms};
     result.frames.push_back(record);
-    if (observer) observer(record, *estimator);
+    if (observer) observer(record, input, *estimator);
     progress.Update(frame.index + 1);
   }
   estimator->Finish();

@@ -26,8 +26,8 @@ struct RunResult {
   MapSnapshot map;
 };
 
-// Called after every frame with the frame's record and the estimator (for snapshots).
-using StepObserver = std::function<void(const FrameRecord&, const Estimator&)>;
+// Called after every frame with the frame's record, its input and the estimator (snapshots).
+using StepObserver = std::function<void(const FrameRecord&, const FrameInput&, const Estimator&)>;
 
 // Drives `estimator` over every frame of `sequence`. Bad images throw InputError.
 RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,

@@ -1,0 +1,85 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/common/pose2.h"
+#include "core/frontend/measurements.h"
+#include "core/io/sensor.h"
+#include "core/map/map_snapshot.h"
+
+namespace roomslam {
+
+// The 3D scene of one step (issue 4): everything is in the map frame, z up. It is built from an
+// immutable snapshot; the renderer never reaches into the SLAM state.
+struct SceneHud {
+  int frame = 0, frames = 0;
+  double timestamp = 0.0;
+  int room = -1;
+  bool corridor = false;
+  int nodes = 0, edges = 0;
+  double frontend_ms = 0.0, backend_ms = 0.0;
+  double fps = 0.0;
+  std::string status;  // "playing x2", "paused", ...
+};
+
+struct SceneFrame {
+  MapSnapshot map;
+  CloudPoints cloud;        // the current frame's points, map frame
+  // Earlier frames' points, thinned, map frame: the first accumulated_count points of
+  // *accumulated (which must outlive Show()). An unchanged accumulated_version tells the renderer
+  // the points themselves are unchanged, so only the count is applied.
+  const CloudPoints* accumulated = nullptr;
+  std::size_t accumulated_count = 0;
+  std::uint64_t accumulated_version = 0;
+  std::vector<Eigen::Vector2d> estimate, odometry, groundtruth;
+  bool has_robot = false;
+  Pose2 robot;
+  SensorSetup sensor;       // the camera frustum is drawn from it
+  SceneHud hud;
+};
+
+// What is drawn; each layer can be toggled.
+struct SceneLayers {
+  bool cloud = true, accumulated = true, rooms = true, objects = true, labels = true,
+       estimate = true, odometry = true, groundtruth = true, robot = true, grid = true,
+       legend = true, hud = true;
+  static constexpr int kCount = 12;
+  bool& operator[](int index);
+  static const char* Name(int index);
+};
+
+enum class SceneView { kTopDown, kPerspective };
+
+// The scene in VTK actors. No VTK type shows here: the ui module reaches the renderer through
+// render/internal/scene_internal.h.
+class SceneRenderer {
+ public:
+  SceneRenderer();
+  ~SceneRenderer();
+  SceneRenderer(const SceneRenderer&) = delete;
+  SceneRenderer& operator=(const SceneRenderer&) = delete;
+
+  void Show(const SceneFrame& frame, const SceneLayers& layers);
+  void SetView(SceneView view);
+  SceneView view() const;
+  // Frames the map (top-down) or looks at it from above and behind the robot (perspective).
+  void ResetCamera();
+  void SetHelp(const std::string& text);  // empty hides the key help
+
+  // Headless: renders into an offscreen EGL window of the given size (made on first use and
+  // kept) and writes a PNG atomically.
+  void WritePng(const std::filesystem::path& path, int width, int height);
+
+  struct Internal;
+  Internal& internal() { return *internal_; }
+
+ private:
+  std::unique_ptr<Internal> internal_;
+};
+
+}  // namespace roomslam

@@ -1,0 +1,107 @@
+#include "render/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/io/image.h"
+#include "tests/image_compare.h"
+#include "tests/test_util.h"
+
+namespace roomslam {
+namespace {
+
+// Two rooms side by side, the left one current, with a chair, trajectories, and a ring of points.
+SceneFrame KnownScene() {
+  SceneFrame frame;
+  auto room = [](int id, double x0, double x1, bool real_right) {
+    RoomSnapshot r;
+    r.id = id;
+    r.polygon = {Eigen::Vector2d(x1, 0), Eigen::Vector2d(x1, 3), Eigen::Vector2d(x0, 3), Eigen::Vector2d(x0, 0)};
+    for (int k = 0; k < 4; ++k) r.walls[k].real = true;
+    r.walls[1].real = real_right;  // wall 1 runs from corner 0 to corner 1: x = x1
+    return r;
+  };
+  frame.map.rooms = {room(0, 0, 4, true), room(1, 4, 7, false)};
+  frame.map.current_room = 0;
+  frame.map.objects = {{0, "chair", {1.0, 2.0}, 0, 3}, {1, "sofa", {5.5, 1.0}, 1, 2}};
+  frame.estimate = {{0.5, 0.5}, {2.0, 0.8}, {3.0, 1.5}, {5.0, 2.0}};
+  frame.odometry = {{0.5, 0.5}, {2.0, 1.0}, {3.0, 1.9}, {5.0, 2.6}};
+  frame.groundtruth = {{0.5, 0.5}, {2.0, 0.7}, {3.0, 1.4}, {5.0, 1.9}};
+  frame.has_robot = true;
+  frame.robot = Pose2(3.0, 1.5, 0.3);
+  frame.sensor.camera = {262.5, 262.5, 159.5, 119.5, 320, 240, 5000.0};
+  frame.sensor.camera_in_base = LevelForwardCamera(0.1, 1.0);
+  for (int i = 0; i < 400; ++i) {
+    const double a = i * 2 * M_PI / 400;
+    frame.cloud.xyz.emplace_back(3.0 + 1.2 * std::cos(a), 1.5 + 1.2 * std::sin(a), 1.0);
+    frame.cloud.rgb.push_back({200, 60, 200});
+  }
+  frame.hud.frame = 42;
+  frame.hud.frames = 100;
+  return frame;
+}
+
+int CountPixels(const ColorImage& image, bool (*test)(int r, int g, int b)) {
+  int n = 0;
+  for (std::size_t i = 0; i < image.rgb.size(); i += 3) n += test(image.rgb[i], image.rgb[i + 1], image.rgb[i + 2]);
+  return n;
+}
+
+bool Green(int r, int g, int b) { return g > r + 60 && g > b + 40; }
+bool Red(int r, int g, int b) { return r > g + 120 && r > b + 120; }  // not the orange odometry
+bool Magenta(int r, int g, int b) { return r > 150 && b > 150 && g < 110; }
+
+class SceneImages : public ::testing::Test {
+ protected:
+  ColorImage Render(const SceneFrame& frame, const SceneLayers& layers, SceneView view, const std::string& name) {
+    SceneRenderer renderer;
+    renderer.SetView(view);
+    renderer.Show(frame, layers);
+    renderer.WritePng(dir_ / name, 480, 360);
+    return ReadColorImage(dir_ / name);
+  }
+  testing::TempDir dir_;
+};
+
+TEST_F(SceneImages, TopDownMatchesTheBaseline) {
+  Render(KnownScene(), SceneLayers{}, SceneView::kTopDown, "scene_topdown.png");
+  testing::ExpectMatchesBaseline(dir_ / "scene_topdown.png", "scene_topdown.png");
+}
+
+TEST_F(SceneImages, PerspectiveMatchesTheBaseline) {
+  Render(KnownScene(), SceneLayers{}, SceneView::kPerspective, "scene_perspective.png");
+  testing::ExpectMatchesBaseline(dir_ / "scene_perspective.png", "scene_perspective.png");
+}
+
+TEST_F(SceneImages, TogglingALayerRemovesItFromThePicture) {
+  const SceneFrame frame = KnownScene();
+  SceneLayers all;  // the text and the objects' colours stay out of the colour counts
+  all.legend = all.hud = all.objects = all.labels = false;
+  const ColorImage full = Render(frame, all, SceneView::kTopDown, "all.png");
+  ASSERT_GT(CountPixels(full, Green), 300);    // real walls
+  ASSERT_GT(CountPixels(full, Red), 30);       // the virtual wall
+  ASSERT_GT(CountPixels(full, Magenta), 100);  // the current cloud
+  SceneLayers no_rooms = all;
+  no_rooms.rooms = false;
+  const ColorImage without_rooms = Render(frame, no_rooms, SceneView::kTopDown, "no_rooms.png");
+  EXPECT_LT(CountPixels(without_rooms, Green), CountPixels(full, Green) / 10);
+  EXPECT_LT(CountPixels(without_rooms, Red), CountPixels(full, Red) / 10 + 1);
+  SceneLayers no_cloud = all;
+  no_cloud.cloud = false;
+  EXPECT_LT(CountPixels(Render(frame, no_cloud, SceneView::kTopDown, "no_cloud.png"), Magenta),
+            CountPixels(full, Magenta) / 10);
+}
+
+TEST_F(SceneImages, AStepChangesWhatIsDrawn) {
+  SceneFrame frame = KnownScene();
+  const ColorImage before = Render(frame, SceneLayers{}, SceneView::kTopDown, "before.png");
+  frame.robot = Pose2(5.5, 2.0, 2.0);
+  for (auto& p : frame.cloud.xyz) p += Eigen::Vector3f(2.5f, 0.5f, 0.0f);
+  frame.estimate.push_back({5.5, 2.0});
+  const ColorImage after = Render(frame, SceneLayers{}, SceneView::kTopDown, "after.png");
+  EXPECT_GT(testing::CompareImages(before, after).fraction, 0.003);
+}
+
+}  // namespace
+}  // namespace roomslam

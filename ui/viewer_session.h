@@ -1,0 +1,57 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/frontend/cloud_accumulator.h"
+#include "core/io/sequence.h"
+#include "core/pipeline/run.h"
+#include "core/slam/room_slam.h"
+#include "render/scene.h"
+#include "ui/viewer.h"
+
+namespace roomslam {
+
+// What the viewer shows, independent of any window: the SLAM core stepped frame by frame (with
+// its background optimisation), a history of every processed frame to step back through, and
+// the scene of the frame under the cursor.
+class ViewerSession {
+ public:
+  explicit ViewerSession(const ViewerOptions& options);
+
+  int frames() const { return static_cast<int>(sequence_.frames().size()); }
+  int processed() const { return static_cast<int>(history_.size()); }
+  int cursor() const { return cursor_; }
+  bool at_head() const { return cursor_ + 1 == processed(); }
+
+  // One frame on: through the history, or by processing the next frame of the sequence.
+  // Returns false at the end of the sequence.
+  bool StepForward();
+  bool StepBack();
+  void Seek(int frame);  // within the processed frames
+  void JumpToStart() { Seek(0); }
+  void JumpToEnd() { Seek(processed() - 1); }
+
+  // The scene at the cursor. Stepping back shows the map as it was at that frame; the
+  // trajectory is the latest estimate up to that frame, the accumulated cloud what had been
+  // gathered by then.
+  SceneFrame Scene() const;
+  double seconds_per_frame() const;
+
+ private:
+  struct HistoryEntry {
+    MapSnapshot map;
+    FrameRecord record;
+    std::size_t accumulated_adds = 0;
+  };
+
+  Sequence sequence_;
+  std::unique_ptr<RoomSlam> slam_;
+  std::vector<Pose2> dead_reckoning_;
+  std::vector<HistoryEntry> history_;
+  CloudAccumulator accumulator_;
+  int cursor_ = -1;
+};
+
+}  // namespace roomslam
