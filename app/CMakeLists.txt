@@ -1,5 +1,6 @@
 # The roomslam executable: a thin main over core, render and ui.
 add_executable(roomslam
+  command_bench.cc
   command_config.cc
   command_eval.cc
   command_floorplan.cc
@@ -8,5 +9,5 @@ add_executable(roomslam
   command_view.cc
   main.cc
   run_job.cc)
-target_link_libraries(roomslam PRIVATE roomslam::core roomslam::render roomslam::ui
+target_link_libraries(roomslam PRIVATE roomslam::core roomslam::render roomslam::ui nlohmann_json::nlohmann_json
                       CLI11::CLI11 roomslam_warnings)

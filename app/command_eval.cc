@@ -1,25 +1,36 @@
 #include <cstdio>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "app/commands.h"
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/eval/trajectory_error.h"
+#include "core/io/text_table.h"
 #include "core/io/tum_trajectory.h"
+#include "render/trajectory_plot.h"
 
 namespace roomslam::app {
 
 Command AddEvalCommand(CLI::App& parent) {
-  auto* command = parent.add_subcommand("eval", "absolute trajectory error of an estimate");
+  auto* command = parent.add_subcommand("eval", "trajectory error of an estimate (ATE as TUM's evaluate_ate.py, RPE)");
   struct Settings {
-    std::string groundtruth, estimate;
-    double max_difference = 0.02;
+    std::string groundtruth, estimate, odometry, plot, json;
+    double max_difference = 0.02, delta = 1.0;
   };
   auto s = std::make_shared<Settings>();
   command->add_option("--gt", s->groundtruth, "ground truth, TUM format")->required();
   command->add_option("--est", s->estimate, "estimate, TUM format")->required();
+  command->add_option("--odom", s->odometry, "odometry, TUM format: evaluated and drawn beside the estimate");
+  command->add_option("--plot", s->plot, "PNG to write: the aligned trajectories and the error over time");
+  command->add_option("--json", s->json, "JSON file to write with every figure");
   command->add_option("--max-difference", s->max_difference,
                       "largest timestamp difference of an associated pair, s")->capture_default_str();
+  command->add_option("--delta", s->delta, "RPE: distance travelled between compared poses, m")->capture_default_str();
   return {command, [s] {
+            if (!(s->delta > 0.0)) throw InputError("--delta", 0, "must be positive");
             const auto gt = ReadTumTrajectory(s->groundtruth);
             const auto est = ReadTumTrajectory(s->estimate);
             const AteResult ate = ComputeAte(gt, est, s->max_difference);
@@ -28,9 +39,68 @@ Command AddEvalCommand(CLI::App& parent) {
                                "fewer than 3 poses match the ground truth's timestamps within " +
                                    std::to_string(s->max_difference) + " s");
             }
-            std::printf("matched_poses=%d\nate_rmse_m=%.6f\nate_mean_m=%.6f\nate_median_m=%.6f\n"
-                        "ate_max_m=%.6f\n",
+            const RpeResult rpe = ComputeRpe(gt, est, s->delta, s->max_difference);
+            std::printf("matched_poses=%d\nate_rmse_m=%.6f\nate_mean_m=%.6f\nate_median_m=%.6f\nate_max_m=%.6f\n",
                         ate.matched, ate.rmse, ate.mean, ate.median, ate.max);
+            std::printf("rpe_pairs=%d\nrpe_delta_m=%g\nrpe_translation_rmse_m=%.6f\nrpe_rotation_rmse_deg=%.6f\n",
+                        rpe.pairs, rpe.delta_m, rpe.translation_rmse_m, rpe.rotation_rmse_deg);
+            std::optional<AteResult> odometry;
+            if (!s->odometry.empty()) {
+              odometry = ComputeAte(gt, ReadTumTrajectory(s->odometry), s->max_difference);
+              std::printf("odometry_ate_rmse_m=%.6f\n", odometry->rmse);
+            }
+            if (!s->json.empty()) {
+              nlohmann::json json = {
+                  {"ate", {{"matched", ate.matched}, {"rmse_m", ate.rmse}, {"mean_m", ate.mean},
+                           {"median_m", ate.median}, {"max_m", ate.max}}},
+                  {"rpe", {{"pairs", rpe.pairs}, {"delta_m", rpe.delta_m},
+                           {"translation_rmse_m", rpe.translation_rmse_m},
+                           {"translation_mean_m", rpe.translation_mean_m},
+                           {"rotation_rmse_deg", rpe.rotation_rmse_deg}}}};
+              if (odometry) json["odometry_ate_rmse_m"] = odometry->rmse;
+              WriteFileAtomically(s->json, json.dump(2) + "\n");
+            }
+            if (!s->plot.empty()) {
+              WriteDrawingPng(s->plot, BuildTrajectoryPlot(ate, odometry ? &*odometry : nullptr, s->estimate));
+            }
+          }};
+}
+
+Command AddPlotStatsCommand(CLI::App& parent) {
+  auto* command = parent.add_subcommand(
+      "plot-stats", "plot a run's stats.csv: the current graph's nodes and edges and the back-end time per frame");
+  struct Settings {
+    std::string stats, output;
+  };
+  auto s = std::make_shared<Settings>();
+  command->add_option("STATS", s->stats, "stats.csv of a run")->required();
+  command->add_option("-o,--output", s->output, "PNG to write")->required();
+  return {command, [s] {
+            const std::vector<TextRow> rows = ReadTextTable(s->stats);
+            if (rows.empty() || rows.front().fields.size() != 1 ||
+                rows.front().fields[0] != "frame,timestamp,room,nodes,edges,frontend_ms,backend_ms") {
+              throw InputError(s->stats, rows.empty() ? 0 : rows.front().line,
+                               "expected the header frame,timestamp,room,nodes,edges,frontend_ms,backend_ms");
+            }
+            std::vector<double> frame, nodes, edges, backend, frontend;
+            for (std::size_t k = 1; k < rows.size(); ++k) {
+              TextRow split{rows[k].line, {}};
+              std::string field;
+              std::istringstream line(rows[k].fields.size() == 1 ? rows[k].fields[0] : "");
+              while (std::getline(line, field, ',')) split.fields.push_back(field);
+              ExpectFieldCount(s->stats, split, 7, "frame,timestamp,room,nodes,edges,frontend_ms,backend_ms");
+              frame.push_back(ParseFiniteDouble(s->stats, split, 0, "frame"));
+              nodes.push_back(ParseFiniteDouble(s->stats, split, 3, "nodes"));
+              edges.push_back(ParseFiniteDouble(s->stats, split, 4, "edges"));
+              frontend.push_back(ParseFiniteDouble(s->stats, split, 5, "frontend_ms"));
+              backend.push_back(ParseFiniteDouble(s->stats, split, 6, "backend_ms"));
+            }
+            const Drawing chart = BuildLineChart(
+                "current room's graph and optimisation time (" + s->stats + ")", "frame", frame,
+                {{"nodes", nodes, {30, 90, 200}}, {"edges", edges, {20, 150, 60}}}, "graph size",
+                {{"back-end ms", backend, {215, 40, 40}}, {"front-end ms", frontend, {150, 150, 150}}}, "milliseconds");
+            WriteDrawingPng(s->output, chart);
+            std::printf("plot: %s\n", s->output.c_str());
           }};
 }
 

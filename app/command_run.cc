@@ -49,6 +49,7 @@ Command AddRunCommand(CLI::App& parent) {
   command->add_option("SEQ", job->sequence, "sequence folder (TUM RGB-D layout)")->required();
   command->add_option("-o,--output", job->output, "output folder")->required();
   AddSequenceOptions(command, job.get());
+  command->add_option("--g2o", job->g2o, "also write the whole graph in g2o's text format");
   return {command, [job] { PrintSummary(*job, ExecuteRunJob(*job)); }};
 }
 

@@ -20,5 +20,7 @@ Command AddEvalCommand(CLI::App& parent);
 Command AddViewCommand(CLI::App& parent);
 Command AddConfigCommand(CLI::App& parent);
 Command AddFloorPlanCommand(CLI::App& parent);
+Command AddPlotStatsCommand(CLI::App& parent);
+Command AddBenchCommand(CLI::App& parent);
 
 }  // namespace roomslam::app

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
   const std::vector<Command> commands = {AddDemoCommand(app), AddSimulateCommand(app),
                                          AddRunCommand(app), AddViewCommand(app),
                                          AddEvalCommand(app), AddConfigCommand(app),
-                                         AddFloorPlanCommand(app)};
+                                         AddFloorPlanCommand(app), AddPlotStatsCommand(app),
+                                         AddBenchCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -7,6 +7,7 @@
 #include "core/common/error.h"
 #include "core/eval/map_evaluation.h"
 #include "core/eval/trajectory_error.h"
+#include "core/io/g2o_export.h"
 #include "core/io/world.h"
 #include "core/frontend/object_detector.h"
 #include "core/pipeline/run.h"
@@ -21,8 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::unique_ptr<Estimator> MakeEstimator(const RunJob& job, const Sequence& sequence) {
-  const SlamOptions options = job.config.empty() ? SlamOptions() : SlamOptions::FromFile(job.config);
+std::unique_ptr<Estimator> MakeEstimator(const RunJob& job, const Sequence& sequence,
+                                         const SlamOptions& options) {
   if (job.estimator == "odometry") return std::make_unique<OdometryEstimator>();
   if (job.estimator == "roomslam") {
     return std::make_unique<RoomSlam>(options, sequence.sensor(),
@@ -58,7 +59,11 @@ std::optional<Alignment> AlignToGroundTruth(const Sequence& sequence, const RunR
 RunJobSummary ExecuteRunJob(const RunJob& job) {
   if (job.snapshot_every < 0) throw InputError("--snapshot-every", 0, "must be >= 0");
   const Sequence sequence = Sequence::Open(job.sequence, job.sequence_options);
-  std::unique_ptr<Estimator> estimator = MakeEstimator(job, sequence);
+  const SlamOptions options = job.config.empty() ? SlamOptions() : SlamOptions::FromFile(job.config);
+  std::unique_ptr<Estimator> estimator = MakeEstimator(job, sequence, options);
+  if (!job.g2o.empty() && job.estimator != "roomslam") {
+    throw InputError("--g2o", 0, "only the roomslam estimator has a graph to export");
+  }
   fs::create_directories(job.output);
 
   // With --snapshot-every N, the 3D view of every N-th frame, rendered headless.
@@ -81,6 +86,7 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   }
   const RunResult result = RunEstimator(sequence, estimator.get(), observer);
   WriteRunOutputs(job.output, result, sequence);
+  if (!job.g2o.empty()) WriteG2o(job.g2o, static_cast<const RoomSlam&>(*estimator).map(), options);
 
   FloorPlanInput plan;
   plan.map = result.map;

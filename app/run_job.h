@@ -16,6 +16,7 @@ struct RunJob {
   std::string estimator = "roomslam";
   std::filesystem::path config;  // empty: the defaults (assets/config/default.json)
   int snapshot_every = 0;
+  std::filesystem::path g2o;     // with a path, the whole graph in g2o's format
   std::string title;
 };
 

@@ -42,6 +42,7 @@ add_library(roomslam_core
   frontend/wall_detector.cc
   frontend/yolo_detector.cc
   io/detections_file.cc
+  io/g2o_export.cc
   io/image_io.cc
   io/json_util.cc
   io/map_json.cc

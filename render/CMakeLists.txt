@@ -14,6 +14,7 @@ add_library(roomslam_render
   floorplan.cc
   scene.cc
   scene_recorder.cc
+  trajectory_plot.cc
   internal/offscreen_window.cc)
 add_library(roomslam::render ALIAS roomslam_render)
 target_link_libraries(roomslam_render

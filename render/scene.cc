@@ -315,7 +315,7 @@ void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
     // back in time) only rebuilds the vertex cell.
     if (!s.accumulated_actor || frame.accumulated_version != s.accumulated_version) {
       s.accumulated_data = PointsData(*frame.accumulated, frame.accumulated_count);
-      s.accumulated_actor = PointsActor(s.accumulated_data, 1.5);
+      s.accumulated_actor = PointsActor(s.accumulated_data, 1.0);
       s.accumulated_version = frame.accumulated_version;
       s.accumulated_count = frame.accumulated_count;
     } else if (frame.accumulated_count != s.accumulated_count) {

@@ -85,6 +85,10 @@ class Viewer {
       std::printf("; while playing, %d renders in %.1f s (%.1f per second), up to %zu points in view",
                   playing_renders_, playing_seconds_, playing_renders_ / playing_seconds_, most_points_);
     }
+    if (rendered_frames_ > 0) {
+      std::printf("; per redraw: scene %.1f ms, actors %.1f ms, render %.1f ms", scene_ms_ / rendered_frames_,
+                  build_ms_ / rendered_frames_, render_ms_ / rendered_frames_);
+    }
     std::printf("\n");
   }
 
@@ -149,7 +153,9 @@ class Viewer {
   }
 
   void Redraw(bool reset_camera) {
+    const auto t0 = Clock::now();
     SceneFrame frame = session_.Scene();
+    const auto t1 = Clock::now();
     frame.hud.status = controller_.Status();
     frame.hud.fps = fps_;
     scene_.SetHelp(controller_.state().help ? ViewerController::HelpText() : "");
@@ -159,6 +165,7 @@ class Viewer {
     camera->GetPosition(position), camera->GetFocalPoint(focal), camera->GetViewUp(up);
     const double scale = camera->GetParallelScale();
     scene_.Show(frame, controller_.state().layers);
+    const auto t2 = Clock::now();
     if (!reset_camera && rendered_frames_ > 0) {
       camera->SetPosition(position), camera->SetFocalPoint(focal), camera->SetViewUp(up);
       camera->SetParallelScale(scale);
@@ -168,6 +175,9 @@ class Viewer {
     slider_rep_->SetValue(session_.cursor());
     window_->Render();
     const auto now = Clock::now();
+    scene_ms_ += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    build_ms_ += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    render_ms_ += std::chrono::duration<double, std::milli>(now - t2).count();
     most_points_ = std::max(most_points_, frame.accumulated_count + frame.cloud.xyz.size());
     if (controller_.state().playing && rendered_frames_ > 0) {
       ++playing_renders_;
@@ -212,6 +222,7 @@ class Viewer {
   int playing_renders_ = 0;
   double playing_seconds_ = 0.0;
   std::size_t most_points_ = 0;
+  double scene_ms_ = 0.0, build_ms_ = 0.0, render_ms_ = 0.0;
 };
 
 }  // namespace

@@ -51,3 +51,43 @@ AteResult ComputeAte(const std::vector<StampedPose>& groundtruth,
 }
 
 }  // namespace roomslam
+
+namespace roomslam {
+
+RpeResult ComputeRpe(const std::vector<StampedPose>& groundtruth,
+                     const std::vector<StampedPose>& estimate, double delta_m, double max_difference) {
+  std::vector<double> gt_times, est_times;
+  for (const auto& p : groundtruth) gt_times.push_back(p.timestamp);
+  for (const auto& p : estimate) est_times.push_back(p.timestamp);
+  const auto matches = AssociateTimestamps(gt_times, est_times, max_difference);
+  RpeResult result;
+  result.delta_m = delta_m;
+  // Distance travelled along the ground truth up to each match.
+  std::vector<double> travelled(matches.size(), 0.0);
+  for (std::size_t k = 1; k < matches.size(); ++k) {
+    travelled[k] = travelled[k - 1] + (groundtruth[matches[k].first].pose.translation() -
+                                       groundtruth[matches[k - 1].first].pose.translation()).norm();
+  }
+  double sum_t2 = 0.0, sum_t = 0.0, sum_r2 = 0.0;
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < matches.size(); ++i) {
+    j = std::max(j, i + 1);
+    while (j < matches.size() && travelled[j] - travelled[i] < delta_m - 1e-9) ++j;
+    if (j >= matches.size()) break;
+    const Eigen::Isometry3d truth = groundtruth[matches[i].first].pose.inverse() * groundtruth[matches[j].first].pose;
+    const Eigen::Isometry3d moved = estimate[matches[i].second].pose.inverse() * estimate[matches[j].second].pose;
+    const Eigen::Isometry3d error = truth.inverse() * moved;
+    const double t = error.translation().norm();
+    const double r = Eigen::AngleAxisd(error.rotation()).angle() * 180.0 / 3.14159265358979323846;
+    sum_t2 += t * t, sum_t += t, sum_r2 += r * r;
+    ++result.pairs;
+  }
+  if (result.pairs > 0) {
+    result.translation_rmse_m = std::sqrt(sum_t2 / result.pairs);
+    result.translation_mean_m = sum_t / result.pairs;
+    result.rotation_rmse_deg = std::sqrt(sum_r2 / result.pairs);
+  }
+  return result;
+}
+
+}  // namespace roomslam

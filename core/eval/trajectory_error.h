@@ -23,4 +23,19 @@ struct AteResult {
 AteResult ComputeAte(const std::vector<StampedPose>& groundtruth,
                      const std::vector<StampedPose>& estimate, double max_difference = 0.02);
 
+// Relative pose error over `delta_m` of travelled distance (as TUM's evaluate_rpe.py with
+// --delta_unit m): for each matched pose i and the first j at least delta_m further along the
+// ground truth, the error of the estimate's motion from i to j against the truth's,
+// E = (gt_i^-1 gt_j)^-1 (est_i^-1 est_j). No alignment is needed.
+struct RpeResult {
+  int pairs = 0;
+  double delta_m = 1.0;
+  double translation_rmse_m = 0.0;     // per delta_m of travel
+  double translation_mean_m = 0.0;
+  double rotation_rmse_deg = 0.0;
+};
+RpeResult ComputeRpe(const std::vector<StampedPose>& groundtruth,
+                     const std::vector<StampedPose>& estimate, double delta_m = 1.0,
+                     double max_difference = 0.02);
+
 }  // namespace roomslam

@@ -43,6 +43,10 @@ GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection) {
     for (const auto& o : kf.walls) summary.edges += walls.count(o.wall) > 0;
     for (const auto& o : kf.objects) summary.edges += objects.count(o.object) > 0;
   }
+  if (selection.landmark_priors) {
+    for (const int w : walls) summary.edges += map.walls[w].prior_information.trace() > 0.0;
+    for (const int o : objects) summary.edges += map.objects[o].prior_information.trace() > 0.0;
+  }
   return summary;
 }
 
@@ -117,13 +121,40 @@ GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const Sl
     }
   };
   for (const int k : selection.keyframes) add_observations(k);
+  if (selection.landmark_priors) {
+    for (const int w : selection.walls) {
+      const Wall& wall = map.walls[w];
+      if (wall.prior_information.trace() <= 0.0) continue;
+      d.problem.AddResidualBlock(backend::WallPriorResidual::Create(wall.prior, wall.prior_information), nullptr,
+                                 wall_block(w));
+      ++summary_.edges;
+    }
+    for (const int o : selection.objects) {
+      const Object& object = map.objects[o];
+      if (object.prior_information.trace() <= 0.0) continue;
+      d.problem.AddResidualBlock(backend::PointPriorResidual::Create(object.prior, object.prior_information),
+                                 nullptr, object_block(o));
+      ++summary_.edges;
+    }
+    summary_.nodes = static_cast<int>(selection.keyframes.size() + d.walls.size() + d.objects.size());
+    return;
+  }
   // Other keyframes that observed a selected landmark, found through the landmarks' observer
   // lists so that building the job does not grow with the length of the run.
+  // Each landmark contributes its newest kMaxContext observers from outside the selection: a
+  // wall seen on every pass along a corridor would otherwise bring the whole run with it.
+  constexpr std::size_t kMaxContext = 60;
   std::set<int> observers;
-  for (const int w : selection.walls) observers.insert(map.walls[w].observers.begin(), map.walls[w].observers.end());
-  for (const int o : selection.objects) {
-    observers.insert(map.objects[o].observers.begin(), map.objects[o].observers.end());
-  }
+  auto add_context = [&](const std::vector<int>& list) {
+    std::size_t taken = 0;
+    for (auto it = list.rbegin(); it != list.rend() && taken < kMaxContext; ++it) {
+      if (in.count(*it)) continue;
+      observers.insert(*it);
+      ++taken;
+    }
+  };
+  for (const int w : selection.walls) add_context(map.walls[w].observers);
+  for (const int o : selection.objects) add_context(map.objects[o].observers);
   for (const int k : observers) {
     if (in.count(k)) continue;
     add_observations(k);

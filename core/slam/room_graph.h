@@ -17,6 +17,10 @@ struct GraphSelection {
   std::vector<int> walls;          // optimised walls (real ones only are useful)
   std::vector<int> objects;        // optimised objects
   std::set<int> fixed_keyframes;   // keyframes of the selection held constant (loop anchors)
+  // A room's graph: landmarks carry their priors from finished visits, and no other keyframe
+  // enters. Without (loop closure): observations from keyframes outside the selection enter
+  // with those keyframes held constant, and no priors.
+  bool landmark_priors = false;
 };
 
 struct GraphSummary {

@@ -135,13 +135,31 @@ struct RoomSlam::Impl {
   }
 
   GraphSelection RoomSelection(int room_id) const {
+    if (options.backend.graph == "global") return GlobalSelection();
     const Room& room = map.rooms[room_id];
     GraphSelection selection;
-    selection.keyframes = room.keyframes;
+    selection.landmark_priors = true;
+    for (const int k : room.keyframes) {
+      if (!map.keyframes[k].retired) selection.keyframes.push_back(k);
+    }
     for (const int w : room.walls) {
       if (map.walls[w].real) selection.walls.push_back(w);
     }
     selection.objects = room.objects;
+    return selection;
+  }
+
+  // The baseline: every graph pose, real wall and object in one graph, the first pose fixed.
+  GraphSelection GlobalSelection() const {
+    GraphSelection selection;
+    for (const Keyframe& kf : map.keyframes) selection.keyframes.push_back(kf.id);
+    for (const Wall& wall : map.walls) {
+      if (wall.real) selection.walls.push_back(wall.id);
+    }
+    for (const Object& object : map.objects) {
+      if (object.room >= 0) selection.objects.push_back(object.id);
+    }
+    if (!selection.keyframes.empty()) selection.fixed_keyframes.insert(0);
     return selection;
   }
 
@@ -360,6 +378,7 @@ struct RoomSlam::Impl {
     for (const int k : selection.keyframes) {
       if (map.keyframes[k].entry) map.keyframes[k].entry_prior = map.keyframes[k].pose;
     }
+    map.RecentrePriors();
     loop_closures.push_back({loop.frame, loop.from_room, loop.room});
     info.loop_closed = info.optimised = true;
     return Milliseconds(start);
@@ -463,7 +482,6 @@ StepResult RoomSlam::Step(const FrameInput& input) {
   const SequenceFrame& frame = *input.frame;
   const Pose2& odometry = frame.odometry;
   const bool first = s.frames.empty();
-  const Pose2 previous = s.pose;
   if (!first) {
     // Eq. (3), from the best estimate of the previous frame.
     s.pose = s.PoseOf(s.frames.back());
@@ -476,7 +494,6 @@ StepResult RoomSlam::Step(const FrameInput& input) {
   s.info.objects_measured = static_cast<int>(measured.objects.size());
   StepResult result;
   result.frontend_ms = Milliseconds(start);
-  const auto back_start = Clock::now();
   double backend_ms = 0.0;
 
   bool entry = first;
@@ -486,13 +503,17 @@ StepResult RoomSlam::Step(const FrameInput& input) {
   } else {
     const Pose2 before = s.PoseOf(s.frames.back());
     const RoomChange change = DetectRoom(&s.map, s.current_room, before, s.pose, s.options.rooms);
-    (void)previous;
     if (change.kind == RoomChange::Kind::kPushedVirtualWall) s.info.room_event = "pushed";
     if (change.kind == RoomChange::Kind::kEnteredKnownRoom || change.kind == RoomChange::Kind::kCreatedRoom) {
-      // Leaving a room: a last optimisation of its graph, and an open loop is closed or dropped.
-      backend_ms += s.OptimiseRoom(/*force_synchronous=*/false);
+      // Leaving a room: a last optimisation of its graph, an open loop closed or dropped, and
+      // the visit retired into its landmarks' priors.
+      s.ApplyFinished(/*wait=*/true);
+      backend_ms += s.OptimiseRoom(/*force_synchronous=*/true);
       if (s.pending_loop && s.pending_loop->evidence > 0) backend_ms += s.CloseLoop(*s.pending_loop);
       s.pending_loop.reset();
+      if (s.options.backend.graph == "room") {
+        s.map.RetireVisit(s.current_room, s.options.walls.sigma_rho_m, s.options.walls.sigma_theta_deg * kDegree);
+      }
       const int from = s.current_room;
       s.current_room = change.room;
       ++s.map.rooms[s.current_room].visits;
@@ -540,6 +561,13 @@ StepResult RoomSlam::Step(const FrameInput& input) {
       backend_ms += s.CloseLoop(*s.pending_loop);
       s.pending_loop.reset();
     }
+    // A long visit (a long corridor) keeps a window of its newest poses in the room's graph.
+    const int window = s.options.backend.max_room_poses;
+    if (s.options.backend.graph == "room" && static_cast<int>(s.RoomSelection(s.current_room).keyframes.size()) > window + window / 4) {
+      s.ApplyFinished(/*wait=*/true);
+      s.map.RetireVisit(s.current_room, s.options.walls.sigma_rho_m, s.options.walls.sigma_theta_deg * kDegree,
+                        static_cast<std::size_t>(window));
+    }
     if (++s.keyframes_since_optimisation >= s.options.backend.optimise_every_keyframes) {
       backend_ms += s.OptimiseRoom(/*force_synchronous=*/false);
       s.keyframes_since_optimisation = 0;
@@ -549,7 +577,6 @@ StepResult RoomSlam::Step(const FrameInput& input) {
   s.frames.push_back({odometry, anchor});
   s.last_odometry = odometry;
   s.pose = s.PoseOf(s.frames.back());
-  (void)back_start;
   result.pose = s.pose;
   result.room = s.current_room;
   result.nodes = s.room_graph.nodes;
@@ -567,7 +594,9 @@ void RoomSlam::Finish() {
 }
 
 MapSnapshot RoomSlam::Snapshot() const {
-  MapSnapshot snapshot = impl_->map.Snapshot(impl_->current_room, "RoomSLAM (per-room graphs)");
+  MapSnapshot snapshot = impl_->map.Snapshot(
+      impl_->current_room, impl_->options.backend.graph == "global" ? "RoomSLAM front-end, one global graph"
+                                                                     : "RoomSLAM (per-room graphs)");
   snapshot.loop_closures = impl_->loop_closures;
   return snapshot;
 }

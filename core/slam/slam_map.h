@@ -25,6 +25,10 @@ struct Wall {
   // (rooms.confirm_keyframes), so one stray line (a cupboard face the detector missed) does not.
   WallLine candidate;
   int candidate_count = 0;
+  // What finished room visits measured of this wall, summarised (see RetireVisit): a prior at
+  // `prior` with this information in (rho, theta). Zero information: no prior yet.
+  WallLine prior;
+  Eigen::Matrix2d prior_information = Eigen::Matrix2d::Zero();
 };
 
 struct Object {
@@ -34,6 +38,8 @@ struct Object {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  // Sigma_o of eq. (5)
   Eigen::Matrix2d information = Eigen::Matrix2d::Zero();  // of all measurements, world frame
+  Eigen::Vector2d prior = Eigen::Vector2d::Zero();         // finished visits, summarised
+  Eigen::Matrix2d prior_information = Eigen::Matrix2d::Zero();
   int room = -1;
   int observations = 0;
   std::vector<int> observers;
@@ -45,6 +51,7 @@ struct Room {
   bool corridor = false;
   int merged_into = -1;     // a room found to be a known corridor again points to it
   std::vector<int> keyframes;
+  int visit_start = -1;     // the first keyframe of the current (or last) visit
   std::vector<int> objects;
   int visits = 0;
 };
@@ -70,6 +77,7 @@ struct Keyframe {
   int room = -1;
   bool entry = false;       // first keyframe of a visit to its room
   Pose2 entry_prior;        // where the previous room left the robot (entry keyframes)
+  bool retired = false;     // its visit is over: its measurements live on in landmark priors
   std::vector<WallObservation> walls;
   std::vector<ObjectObservation> objects;
 };
@@ -97,6 +105,16 @@ class SlamMap {
   double InwardDistance(const Room& room, int k, const Eigen::Vector2d& point) const;
 
   MapSnapshot Snapshot(int current_room, const std::string& method) const;
+
+  // Ends the current visit of a room: the measurements of its keyframes are folded into their
+  // landmarks' priors (information J^T Q^-1 J at the current estimates, with eq. (1) and (2)'s
+  // Jacobians), and the keyframes leave the room's graph. The room's graph thus holds one visit
+  // at a time, however often the room is revisited. With keep_newest > 0, only the keyframes
+  // beyond the newest keep_newest retire: a window over a long visit. Not in the paper.
+  void RetireVisit(int room, double sigma_rho, double sigma_theta, std::size_t keep_newest = 0);
+  // After an optimisation that moved landmarks outside a room graph (a loop closure), the priors
+  // are re-centred on the new estimates.
+  void RecentrePriors();
 };
 
 }  // namespace roomslam

@@ -95,6 +95,10 @@ struct BackEndOptions {                 // paper, Section III-I
   double entry_prior_sigma_m = 0.3;     // the prior holding a room's first pose of a visit
   double entry_prior_sigma_deg = 6.0;
   bool background = false;              // optimise in a worker thread (the viewer)
+  int max_room_poses = 300;             // a room's graph keeps this many poses of a long visit;
+                                        // older ones retire into landmark priors (not in the paper)
+  std::string graph = "room";           // room: one graph per room (RoomSLAM); global: one graph
+                                        // of everything (the baseline of `roomslam bench`)
 };
 
 struct LoopClosureOptions {             // paper, Section III-H

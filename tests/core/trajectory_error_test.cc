@@ -76,3 +76,24 @@ TEST(Ate, TooFewMatchesIsReported) {
 
 }  // namespace
 }  // namespace roomslam
+
+namespace roomslam {
+namespace {
+
+TEST(Rpe, ZeroForAPerfectEstimateAndTheDriftOtherwise) {
+  std::vector<StampedPose> gt, est;
+  for (int i = 0; i <= 100; ++i) {
+    gt.push_back({0.1 * i, ToIsometry(Pose2(0.1 * i, 0.0, 0.0))});  // 10 m straight along x
+    // The estimate believes it drives 5 % further than it does: 5 cm too far per metre.
+    est.push_back({0.1 * i, ToIsometry(Pose2(0.105 * i, 0.0, 0.0))});
+  }
+  const RpeResult perfect = ComputeRpe(gt, gt, 1.0);
+  EXPECT_GT(perfect.pairs, 80);
+  EXPECT_NEAR(perfect.translation_rmse_m, 0.0, 1e-12);
+  const RpeResult drift = ComputeRpe(gt, est, 1.0);
+  EXPECT_NEAR(drift.translation_rmse_m, 0.05, 1e-6);  // every 1 m step is 0.05 m off
+  EXPECT_NEAR(drift.rotation_rmse_deg, 0.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace roomslam

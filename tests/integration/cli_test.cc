@@ -40,7 +40,7 @@ bool Contains(const Outcome& outcome, const std::string& text) {
 
 TEST(Cli, HelpAndUsage) {
   EXPECT_EQ(RunRoomslam("--help").status, 0);
-  for (const char* command : {"demo", "simulate", "run", "view", "eval"}) {
+  for (const char* command : {"demo", "simulate", "run", "view", "eval", "config", "floorplan", "plot-stats", "bench"}) {
     EXPECT_EQ(RunRoomslam(std::string(command) + " --help").status, 0) << command;
   }
   EXPECT_EQ(RunRoomslam("").status, 2);
@@ -100,6 +100,56 @@ TEST_F(CliSequence, RunWritesEveryOutputWithoutADisplay) {
                            (out_ / "trajectory.txt").string());
   EXPECT_EQ(eval.status, 0) << eval.output;
   EXPECT_TRUE(Contains(eval, "ate_rmse_m=")) << eval.output;
+}
+
+TEST_F(CliSequence, SnapshotsGraphExportPlotsAndTheFloorPlanCommand) {
+  const Outcome run = RunRoomslam("run " + seq_.string() + " -o " + out_.string() + " --snapshot-every 10 --g2o " +
+                                  (out_ / "graph.g2o").string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  int snapshots = 0;
+  for (const auto& entry : fs::directory_iterator(out_ / "snapshots")) {
+    const cv::Mat image = cv::imread(entry.path().string());
+    EXPECT_EQ(image.cols, 960) << entry.path();
+    ++snapshots;
+  }
+  const int frames = static_cast<int>(ReadTumTrajectory(out_ / "trajectory.txt").size());
+  EXPECT_EQ(snapshots, (frames + 9) / 10);
+  EXPECT_NE(testing::ReadText(out_ / "graph.g2o").find("VERTEX_SE2 0 "), std::string::npos);
+
+  const Outcome eval = RunRoomslam("eval --gt " + (seq_ / "groundtruth.txt").string() + " --est " +
+                                   (out_ / "trajectory.txt").string() + " --odom " + (seq_ / "odometry.txt").string() +
+                                   " --plot " + (out_ / "eval.png").string() + " --json " + (out_ / "eval.json").string());
+  ASSERT_EQ(eval.status, 0) << eval.output;
+  EXPECT_TRUE(Contains(eval, "rpe_translation_rmse_m=")) << eval.output;
+  EXPECT_TRUE(Contains(eval, "odometry_ate_rmse_m=")) << eval.output;
+  EXPECT_NE(testing::ReadText(out_ / "eval.json").find("\"rmse_m\""), std::string::npos);
+  EXPECT_EQ(cv::imread((out_ / "eval.png").string()).cols, 900);
+
+  const Outcome stats = RunRoomslam("plot-stats " + (out_ / "stats.csv").string() + " -o " + (out_ / "fig8.png").string());
+  ASSERT_EQ(stats.status, 0) << stats.output;
+  EXPECT_EQ(cv::imread((out_ / "fig8.png").string()).cols, 1000);
+  WriteText(dir_ / "bad.csv", "frame,timestamp\n1,2\n");
+  EXPECT_EQ(RunRoomslam("plot-stats " + (dir_ / "bad.csv").string() + " -o " + (dir_ / "x.png").string()).status, 2);
+
+  const Outcome plan = RunRoomslam("floorplan " + (out_ / "map.json").string() + " -o " + (dir_ / "again.png").string() +
+                                   " --trajectory " + (out_ / "trajectory.txt").string());
+  ASSERT_EQ(plan.status, 0) << plan.output;
+  EXPECT_TRUE(fs::exists(dir_ / "again.svg"));
+  EXPECT_GT(cv::imread((dir_ / "again.png").string()).cols, 300);
+  WriteText(dir_ / "broken.json", R"({"format": "roomslam-map/1", "rooms": [{"id": 0}], "objects": []})");
+  const Outcome broken = RunRoomslam("floorplan " + (dir_ / "broken.json").string() + " -o " + (dir_ / "b.png").string());
+  EXPECT_EQ(broken.status, 2);
+  EXPECT_TRUE(Contains(broken, "rooms[0].corridor") || Contains(broken, "rooms[0].walls")) << broken.output;
+  EXPECT_FALSE(fs::exists(dir_ / "b.png"));
+}
+
+TEST_F(CliSequence, BenchComparesTheBaselinesInOneRun) {
+  const Outcome bench = RunRoomslam("bench " + seq_.string());
+  ASSERT_EQ(bench.status, 0) << bench.output;
+  for (const char* row : {"| odometry alone |", "| RoomSLAM, per-room graphs |", "| same front-end, one global graph |"}) {
+    EXPECT_TRUE(Contains(bench, row)) << bench.output;
+  }
+  EXPECT_EQ(RunRoomslam("bench " + seq_.string() + " --rooms 5,x").status, 2);
 }
 
 TEST_F(CliSequence, BadDepthImageFailsWithStatusTwoAndWritesNoOutput) {

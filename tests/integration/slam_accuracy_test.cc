@@ -111,7 +111,7 @@ TEST_P(SlamAccuracy, MeetsTheAccuracyTargets) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, SlamAccuracy, ::testing::ValuesIn(Scenarios()),
-                         [](const auto& info) { return info.param.name; });
+                         [](const auto& test) { return test.param.name; });
 
 TEST(SlamDeterminism, TheSynchronousModeGivesTheSameOutputsEveryRun) {
   testing::TempDir dir;
@@ -140,6 +140,32 @@ TEST(SlamBackground, TheWorkerThreadModeMapsAsWell) {
   EXPECT_LE(o.ate, 0.5 * o.odometry_ate);
   EXPECT_LE(o.ate, 0.25);
   EXPECT_NEAR(o.map.mapped_rooms, o.map.true_rooms, 1);
+}
+
+}  // namespace
+}  // namespace roomslam
+
+namespace roomslam {
+namespace {
+
+TEST(SlamGlobalGraph, TheBaselineOptimisesEverythingWhileRoomsKeepOneVisit) {
+  testing::TempDir dir;
+  GeneratedWorldOptions world;
+  world.rooms = 3;
+  world.seed = 9;
+  const World w = GenerateCorridorWorld(world);
+  SlamOptions global;
+  global.backend.graph = "global";
+  const Outcome per_room = RunScenario(w, dir / "seq");
+  const Outcome one = RunScenario(w, dir / "seq", global);
+  int per_room_largest = 0, global_largest = 0;
+  for (const auto& f : per_room.run.frames) per_room_largest = std::max(per_room_largest, f.nodes);
+  for (const auto& f : one.run.frames) global_largest = std::max(global_largest, f.nodes);
+  // The global graph ends holding every graph pose and landmark; a room's, one visit's worth.
+  EXPECT_GT(global_largest, 2 * per_room_largest);
+  EXPECT_EQ(one.run.frames.back().nodes, global_largest);
+  EXPECT_LE(one.ate, 0.25);
+  EXPECT_EQ(one.run.map.method, "RoomSLAM front-end, one global graph");
 }
 
 }  // namespace

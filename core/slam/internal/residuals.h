@@ -143,4 +143,49 @@ struct WallResidual {
   double inverse_sigma_rho_, inverse_sigma_theta_;
 };
 
+// A prior on a wall (rho, theta): what finished visits measured of it, summarised.
+struct WallPriorResidual {
+  WallPriorResidual(const WallLine& prior, const Eigen::Matrix2d& information)
+      : prior_(prior), sqrt_information_(Eigen::LLT<Eigen::Matrix2d>(information).matrixU()) {}
+
+  template <typename T>
+  bool operator()(const T* wall, T* r) const {
+    const T d_rho = wall[0] - T(prior_.rho);
+    const T d_theta = WrapAngleT(wall[1] - T(prior_.theta));
+    r[0] = T(sqrt_information_(0, 0)) * d_rho + T(sqrt_information_(0, 1)) * d_theta;
+    r[1] = T(sqrt_information_(1, 1)) * d_theta;
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const WallLine& prior, const Eigen::Matrix2d& information) {
+    return new ceres::AutoDiffCostFunction<WallPriorResidual, 2, 2>(new WallPriorResidual(prior, information));
+  }
+
+ private:
+  WallLine prior_;
+  Eigen::Matrix2d sqrt_information_;
+};
+
+// A prior on an object's position, likewise.
+struct PointPriorResidual {
+  PointPriorResidual(const Eigen::Vector2d& prior, const Eigen::Matrix2d& information)
+      : prior_(prior), sqrt_information_(Eigen::LLT<Eigen::Matrix2d>(information).matrixU()) {}
+
+  template <typename T>
+  bool operator()(const T* point, T* r) const {
+    const T dx = point[0] - T(prior_.x()), dy = point[1] - T(prior_.y());
+    r[0] = T(sqrt_information_(0, 0)) * dx + T(sqrt_information_(0, 1)) * dy;
+    r[1] = T(sqrt_information_(1, 1)) * dy;
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const Eigen::Vector2d& prior, const Eigen::Matrix2d& information) {
+    return new ceres::AutoDiffCostFunction<PointPriorResidual, 2, 2>(new PointPriorResidual(prior, information));
+  }
+
+ private:
+  Eigen::Vector2d prior_;
+  Eigen::Matrix2d sqrt_information_;
+};
+
 }  // namespace roomslam::backend

@@ -1,0 +1,205 @@
+// roomslam bench: baselines in the same run (odometry alone, RoomSLAM with per-room graphs,
+// the same front-end with one global graph), and how the back-end scales with the number of
+// rooms. Each configuration runs in a child process of its own, so its peak memory is its own.
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "core/common/assets.h"
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
+#include "core/eval/trajectory_error.h"
+#include "core/frontend/object_detector.h"
+#include "core/pipeline/run.h"
+#include "core/sim/simulator.h"
+#include "core/sim/world_generator.h"
+#include "core/slam/room_slam.h"
+
+namespace roomslam::app {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// What one configuration measured; plain data, sent back from the child through a pipe.
+struct Measured {
+  int frames = 0;
+  double ate_m = 0.0;
+  double backend_total_ms = 0.0, backend_per_frame_ms = 0.0, backend_per_optimisation_ms = 0.0;
+  double frontend_total_ms = 0.0;
+  double wall_seconds = 0.0;
+  int largest_nodes = 0, largest_edges = 0;
+  long peak_rss_kb = 0;
+  bool ok = false;
+};
+
+Measured Measure(const fs::path& sequence_folder, const std::string& estimator, const std::string& graph) {
+  Measured m;
+  const Sequence sequence = Sequence::Open(sequence_folder, {});
+  std::unique_ptr<Estimator> run;
+  SlamOptions options;
+  options.backend.graph = graph;
+  if (estimator == "odometry") {
+    run = std::make_unique<OdometryEstimator>();
+  } else {
+    run = std::make_unique<RoomSlam>(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
+  }
+  const auto start = Clock::now();
+  const RunResult result = RunEstimator(sequence, run.get());
+  m.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  m.frames = static_cast<int>(result.frames.size());
+  int optimisations = 0;
+  for (const FrameRecord& f : result.frames) {
+    m.backend_total_ms += f.backend_ms;
+    m.frontend_total_ms += f.frontend_ms;
+    optimisations += f.backend_ms > 0.0;
+    m.largest_nodes = std::max(m.largest_nodes, f.nodes);
+    m.largest_edges = std::max(m.largest_edges, f.edges);
+  }
+  m.backend_per_frame_ms = m.backend_total_ms / std::max(1, m.frames);
+  m.backend_per_optimisation_ms = m.backend_total_ms / std::max(1, optimisations);
+  if (!sequence.groundtruth().empty()) {
+    m.ate_m = ComputeAte(sequence.groundtruth(), TrajectoryInGroundTruthFrame(result, sequence.sensor())).rmse;
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  m.peak_rss_kb = usage.ru_maxrss;
+  m.ok = true;
+  return m;
+}
+
+// Runs Measure() in a child process: the peak resident memory is then the configuration's own.
+Measured MeasureInChild(const fs::path& sequence, const std::string& estimator, const std::string& graph) {
+  int pipe_fds[2];
+  if (pipe(pipe_fds) != 0) throw std::runtime_error("bench: pipe failed");
+  std::fflush(stdout);
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error("bench: fork failed");
+  if (child == 0) {
+    close(pipe_fds[0]);
+    Measured m;
+    try {
+      m = Measure(sequence, estimator, graph);
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "roomslam bench: %s\n", error.what());
+    }
+    const ssize_t written = write(pipe_fds[1], &m, sizeof(m));
+    _exit(written == sizeof(m) ? 0 : 1);
+  }
+  close(pipe_fds[1]);
+  Measured m;
+  const ssize_t got = read(pipe_fds[0], &m, sizeof(m));
+  close(pipe_fds[0]);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (got != sizeof(m) || !m.ok) throw std::runtime_error("bench: the " + estimator + " run failed");
+  return m;
+}
+
+std::string Row(const std::string& name, const Measured& m) {
+  char line[512];
+  std::snprintf(line, sizeof(line), "| %s | %.4f m | %.0f ms | %.3f ms | %.2f ms | %d / %d | %.0f | %.1f MB |\n",
+                name.c_str(), m.ate_m, m.backend_total_ms, m.backend_per_frame_ms, m.backend_per_optimisation_ms,
+                m.largest_nodes, m.largest_edges, m.frames / std::max(1e-9, m.wall_seconds), m.peak_rss_kb / 1024.0);
+  return line;
+}
+
+std::vector<int> ParseRooms(const std::string& list) {
+  std::vector<int> rooms;
+  std::stringstream stream(list);
+  for (std::string item; std::getline(stream, item, ',');) {
+    char* end = nullptr;
+    const long n = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || n < 1 || n > 1000) {
+      throw InputError("--rooms", 0, "expected a comma-separated list of room counts (1 to 1000), got '" + list + "'");
+    }
+    rooms.push_back(static_cast<int>(n));
+  }
+  return rooms;
+}
+
+}  // namespace
+
+Command AddBenchCommand(CLI::App& parent) {
+  auto* command = parent.add_subcommand(
+      "bench", "baselines in the same run (odometry, per-room graphs, one global graph) and back-end scaling");
+  struct Settings {
+    std::string sequence, output, rooms, work;
+  };
+  auto s = std::make_shared<Settings>();
+  command->add_option("SEQ", s->sequence, "sequence folder (default: the demo world, simulated at 320x240, 10 Hz)");
+  command->add_option("--rooms", s->rooms, "also scale: generated floors with these room counts, e.g. 5,20,80");
+  command->add_option("-o,--output", s->output, "write the report (markdown) here too");
+  command->add_option("--work", s->work, "folder for simulated sequences (default: a temporary one, removed)");
+  return {command, [s] {
+            const std::vector<int> rooms = s->rooms.empty() ? std::vector<int>{} : ParseRooms(s->rooms);
+            const bool temporary = s->work.empty();
+            const fs::path work = temporary ? fs::temp_directory_path() / ("roomslam-bench-" + std::to_string(getpid()))
+                                            : fs::path(s->work);
+            fs::create_directories(work);
+            std::string report;
+            fs::path sequence = s->sequence;
+            if (sequence.empty()) {
+              SimulatorOptions simulator;
+              simulator.width = 320, simulator.height = 240, simulator.rate_hz = 10.0;
+              const World world = ParseWorld(std::string(BundledAsset("worlds/demo.json")), "worlds/demo.json");
+              sequence = work / "demo";
+              const SimulationSummary sim = Simulate(world, sequence, simulator);
+              char line[256];
+              std::snprintf(line, sizeof(line), "Simulator: %d frames of the demo world at 320x240 in %.1f s, %.0f frames per second.\n\n",
+                            sim.frames, sim.seconds, sim.frames / sim.seconds);
+              report += line;
+            }
+            report += "| " + sequence.filename().string() +
+                      " | ATE | back-end total | back-end per frame | per optimisation | largest graph (nodes / edges) | frames per second | peak memory |\n";
+            report += "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+            const Measured odometry = MeasureInChild(sequence, "odometry", "room");
+            const Measured room = MeasureInChild(sequence, "roomslam", "room");
+            const Measured global = MeasureInChild(sequence, "roomslam", "global");
+            report += Row("odometry alone", odometry) + Row("RoomSLAM, per-room graphs", room) +
+                      Row("same front-end, one global graph", global);
+            char line[256];
+            std::snprintf(line, sizeof(line),
+                          "\nFront-end (detection, cloud, walls, objects): %.0f frames per second (%.2f ms a frame). "
+                          "Global graph / per-room back-end time: %.1fx.\n",
+                          room.frames / (room.frontend_total_ms / 1000.0), room.frontend_total_ms / room.frames,
+                          global.backend_total_ms / std::max(1e-9, room.backend_total_ms));
+            report += line;
+            if (!rooms.empty()) {
+              report += "\n| rooms | frames | back-end per frame, per-room | global | ratio | largest graph, per-room | global | peak memory, per-room | global |\n";
+              report += "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+              for (const int n : rooms) {
+                GeneratedWorldOptions generated;
+                generated.rooms = n;
+                generated.seed = 100 + static_cast<std::uint64_t>(n);
+                SimulatorOptions simulator;
+                simulator.width = 160, simulator.height = 120, simulator.rate_hz = 5.0, simulator.speed_m_per_s = 0.8;
+                const fs::path folder = work / ("rooms_" + std::to_string(n));
+                Simulate(GenerateCorridorWorld(generated), folder, simulator);
+                const Measured r = MeasureInChild(folder, "roomslam", "room");
+                const Measured g = MeasureInChild(folder, "roomslam", "global");
+                std::snprintf(line, sizeof(line), "| %d | %d | %.3f ms | %.3f ms | %.1fx | %d | %d | %.1f MB | %.1f MB |\n", n,
+                              r.frames, r.backend_per_frame_ms, g.backend_per_frame_ms,
+                              g.backend_per_frame_ms / std::max(1e-9, r.backend_per_frame_ms), r.largest_nodes,
+                              g.largest_nodes, r.peak_rss_kb / 1024.0, g.peak_rss_kb / 1024.0);
+                report += line;
+                std::fputs(line, stderr);  // progress for long runs
+              }
+            }
+            if (temporary) fs::remove_all(work);
+            std::fputs(report.c_str(), stdout);
+            if (!s->output.empty()) WriteFileAtomically(s->output, report);
+          }};
+}
+
+}  // namespace roomslam::app
