@@ -139,9 +139,8 @@ struct RoomSlam::Impl {
     const Room& room = map.rooms[room_id];
     GraphSelection selection;
     selection.landmark_priors = true;
-    for (const int k : room.keyframes) {
-      if (!map.keyframes[k].retired) selection.keyframes.push_back(k);
-    }
+    selection.keyframes.assign(room.keyframes.begin() + static_cast<std::ptrdiff_t>(room.active_from),
+                               room.keyframes.end());
     for (const int w : room.walls) {
       if (map.walls[w].real) selection.walls.push_back(w);
     }

@@ -93,15 +93,12 @@ double SlamMap::Area(const Room& room) const {
 
 void SlamMap::RetireVisit(int room_id, double sigma_rho, double sigma_theta, std::size_t keep_newest) {
   Room& room = rooms[room_id];
-  std::size_t active = 0;
-  for (const int k : room.keyframes) active += !keyframes[k].retired;
+  const std::size_t active = room.keyframes.size() - room.active_from;
   std::size_t to_retire = active > keep_newest ? active - keep_newest : 0;
   const Eigen::Matrix2d wall_q_inverse =
       Eigen::Vector2d(1.0 / (sigma_rho * sigma_rho), 1.0 / (sigma_theta * sigma_theta)).asDiagonal();
-  for (const int k : room.keyframes) {
-    Keyframe& kf = keyframes[k];
-    if (kf.retired) continue;
-    if (to_retire-- == 0) break;
+  for (; room.active_from < room.keyframes.size() && to_retire > 0; ++room.active_from, --to_retire) {
+    Keyframe& kf = keyframes[room.keyframes[room.active_from]];
     kf.retired = true;
     const Pose2& r = kf.pose;
     for (const WallObservation& o : kf.walls) {

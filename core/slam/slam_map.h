@@ -51,7 +51,9 @@ struct Room {
   bool corridor = false;
   int merged_into = -1;     // a room found to be a known corridor again points to it
   std::vector<int> keyframes;
-  int visit_start = -1;     // the first keyframe of the current (or last) visit
+  // keyframes[active_from...] are the room's graph poses: the retired ones (finished visits)
+  // are always a prefix, so finding the active ones costs nothing however long the run.
+  std::size_t active_from = 0;
   std::vector<int> objects;
   int visits = 0;
 };
