@@ -196,13 +196,34 @@ Drawing BuildFloorPlan(const FloorPlanInput& input, const FloorPlanStyle& style)
     d.elements.push_back(CircleElement{f.ToPixel(input.estimate.back()), 5.0, kEstimate, {kEstimate, 1.0}});
   }
 
+  // Object labels go beside their marker, on whichever side does not cover a label already
+  // placed (boxes estimated from the text's length).
+  struct Box {
+    Eigen::Vector2d low, high;
+    bool Overlaps(const Box& o) const {
+      return low.x() < o.high.x() && o.low.x() < high.x() && low.y() < o.high.y() && o.low.y() < high.y();
+    }
+  };
+  std::vector<Box> placed;
   for (const ObjectSnapshot& object : input.map.objects) {
     const Rgb c = ObjectClassColor(object.class_name);
     const Eigen::Vector2d p = f.ToPixel(object.position);
     d.elements.push_back(CircleElement{p, 5.5, {c.r, c.g, c.b}, {{50, 50, 50}, 1.0}});
-    if (style.labels) {
-      d.elements.push_back(Text(p + Eigen::Vector2d(8, 4), object.class_name, 11, kText));
+    if (!style.labels) continue;
+    const double width = 6.2 * static_cast<double>(object.class_name.size()), height = 12.0;
+    const Eigen::Vector2d offsets[] = {{8, 4}, {8, 17}, {8, -9}, {-8 - width, 4}, {-8 - width, 17}, {-8 - width, -9}};
+    Eigen::Vector2d at = p + offsets[0];
+    for (const Eigen::Vector2d& offset : offsets) {
+      const Box box{p + offset - Eigen::Vector2d(0, height - 2), p + offset + Eigen::Vector2d(width, 2)};
+      bool free = true;
+      for (const Box& other : placed) free = free && !box.Overlaps(other);
+      if (free) {
+        at = p + offset;
+        break;
+      }
     }
+    placed.push_back({at - Eigen::Vector2d(0, height - 2), at + Eigen::Vector2d(width, 2)});
+    d.elements.push_back(Text(at, object.class_name, 11, kText));
   }
   if (style.labels) {
     for (const RoomSnapshot& room : input.map.rooms) {

@@ -86,7 +86,6 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
       out.objects.push_back(std::move(*m));
     }
   }
-  for (const float z : s.frame.depth_m) out.valid_points += z > 0.0f;
   if (cloud_step > 0) {
     for (int v = 0; v < height; v += cloud_step) {
       for (int u = 0; u < width; u += cloud_step) {

@@ -47,7 +47,6 @@ struct FrontEndOutput {
   std::vector<WallMeasurement> walls;
   std::vector<ObjectMeasurement> objects;
   CloudPoints cloud;
-  int valid_points = 0;
 };
 
 }  // namespace roomslam
