@@ -46,9 +46,8 @@ bool ViewerSession::StepForward() {
   const DepthImage depth = sequence_.ReadDepth(frame);
   const ColorImage color = sequence_.ReadColor(frame);
   const StepResult step = slam_->Step({&frame, &depth, &color});
-  if (frame.index % kAccumulateEvery == 0) {
-    accumulator_.Add(Transformed(DepthToCloud(depth, color, sequence_.sensor(), kCloudStep), step.pose));
-  }
+  newest_cloud_ = DepthToCloud(depth, color, sequence_.sensor(), kCloudStep);
+  if (frame.index % kAccumulateEvery == 0) accumulator_.Add(Transformed(newest_cloud_, step.pose));
   HistoryEntry entry;
   entry.map = slam_->Snapshot();
   entry.record = {frame.index, frame.timestamp, step.pose, step.room, step.nodes,
@@ -91,7 +90,10 @@ SceneFrame ViewerSession::Scene() const {
   scene.has_robot = true;
   scene.robot = cursor_ < static_cast<int>(trajectory.size()) ? trajectory[cursor_] : entry.record.pose;
   const SequenceFrame& frame = frames[cursor_];
-  scene.cloud = Transformed(DepthToCloud(sequence_.ReadDepth(frame), sequence_.ReadColor(frame), sequence_.sensor(), kCloudStep),
+  // The newest frame's points are at hand; an earlier frame's are rebuilt from its images.
+  scene.cloud = Transformed(at_head() ? newest_cloud_
+                                      : DepthToCloud(sequence_.ReadDepth(frame), sequence_.ReadColor(frame),
+                                                     sequence_.sensor(), kCloudStep),
                             scene.robot);
   scene.accumulated = &accumulator_.points();
   scene.accumulated_count = accumulator_.SizeAfter(entry.accumulated_adds);

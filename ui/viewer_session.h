@@ -51,6 +51,7 @@ class ViewerSession {
   std::vector<Pose2> dead_reckoning_;
   std::vector<HistoryEntry> history_;
   CloudAccumulator accumulator_;
+  CloudPoints newest_cloud_;  // the newest processed frame's, robot frame: no second decode
   int cursor_ = -1;
 };
 

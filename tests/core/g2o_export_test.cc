@@ -10,6 +10,7 @@
 #include "core/pipeline/run.h"
 #include "core/sim/simulator.h"
 #include "core/slam/room_slam.h"
+#include "tests/sim_util.h"
 #include "tests/test_util.h"
 
 namespace roomslam {
@@ -17,11 +18,7 @@ namespace {
 
 TEST(G2oExport, TheGraphReadsBackWithEveryVertexAndEdge) {
   testing::TempDir dir;
-  SimulatorOptions simulator;
-  simulator.width = 160;
-  simulator.height = 120;
-  simulator.rate_hz = 5.0;
-  Simulate(ParseWorld(testing::kBoxWorldJson, "box.json"), dir / "seq", simulator);
+  testing::SimulateBoxWorld(dir / "seq", 160, 120, 5.0);
   const Sequence sequence = Sequence::Open(dir / "seq", {});
   const SlamOptions options;
   RoomSlam slam(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));

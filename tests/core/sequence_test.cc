@@ -8,6 +8,7 @@
 #include "core/common/error.h"
 #include "core/io/world.h"
 #include "core/sim/simulator.h"
+#include "tests/sim_util.h"
 #include "tests/test_util.h"
 
 namespace roomslam {
@@ -21,11 +22,7 @@ using testing::WriteText;
 class SequenceTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    SimulatorOptions options;
-    options.width = 64;
-    options.height = 48;
-    options.rate_hz = 2.0;
-    Simulate(ParseWorld(testing::kBoxWorldJson, "box.json"), folder_, options);
+    testing::SimulateBoxWorld(folder_, 64, 48, 2.0);
   }
 
   std::string OpenError(const SequenceOptions& options = {}) {

@@ -10,6 +10,7 @@
 #include "core/io/world.h"
 #include "core/sim/simulator.h"
 #include "tests/image_compare.h"
+#include "tests/sim_util.h"
 #include "tests/test_util.h"
 #include "ui/viewer_controller.h"
 #include "ui/viewer_session.h"
@@ -22,11 +23,7 @@ namespace fs = std::filesystem;
 class ViewerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    SimulatorOptions simulator;
-    simulator.width = 96;
-    simulator.height = 72;
-    simulator.rate_hz = 2.0;
-    Simulate(ParseWorld(testing::kBoxWorldJson, "box.json"), dir_ / "seq", simulator);
+    testing::SimulateBoxWorld(dir_ / "seq", 96, 72, 2.0);
     options_.sequence = dir_ / "seq";
   }
   testing::TempDir dir_;
