@@ -10,8 +10,12 @@ set(ROOMSLAM_ASSET_FILES
     classes/coco.names
     config/default.json
     worlds/demo.json
+    worlds/hall.json
     worlds/l_shape.json
-    worlds/ring.json)
+    worlds/ring.json
+    worlds/small_rooms.json
+    worlds/suite.json
+    worlds/t_junction.json)
 list(TRANSFORM ROOMSLAM_ASSET_FILES PREPEND ${PROJECT_SOURCE_DIR}/assets/ OUTPUT_VARIABLE asset_paths)
 set(bundled_assets_cc ${CMAKE_CURRENT_BINARY_DIR}/bundled_assets.cc)
 string(REPLACE ";" "|" asset_list "${ROOMSLAM_ASSET_FILES}")  # ';' would split the argument

@@ -7,7 +7,7 @@ bin="$root/build/bin/roomslam"
 work="${1:-$(mktemp -d)}"
 echo "| world | frames | path | odometry ATE | RoomSLAM ATE | rooms (true) | worst overlap | objects | median object error | duplicates |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
-for world in demo l_shape ring; do
+for world in demo l_shape ring suite t_junction hall small_rooms; do
   sim=$("$bin" simulate "$root/assets/worlds/$world.json" -o "$work/$world" --width 320 --height 240 --rate 10)
   out=$("$bin" run "$work/$world" -o "$work/$world-out")
   frames=$(sed -E 's/simulated ([0-9]+) frames \(([0-9.]+) m.*/\1/' <<<"$sim")

@@ -193,7 +193,70 @@ def ring():
     return b
 
 
+def suite():
+    """Four rooms in a square, doors between neighbours, no corridor: the robot starts in a room."""
+    b = Builder("suite")
+    b.wall((0,0),(8,0)); b.wall((8,0),(8,8)); b.wall((8,8),(0,8)); b.wall((0,8),(0,0))
+    b.wall((4,0),(4,8), doors=[(1.5,2.5),(5.5,6.5)])
+    b.wall((0,4),(8,4), doors=[(1.5,2.5),(5.5,6.5)])
+    b.room("a",0,0,4,4); b.room("b",4,0,8,4); b.room("c",0,4,4,8); b.room("d",4,4,8,8)
+    b.obj("chair",0.6,0.6,[0.5,0.5,0.9]); b.obj("dining table",1.0,3.3,[1.2,0.7,0.75])
+    b.obj("sofa",7.3,1.5,[0.8,1.8,0.8]); b.obj("tvmonitor",5.5,0.3,[1.0,0.2,1.4])
+    b.obj("bed",6.5,7.0,[2.0,1.4,0.6]); b.obj("clock",7.6,4.5,[0.4,0.4,1.9])
+    b.obj("refrigerator",0.5,7.5,[0.7,0.7,1.8]); b.obj("pottedplant",3.5,4.5,[0.5,0.5,1.1])
+    b.path = [[2,1.5],[3,2],[2,3],[1,2],[2,1.5],[2,2],[6,2],[6.5,3],[5,3],[6,2],[6,6],[7,5],[5,6.5],[6,6],
+              [2,6],[1,7],[3,6.5],[2,6],[2,2],[2,1]]
+    return b
+
+def t_junction():
+    """A T-shaped corridor with three rooms of different sizes, the building turned by -40 deg."""
+    b = Builder("t_junction")
+    b.wall((0,0),(14,0), doors=[(10.5,11.5)])
+    b.wall((0,2),(6,2)); b.wall((8,2),(14,2))
+    b.wall((0,0),(0,2)); b.wall((14,0),(14,2))
+    b.wall((6,2),(6,10), doors=[(4,5)]); b.wall((8,2),(8,10), doors=[(2.5,3.5)]); b.wall((6,10),(8,10))
+    b.wall((2,4),(6,4)); b.wall((2,4),(2,9)); b.wall((2,9),(6,9))
+    b.wall((8,3),(13,3)); b.wall((13,3),(13,8)); b.wall((8,8),(13,8))
+    b.wall((9,0),(9,-4)); b.wall((14,0),(14,-4)); b.wall((9,-4),(14,-4))
+    b.room("main",0,0,14,2); b.room("stem",6,2,8,10); b.room("west",2,4,6,9); b.room("east",8,3,13,8); b.room("south",9,-4,14,0)
+    b.obj("chair",2.5,8.4,[0.5,0.5,0.9]); b.obj("dining table",3.5,5.0,[1.4,0.8,0.75]); b.obj("laptop",5.4,8.5,[0.4,0.3,0.9])
+    b.obj("sofa",12.4,5.5,[0.8,1.8,0.8]); b.obj("tvmonitor",10.5,7.8,[1.0,0.2,1.4]); b.obj("pottedplant",8.5,3.5,[0.5,0.5,1.1])
+    b.obj("refrigerator",13.4,-3.4,[0.7,0.7,1.8]); b.obj("sink",10.0,-3.6,[0.9,0.6,0.9]); b.obj("bench",7.0,9.6,[1.2,0.4,0.45])
+    b.path = [[1,1],[7,1],[7,6.5],[4,6.5],[3,5.5],[4.5,7.5],[4,6.5],[7,6.5],[7,5],[10.5,5],[11.5,6.5],[10,4],[10.5,5],[7,5],
+              [7,8.8],[7,1],[11,1],[11,-2],[12.5,-2.8],[10.5,-2.5],[11,-1],[11,1],[1.5,1]]
+    return b.rotated(math.radians(-40))
+
+def hall():
+    """A 10 m x 8 m hall, furniture in its middle, two offices off its north side."""
+    b = Builder("hall")
+    b.wall((0,0),(10,0)); b.wall((10,0),(10,8)); b.wall((0,0),(0,11))
+    b.wall((0,8),(10,8), doors=[(1.5,2.5),(6,7)])
+    b.wall((0,11),(10,11)); b.wall((10,8),(10,11)); b.wall((4,8),(4,11))
+    b.room("hall",0,0,10,8); b.room("office1",0,8,4,11); b.room("office2",4,8,10,11)
+    b.obj("dining table",5,4,[2.0,1.0,0.75]); b.obj("chair",4.5,3.2,[0.5,0.5,0.9]); b.obj("chair",5.5,4.8,[0.5,0.5,0.9])
+    b.obj("sofa",9.4,1.5,[0.8,1.8,0.8]); b.obj("pottedplant",0.5,0.5,[0.5,0.5,1.1]); b.obj("tvmonitor",0.2,4,[0.2,1.0,1.4])
+    b.obj("laptop",3.5,10.5,[0.4,0.3,0.9]); b.obj("refrigerator",9.5,10.5,[0.7,0.7,1.8]); b.obj("book",6.5,10.7,[0.8,0.4,1.8])
+    b.path = [[2,2],[8,2],[8,6],[2,6],[2,2],[2,7],[2,9.5],[3,10],[1,10],[2,9.5],[2,7],[6.5,7],[6.5,9.5],[8.5,9.5],[5.5,9.5],[6.5,9.5],[6.5,7],[2,2]]
+    return b
+
+def small_rooms():
+    """A narrow corridor with four small rooms off it: objects are mostly seen from close by."""
+    b = Builder("small_rooms")
+    b.wall((0,0),(13,0), doors=[(2,2.9),(8.5,9.4)]); b.wall((0,1.5),(13,1.5), doors=[(5,5.9),(11,11.9)])
+    b.wall((0,0),(0,1.5)); b.wall((13,0),(13,1.5))
+    b.wall((0.5,0),(0.5,-3.5)); b.wall((4,0),(4,-3.5)); b.wall((0.5,-3.5),(4,-3.5))
+    b.wall((7,0),(7,-3.5)); b.wall((10.5,0),(10.5,-3.5)); b.wall((7,-3.5),(10.5,-3.5))
+    b.wall((3.5,1.5),(3.5,5)); b.wall((7,1.5),(7,5)); b.wall((3.5,5),(7,5))
+    b.wall((9.5,1.5),(9.5,5)); b.wall((13,1.5),(13,5)); b.wall((9.5,5),(13,5))
+    b.room("corridor",0,0,13,1.5); b.room("s1",0.5,-3.5,4,0); b.room("s2",7,-3.5,10.5,0); b.room("n1",3.5,1.5,7,5); b.room("n2",9.5,1.5,13,5)
+    b.obj("chair",1.0,-3.0,[0.5,0.5,0.9]); b.obj("tvmonitor",3.5,-3.3,[1.0,0.2,1.4]); b.obj("bed",9.5,-2.5,[1.4,2.0,0.6])
+    b.obj("sofa",6.5,4.3,[0.8,1.8,0.8]); b.obj("pottedplant",4,4.5,[0.5,0.5,1.1]); b.obj("refrigerator",12.5,4.5,[0.7,0.7,1.8]); b.obj("sink",10.2,4.6,[0.9,0.6,0.9])
+    b.path = [[0.8,0.75],[2.45,0.75],[2.45,-2],[1.5,-2.5],[3,-2.5],[2.45,-1],[2.45,0.75],[5.45,0.75],[5.45,3],[4.5,3.5],[6,3.8],[5.45,3],[5.45,0.75],
+              [8.95,0.75],[8.95,-2],[8,-2.8],[9.8,-1.5],[8.95,-1],[8.95,0.75],[11.45,0.75],[11.45,3],[10.5,3.8],[12,3],[11.45,2.5],[11.45,0.75],[1,0.75]]
+    return b
+
+
 if __name__ == "__main__":
     folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "assets", "worlds")
-    for builder in (demo(), l_shape(), ring()):
+    for builder in (demo(), l_shape(), ring(), suite(), t_junction(), hall(), small_rooms()):
         builder.write(folder)

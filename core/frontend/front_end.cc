@@ -71,17 +71,23 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
   }
   std::vector<frontend_internal::ObjectCandidate> candidates;
   for (const Detection& d : detections) {
-    if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, s.options.objects)) {
+    std::vector<const Detection*> others;
+    for (const Detection& o : detections) {
+      if (&o != &d && o.score >= s.options.objects.min_score) others.push_back(&o);
+    }
+    if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, others,
+                                                        s.options.objects)) {
       candidates.push_back(std::move(*c));
     }
   }
   for (const auto& candidate : candidates) {
+    if (!candidate.measurable) continue;
     std::vector<const frontend_internal::ObjectCandidate*> occluders;
     for (const auto& other : candidates) {
       if (&other != &candidate && other.front < candidate.front - 0.1) occluders.push_back(&other);
     }
     if (auto m = frontend_internal::MeasureObject(s.frame, candidate, occluders,
-                                                  s.sensor.camera_in_base.translation(), s.options.objects)) {
+                                                  s.sensor, s.options.objects)) {
       for (const WallMeasurement& w : out.walls) m->beyond_wall = m->beyond_wall || SeenThrough(w, m->position);
       out.objects.push_back(std::move(*m));
     }

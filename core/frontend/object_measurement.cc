@@ -21,16 +21,10 @@ bool InBox(const Detection& box, int u, int v) {
 std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Detection& box,
                                                    const CameraIntrinsics& camera,
                                                    const std::vector<WallMeasurement>& walls,
+                                                   const std::vector<const Detection*>& others,
                                                    const ObjectMeasurementOptions& options) {
   if (box.score < options.min_score) return std::nullopt;
   const int width = static_cast<int>(frame.cloud.width), height = static_cast<int>(frame.cloud.height);
-  // A box cut by the image border shows part of the object: its points would place the object
-  // off-centre. Not in the paper.
-  const double border = options.border_margin_px;
-  if (box.x_min < border || box.y_min < border || box.x_max > width - 1 - border ||
-      box.y_max > height - 1 - border) {
-    return std::nullopt;
-  }
   if (box.x_max - box.x_min < options.min_box_px || box.y_max - box.y_min < options.min_box_px) {
     return std::nullopt;
   }
@@ -40,11 +34,20 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
   const double margin_v = 0.3 * options.box_margin * (box.y_max - box.y_min);
   ObjectCandidate c;
   c.box = box;
+  // A box cut by the left or right image border shows part of the object's width: its points
+  // would place the object off-centre. A box cut at the bottom or the top still spans the
+  // object's width (a near object's foot or a tall one's top leaves the view): it is measured,
+  // without reading the top it may not show. Not in the paper.
+  const double border = options.border_margin_px;
+  c.measurable = box.x_min >= border && box.x_max <= width - 1 - border;
+  c.top_cut = box.y_min < border;
+  c.bottom_cut = box.y_max > height - 1 - border;
   c.u0 = std::clamp(static_cast<int>(std::ceil(box.x_min + margin_u)), 0, width - 1);
   c.u1 = std::clamp(static_cast<int>(std::floor(box.x_max - margin_u)), 0, width - 1);
   c.v0 = std::clamp(static_cast<int>(std::ceil(box.y_min + margin_v)), 0, height - 1);
   c.v1 = std::clamp(static_cast<int>(std::floor(box.y_max - margin_v)), 0, height - 1);
   if (c.u1 < c.u0 || c.v1 < c.v0) return std::nullopt;
+  std::vector<double> own_depths;
   for (int v = c.v0; v <= c.v1; v += options.pixel_step) {
     for (int u = c.u0; u <= c.u1; u += options.pixel_step) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
@@ -58,14 +61,19 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
       if (on_wall) continue;
       c.pixels.push_back(i);
       c.depths.push_back(frame.depth_m[i]);
+      bool shared = false;
+      for (const Detection* o : others) shared = shared || InBox(*o, u, v);
+      if (!shared) own_depths.push_back(frame.depth_m[i]);
     }
   }
   if (static_cast<int>(c.pixels.size()) < options.min_points) return std::nullopt;
-  // The front face: a low percentile of the depths (robust to a few stray nearer points).
+  // The front face: a low percentile of the depths (robust to a few stray nearer points), read
+  // where no other box overlaps when enough of the box is its own: a chair before a table
+  // would otherwise give the table the chair's front.
   std::vector<double> depths(c.depths.begin(), c.depths.end());
-  c.front = Percentile(depths, 0.1);
+  c.front = Percentile(static_cast<int>(own_depths.size()) >= options.min_points ? own_depths : depths, 0.1);
   // Far away, depth noise grows and the object's back may lie beyond the sensor's range.
-  if (c.front > options.max_distance_m) return std::nullopt;
+  c.measurable = c.measurable && c.front <= options.max_distance_m;
   c.width_m = (box.x_max - box.x_min) * c.front / camera.fx;
   // The cuboid behind the front face, deep enough for an object seen end-on.
   c.depth_m = std::clamp(2.0 * c.width_m, options.min_cuboid_depth_m, options.max_cuboid_depth_m);
@@ -75,18 +83,25 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
 bool ObjectCandidate::Claims(std::size_t pixel, int width, float depth) const {
   const int u = static_cast<int>(pixel % static_cast<std::size_t>(width));
   const int v = static_cast<int>(pixel / static_cast<std::size_t>(width));
-  return InBox(box, u, v) && depth >= front - 0.05 && depth <= front + depth_m;
+  // A detector's box sides are only known to a few pixels: the object's fringe outside its box
+  // is still its own, not the farther object's behind it.
+  Detection grown = box;
+  const double grow_u = 2.0 + 0.1 * (box.x_max - box.x_min), grow_v = 2.0 + 0.1 * (box.y_max - box.y_min);
+  grown.x_min -= grow_u, grown.x_max += grow_u, grown.y_min -= grow_v, grown.y_max += grow_v;
+  return InBox(grown, u, v) && depth >= front - 0.05 && depth <= front + depth_m;
 }
 
 std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectCandidate& candidate,
                                                const std::vector<const ObjectCandidate*>& occluders,
-                                               const Eigen::Vector3d& camera_position,
+                                               const SensorSetup& sensor,
                                                const ObjectMeasurementOptions& options) {
+  const Eigen::Vector3d camera_position = sensor.camera_in_base.translation();
   const int width = static_cast<int>(frame.cloud.width);
-  // Something nearer just beside the box (a door frame, a wall's end) hides part of the object,
-  // which would pull its centre sideways, as the image border does. Not in the paper.
-  // Columns from just inside each side of the box to a little outside it are probed, since the
-  // box's sides are only known to a few pixels.
+  // Something nearer just beside the box (a door frame, a wall's end, another object) hides part
+  // of the object, which would pull its centre sideways, as the image border does; a detector's
+  // box may show only the visible part. Not in the paper. Columns from just inside each side of
+  // the box to a little outside it are probed, since the box's sides are only known to a few
+  // pixels. A nearer object inside the box is left out below instead.
   const int probe = std::max(3, width / 60);
   for (const int side : {-1, 1}) {
     const double edge = side < 0 ? candidate.box.x_min : candidate.box.x_max;
@@ -97,9 +112,7 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
       for (int v = candidate.v0; v <= candidate.v1; ++v, ++rows) {
         const std::size_t i = static_cast<std::size_t>(v) * width + u;
         const float z = frame.depth_m[i];
-        bool detected = false;  // a detected object in front is fine: its points are left out
-        for (const ObjectCandidate* o : occluders) detected = detected || o->Claims(i, width, z);
-        nearer += z > 0.0f && z < candidate.front - 0.15 && !detected;
+        nearer += z > 0.0f && z < candidate.front - 0.15;
       }
       if (rows > 0 && nearer > 0.3 * rows) return std::nullopt;
     }
@@ -145,7 +158,8 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   }
   double centre_along = 0.0, object_depth = 0.0;
   // The top is only read where the camera looks down on it steeply enough for it to span rows.
-  const double top_depth = (camera_position.z() - top) / near > 0.05 && top_along.size() >= 15
+  const double top_depth = !candidate.top_cut && (camera_position.z() - top) / near > 0.05 &&
+                                   top_along.size() >= 15
                                ? Percentile(top_along, 0.97) - Percentile(top_along, 0.03)
                                : 0.0;
   if (top_depth >= 0.15) {
@@ -158,7 +172,19 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
     object_depth = std::clamp(candidate.width_m, options.min_cuboid_depth_m, options.max_guessed_depth_m);
     centre_along = near + 0.5 * object_depth;
   }
-  const Eigen::Vector2d centre = camera_xy + centre_along * view + Percentile(across, 0.5) * side;
+  // Sideways, the centre lies on the bearing of the box's middle column, which a detected object
+  // hiding part of this one inside its box does not move, unlike the points' median.
+  const CameraIntrinsics& camera = sensor.camera;
+  const double u_mid = 0.5 * (candidate.box.x_min + candidate.box.x_max);
+  const double v_mid = 0.5 * (candidate.box.y_min + candidate.box.y_max);
+  const Eigen::Vector3d ray = sensor.camera_in_base.linear() *
+                              Eigen::Vector3d((u_mid - camera.cx) / camera.fx, (v_mid - camera.cy) / camera.fy, 1.0);
+  Eigen::Vector2d bearing = ray.head<2>();
+  Eigen::Vector2d centre = camera_xy + centre_along * view + Percentile(across, 0.5) * side;
+  if (bearing.norm() > 1e-6 && bearing.normalized().dot(view) > 0.5) {
+    bearing.normalize();
+    centre = camera_xy + (centre_along / bearing.dot(view)) * bearing;
+  }
 
   Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
   for (const auto& p : inside) spread += (p - centroid) * (p - centroid).transpose();
@@ -182,6 +208,13 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   // dimensions, no correlation.
   const Eigen::Vector2d dimensions = 2.0 * covariance.diagonal().cwiseSqrt();
   m.rigid_covariance = (2.0 * dimensions).asDiagonal();
+  // A box cut at the top or bottom shows the object only in part, and a near one at that: its
+  // centre is placed less surely than from a whole view (off by 0.1 to 0.2 m in simulated
+  // runs). It still finds and maps objects seen only from close by, but weighs little in the
+  // optimisation. Not in the paper.
+  if (candidate.top_cut || candidate.bottom_cut) {
+    m.point_covariance *= options.cut_box_sigma_scale * options.cut_box_sigma_scale;
+  }
   return m;
 }
 

@@ -595,7 +595,8 @@ void RoomSlam::Finish() {
 MapSnapshot RoomSlam::Snapshot() const {
   MapSnapshot snapshot = impl_->map.Snapshot(
       impl_->current_room, impl_->options.backend.graph == "global" ? "RoomSLAM front-end, one global graph"
-                                                                     : "RoomSLAM (per-room graphs)");
+                                                                     : "RoomSLAM (per-room graphs)",
+      impl_->options.association.min_object_observations);
   snapshot.loop_closures = impl_->loop_closures;
   return snapshot;
 }

@@ -124,7 +124,7 @@ void SlamMap::RecentrePriors() {
   for (Object& object : objects) object.prior = object.position;
 }
 
-MapSnapshot SlamMap::Snapshot(int current_room, const std::string& method) const {
+MapSnapshot SlamMap::Snapshot(int current_room, const std::string& method, int min_object_observations) const {
   MapSnapshot snapshot;
   snapshot.method = method;
   snapshot.current_room = current_room;
@@ -142,7 +142,7 @@ MapSnapshot SlamMap::Snapshot(int current_room, const std::string& method) const
     snapshot.rooms.push_back(r);
   }
   for (const Object& object : objects) {
-    if (object.room < 0) continue;
+    if (object.room < 0 || object.observations < min_object_observations) continue;
     snapshot.objects.push_back(
         {object.id, object.class_name, object.position, object.room, object.observations});
   }

@@ -106,7 +106,8 @@ class SlamMap {
   // The signed distance of a point from wall k, positive towards the room's inside.
   double InwardDistance(const Room& room, int k, const Eigen::Vector2d& point) const;
 
-  MapSnapshot Snapshot(int current_room, const std::string& method) const;
+  // Objects observed fewer than `min_object_observations` times are left out.
+  MapSnapshot Snapshot(int current_room, const std::string& method, int min_object_observations = 1) const;
 
   // Ends the current visit of a room: the measurements of its keyframes are folded into their
   // landmarks' priors (information J^T Q^-1 J at the current estimates, with eq. (1) and (2)'s

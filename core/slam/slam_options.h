@@ -40,7 +40,8 @@ struct ObjectMeasurementOptions {       // paper, Section III-C
   double min_cuboid_depth_m = 0.4;      // the cuboid behind the box's front face is twice as deep
   double max_cuboid_depth_m = 1.5;      // as the box is wide, within these bounds
   double max_guessed_depth_m = 0.8;     // an object showing one face is taken this deep at most
-  double border_margin_px = 4.0;        // boxes this close to the image border are cut: skipped
+  double border_margin_px = 4.0;        // boxes this close to the left or right border: skipped
+  double cut_box_sigma_scale = 10.0;    // boxes cut at the top or bottom: their sigma times this
   double min_box_px = 8.0;              // narrower or lower boxes are skipped
   double max_distance_m = 4.0;          // objects whose front is farther are skipped
   int min_points = 25;
@@ -86,6 +87,9 @@ struct AssociationOptions {             // paper, Section III-G
   double object_chi2 = 5.99;            // chi2(2, 0.95)
   double wall_rho_m = 0.2;
   double wall_theta_deg = 25.0;
+  // Objects seen fewer times stay in the graph but out of the map (a stray measurement is not
+  // an object). Not in the paper.
+  int min_object_observations = 2;
 };
 
 struct BackEndOptions {                 // paper, Section III-I

@@ -85,12 +85,8 @@ TEST(WallDetector, IsRepeatable) {
   for (std::size_t i = 0; i < wa.size(); ++i) EXPECT_EQ(wa[i].line.rho, wb[i].line.rho);
 }
 
-TEST(ObjectMeasurement, PlacesTheChairNearItsCentreWithBothCovariances) {
-  const World world = Room();
-  const SensorSetup sensor = Sensor();
-  const Pose2 pose(0.6, 1.2, 0.0);  // the chair is 2.9 m straight ahead, wholly in view
-  const Rendered r = Render(world, sensor, pose);
-  // The box of the chair's pixels, as the simulator's detector gives it.
+// The box of the chair's pixels, as the simulator's detector gives it.
+Detection ChairBox(const Rendered& r) {
   Detection box{"chair", 0.9, 1e9, 1e9, -1e9, -1e9};
   for (int v = 0; v < r.truth.height; ++v) {
     for (int u = 0; u < r.truth.width; ++u) {
@@ -99,6 +95,15 @@ TEST(ObjectMeasurement, PlacesTheChairNearItsCentreWithBothCovariances) {
       box.y_min = std::min<double>(box.y_min, v), box.y_max = std::max<double>(box.y_max, v);
     }
   }
+  return box;
+}
+
+TEST(ObjectMeasurement, PlacesTheChairNearItsCentreWithBothCovariances) {
+  const World world = Room();
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(0.6, 1.2, 0.0);  // the chair is 2.9 m straight ahead, wholly in view
+  const Rendered r = Render(world, sensor, pose);
+  const Detection box = ChairBox(r);
   FrontEnd front_end(SlamOptions{}, sensor);
   const FrontEndOutput out = front_end.Process(r.depth, r.color, {box});
   ASSERT_EQ(out.objects.size(), 1u);
@@ -114,6 +119,24 @@ TEST(ObjectMeasurement, PlacesTheChairNearItsCentreWithBothCovariances) {
   Detection cut = box;
   cut.x_min = 0;
   EXPECT_TRUE(front_end.Process(r.depth, r.color, {cut}).objects.empty());
+}
+
+TEST(ObjectMeasurement, MeasuresANearChairWhoseFootLeavesTheView) {
+  const World world = Room();
+  const SensorSetup sensor = Sensor();
+  // 1.4 m from the chair the camera, 1 m up and level, sees the floor only from 2.2 m on: the
+  // chair's box is cut at the bottom of the image but spans its width.
+  const Pose2 pose(2.1, 1.3, 0.0);
+  const Rendered r = Render(world, sensor, pose);
+  const Detection box = ChairBox(r);
+  ASSERT_GE(box.y_max, r.truth.height - 1);
+  ASSERT_GT(box.x_min, 10);
+  ASSERT_LT(box.x_max, r.truth.width - 11);
+  FrontEnd front_end(SlamOptions{}, sensor);
+  const FrontEndOutput out = front_end.Process(r.depth, r.color, {box});
+  ASSERT_EQ(out.objects.size(), 1u);
+  const Eigen::Vector2d truth = pose.inverse() * Eigen::Vector2d(3.5, 1.2);
+  EXPECT_LT((out.objects[0].position - truth).norm(), 0.1) << out.objects[0].position.transpose();
 }
 
 }  // namespace

@@ -84,5 +84,25 @@ TEST(Corridor, TwoRealParallelWallsCloseTogether) {
   EXPECT_FALSE(CorridorWalls(map, map.rooms[corridor], LoopClosureOptions{}));
 }
 
+TEST(MapSnapshot, LeavesOutObjectsSeenTooFewTimes) {
+  SlamMap map;
+  const Pose2 robot(1.0, 1.0, 0.0);
+  const int wall = map.AddWall(WallInWorldFrame({1.0, 0.0}, robot), true);
+  const int room = CreateRoom(&map, robot, wall, RoomOptions{});
+  for (const int seen : {1, 2, 5}) {
+    Object object;
+    object.id = static_cast<int>(map.objects.size());
+    object.class_name = "chair";
+    object.room = room;
+    object.observations = seen;
+    map.objects.push_back(object);
+  }
+  EXPECT_EQ(map.Snapshot(room, "test").objects.size(), 3u);
+  const MapSnapshot snapshot = map.Snapshot(room, "test", 2);
+  ASSERT_EQ(snapshot.objects.size(), 2u);
+  EXPECT_EQ(snapshot.objects[0].observations, 2);
+  EXPECT_EQ(snapshot.objects[1].observations, 5);
+}
+
 }  // namespace
 }  // namespace roomslam

@@ -69,10 +69,11 @@ TEST(World, MissingFileIsAnInputError) {
 }
 
 TEST(World, BundledWorldsParseAndHaveRoomsObjectsAndPaths) {
-  for (const char* name : {"worlds/demo.json", "worlds/l_shape.json", "worlds/ring.json"}) {
+  for (const char* name : {"worlds/demo.json", "worlds/l_shape.json", "worlds/ring.json", "worlds/suite.json",
+                           "worlds/t_junction.json", "worlds/hall.json", "worlds/small_rooms.json"}) {
     const World world = ParseWorld(std::string(BundledAsset(name)), name);
-    EXPECT_GE(world.rooms.size(), 4u) << name;
-    EXPECT_GE(world.objects.size(), 8u) << name;
+    EXPECT_GE(world.rooms.size(), 3u) << name;
+    EXPECT_GE(world.objects.size(), 6u) << name;
     EXPECT_GE(world.path.size(), 10u) << name;
   }
 }

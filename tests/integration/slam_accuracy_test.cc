@@ -28,7 +28,7 @@ void PrintTo(const Scenario& scenario, std::ostream* out) { *out << scenario.nam
 
 std::vector<Scenario> Scenarios() {
   std::vector<Scenario> scenarios;
-  for (const char* name : {"demo", "l_shape", "ring"}) {
+  for (const char* name : {"demo", "l_shape", "ring", "suite", "t_junction", "hall", "small_rooms"}) {
     const std::string asset = std::string("worlds/") + name + ".json";
     scenarios.push_back({name, ParseWorld(std::string(BundledAsset(asset)), asset)});
   }

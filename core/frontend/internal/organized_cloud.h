@@ -49,20 +49,25 @@ struct ObjectCandidate {
   double front = 0.0;                  // optical-axis depth of the front face
   double width_m = 0.0;                // the box's width at the front
   double depth_m = 0.0;                // the cuboid's depth
+  // Not measured (cut by a side of the image, or too far) but still an object: its points are
+  // kept out of the boxes of objects behind it.
+  bool measurable = true;
+  bool top_cut = false;                // the box reaches the image's top: the top is not seen
+  bool bottom_cut = false;             // the box reaches the image's bottom
   // Whether a pixel at `depth` lies in this candidate's box and cuboid.
   bool Claims(std::size_t pixel, int width, float depth) const;
 };
 std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Detection& box,
                                                    const CameraIntrinsics& camera,
                                                    const std::vector<WallMeasurement>& walls,
+                                                   const std::vector<const Detection*>& others,
                                                    const ObjectMeasurementOptions& options);
 
 // Then the measurement: the points inside the cuboid not claimed by a nearer candidate
 // (`occluders`), projected to the floor; the point and rigid-body covariances.
-// `camera_position` is in the base frame.
 std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectCandidate& candidate,
                                                const std::vector<const ObjectCandidate*>& occluders,
-                                               const Eigen::Vector3d& camera_position,
+                                               const SensorSetup& sensor,
                                                const ObjectMeasurementOptions& options);
 
 }  // namespace roomslam::frontend_internal
