@@ -85,10 +85,9 @@ bool ObjectCandidate::Claims(std::size_t pixel, int width, float depth) const {
   const int v = static_cast<int>(pixel / static_cast<std::size_t>(width));
   // A detector's box sides are only known to a few pixels: the object's fringe outside its box
   // is still its own, not the farther object's behind it.
-  Detection grown = box;
   const double grow_u = 2.0 + 0.1 * (box.x_max - box.x_min), grow_v = 2.0 + 0.1 * (box.y_max - box.y_min);
-  grown.x_min -= grow_u, grown.x_max += grow_u, grown.y_min -= grow_v, grown.y_max += grow_v;
-  return InBox(grown, u, v) && depth >= front - 0.05 && depth <= front + depth_m;
+  return u >= box.x_min - grow_u && u <= box.x_max + grow_u && v >= box.y_min - grow_v &&
+         v <= box.y_max + grow_v && depth >= front - 0.05 && depth <= front + depth_m;
 }
 
 std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectCandidate& candidate,
