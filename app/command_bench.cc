@@ -23,6 +23,7 @@
 #include "core/pipeline/run.h"
 #include "core/sim/simulator.h"
 #include "core/sim/world_generator.h"
+#include "core/slam/room_graph.h"
 #include "core/slam/room_slam.h"
 
 namespace roomslam::app {
@@ -39,6 +40,7 @@ struct Measured {
   double frontend_total_ms = 0.0;
   double wall_seconds = 0.0;
   int largest_nodes = 0, largest_edges = 0;
+  double chi2_per_dof = 0.0;  // the whole graph at the final estimate (0: no graph)
   long peak_rss_kb = 0;
   bool ok = false;
 };
@@ -49,10 +51,13 @@ Measured Measure(const fs::path& sequence_folder, const std::string& estimator, 
   std::unique_ptr<Estimator> run;
   SlamOptions options;
   options.backend.graph = graph;
+  RoomSlam* slam = nullptr;
   if (estimator == "odometry") {
     run = std::make_unique<OdometryEstimator>();
   } else {
-    run = std::make_unique<RoomSlam>(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
+    auto room_slam = std::make_unique<RoomSlam>(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
+    slam = room_slam.get();
+    run = std::move(room_slam);
   }
   const auto start = Clock::now();
   const RunResult result = RunEstimator(sequence, run.get());
@@ -71,6 +76,7 @@ Measured Measure(const fs::path& sequence_folder, const std::string& estimator, 
   if (!sequence.groundtruth().empty()) {
     m.ate_m = ComputeAte(sequence.groundtruth(), TrajectoryInGroundTruthFrame(result, sequence.sensor())).rmse;
   }
+  if (slam) m.chi2_per_dof = EvaluateWholeGraph(slam->map(), options).Chi2PerDegreeOfFreedom();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   m.peak_rss_kb = usage.ru_maxrss;
@@ -108,9 +114,12 @@ Measured MeasureInChild(const fs::path& sequence, const std::string& estimator, 
 
 std::string Row(const std::string& name, const Measured& m) {
   char line[512];
-  std::snprintf(line, sizeof(line), "| %s | %.4f m | %.0f ms | %.3f ms | %.2f ms | %d / %d | %.0f | %.1f MB |\n",
+  char chi2[32] = "-";
+  if (m.chi2_per_dof > 0.0) std::snprintf(chi2, sizeof(chi2), "%.3f", m.chi2_per_dof);
+  std::snprintf(line, sizeof(line), "| %s | %.4f m | %.0f ms | %.3f ms | %.2f ms | %d / %d | %s | %.0f | %.1f MB |\n",
                 name.c_str(), m.ate_m, m.backend_total_ms, m.backend_per_frame_ms, m.backend_per_optimisation_ms,
-                m.largest_nodes, m.largest_edges, m.frames / std::max(1e-9, m.wall_seconds), m.peak_rss_kb / 1024.0);
+                m.largest_nodes, m.largest_edges, chi2, m.frames / std::max(1e-9, m.wall_seconds),
+                m.peak_rss_kb / 1024.0);
   return line;
 }
 
@@ -161,8 +170,8 @@ Command AddBenchCommand(CLI::App& parent) {
               report += line;
             }
             report += "| " + sequence.filename().string() +
-                      " | ATE | back-end total | back-end per frame | per optimisation | largest graph (nodes / edges) | frames per second | peak memory |\n";
-            report += "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+                      " | ATE | back-end total | back-end per frame | per optimisation | largest graph (nodes / edges) | chi2 / dof | frames per second | peak memory |\n";
+            report += "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
             const Measured odometry = MeasureInChild(sequence, "odometry", "room");
             const Measured room = MeasureInChild(sequence, "roomslam", "room");
             const Measured global = MeasureInChild(sequence, "roomslam", "global");

@@ -1,14 +1,18 @@
 #!/usr/bin/env bash
-# Simulates each bundled world (320x240, 10 Hz, default noise, seed 1), runs RoomSLAM on it and
-# prints the README's accuracy table. Usage: scripts/accuracy_table.sh [work folder]
+# Simulates each bundled world (10 Hz, default noise, seed 1) at an image size (320x240 unless
+# told), runs RoomSLAM on it and prints the README's accuracy table.
+# Usage: scripts/accuracy_table.sh [WIDTHxHEIGHT] [work folder]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="$root/build/bin/roomslam"
-work="${1:-$(mktemp -d)}"
+size="${1:-320x240}"
+width="${size%x*}"
+height="${size#*x}"
+work="${2:-$(mktemp -d)}"
 echo "| world | frames | path | odometry ATE | RoomSLAM ATE | rooms (true) | worst overlap | objects | median object error | duplicates |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for world in demo l_shape ring suite t_junction hall small_rooms; do
-  sim=$("$bin" simulate "$root/assets/worlds/$world.json" -o "$work/$world" --width 320 --height 240 --rate 10)
+  sim=$("$bin" simulate "$root/assets/worlds/$world.json" -o "$work/$world" --width "$width" --height "$height" --rate 10)
   out=$("$bin" run "$work/$world" -o "$work/$world-out")
   frames=$(sed -E 's/simulated ([0-9]+) frames \(([0-9.]+) m.*/\1/' <<<"$sim")
   length=$(sed -E 's/simulated ([0-9]+) frames \(([0-9.]+) m.*/\2/' <<<"$sim")

@@ -38,7 +38,7 @@ roomslam_add_test(core_sim_test LABEL core
   LIBS roomslam::core)
 roomslam_add_test(core_eval_test LABEL core
   SOURCES core/trajectory_error_test.cc core/map_evaluation_test.cc core/g2o_export_test.cc
-  LIBS roomslam::core)
+  LIBS roomslam::core Ceres::ceres)
 roomslam_add_test(render_test LABEL render
   SOURCES render/floorplan_test.cc render/svg_test.cc render/scene_test.cc
           render/floorplan_baseline_test.cc

@@ -20,6 +20,14 @@ bool SeenThrough(const WallMeasurement& wall, const Eigen::Vector2d& point) {
   return s > 0.0 && s < (wall.to - wall.from).norm();
 }
 
+// The fraction of box a's area that box b covers.
+double Overlap(const Detection& a, const Detection& b) {
+  const double w = std::min(a.x_max, b.x_max) - std::max(a.x_min, b.x_min);
+  const double h = std::min(a.y_max, b.y_max) - std::max(a.y_min, b.y_min);
+  const double area = (a.x_max - a.x_min) * (a.y_max - a.y_min);
+  return w > 0.0 && h > 0.0 && area > 0.0 ? w * h / area : 0.0;
+}
+
 }  // namespace
 
 struct FrontEnd::Impl {
@@ -59,7 +67,7 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
       }
     }
   }
-  out.walls = frontend_internal::DetectWalls(s.frame, s.mask, s.options.walls);
+  out.walls = frontend_internal::DetectWalls(s.frame, s.mask, s.sensor.camera, s.options.walls);
   // A wall that reaches past another wall's line (a corner is where a wall should end) or is
   // seen through a gap in it bounds another room.
   for (WallMeasurement& w : out.walls) {
@@ -78,6 +86,19 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
     if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, others,
                                                         s.options.objects)) {
       candidates.push_back(std::move(*c));
+    }
+  }
+  // A box lying within another box, whose front could only be read where the other box overlaps
+  // it, shows the other object's front if both fronts agree: a chair behind a table whose box
+  // covers it would be placed at the table's front edge. Its front is not known: not measured.
+  // Not in the paper.
+  for (auto& candidate : candidates) {
+    if (candidate.front_from_own) continue;
+    for (const auto& other : candidates) {
+      if (&other != &candidate && other.front_from_own && std::fabs(other.front - candidate.front) < 0.15 &&
+          Overlap(candidate.box, other.box) > 0.5) {
+        candidate.measurable = false;
+      }
     }
   }
   for (const auto& candidate : candidates) {

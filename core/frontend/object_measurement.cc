@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/frontend/internal/organized_cloud.h"
 
@@ -16,6 +17,8 @@ bool InBox(const Detection& box, int u, int v) {
   return u >= box.x_min && u <= box.x_max && v >= box.y_min && v <= box.y_max;
 }
 
+constexpr double kDegree = std::numbers::pi / 180.0;
+
 }  // namespace
 
 std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Detection& box,
@@ -25,20 +28,20 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
                                                    const ObjectMeasurementOptions& options) {
   if (box.score < options.min_score) return std::nullopt;
   const int width = static_cast<int>(frame.cloud.width), height = static_cast<int>(frame.cloud.height);
-  if (box.x_max - box.x_min < options.min_box_px || box.y_max - box.y_min < options.min_box_px) {
-    return std::nullopt;
-  }
+  const double min_box = camera.PixelsForAngle(options.min_box_deg * kDegree);
+  if (box.x_max - box.x_min < min_box || box.y_max - box.y_min < min_box) return std::nullopt;
   // The box's inner part: its jittered sides and the background around the object stay out.
   // Little is trimmed at the top, where the far part of a table or bench top appears.
   const double margin_u = options.box_margin * (box.x_max - box.x_min);
   const double margin_v = 0.3 * options.box_margin * (box.y_max - box.y_min);
   ObjectCandidate c;
   c.box = box;
+  c.border_px = camera.PixelsForAngle(options.border_margin_deg * kDegree);
   // A box cut by the left or right image border shows part of the object's width: its points
   // would place the object off-centre. A box cut at the bottom or the top still spans the
   // object's width (a near object's foot or a tall one's top leaves the view): it is measured,
   // without reading the top it may not show. Not in the paper.
-  const double border = options.border_margin_px;
+  const double border = c.border_px;
   c.measurable = box.x_min >= border && box.x_max <= width - 1 - border;
   c.top_cut = box.y_min < border;
   c.bottom_cut = box.y_max > height - 1 - border;
@@ -48,8 +51,11 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
   c.v1 = std::clamp(static_cast<int>(std::floor(box.y_max - margin_v)), 0, height - 1);
   if (c.u1 < c.u0 || c.v1 < c.v0) return std::nullopt;
   std::vector<double> own_depths;
-  for (int v = c.v0; v <= c.v1; v += options.pixel_step) {
-    for (int u = c.u0; u <= c.u1; u += options.pixel_step) {
+  // A grid of a fixed angular spacing: the count of points, and so min_points, means the same
+  // at any image size.
+  const int step = std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(options.sample_spacing_deg * kDegree))));
+  for (int v = c.v0; v <= c.v1; v += step) {
+    for (int u = c.u0; u <= c.u1; u += step) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
       if (frame.depth_m[i] <= 0.0f) continue;
       const auto& p = frame.cloud.points[i];
@@ -71,7 +77,8 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
   // where no other box overlaps when enough of the box is its own: a chair before a table
   // would otherwise give the table the chair's front.
   std::vector<double> depths(c.depths.begin(), c.depths.end());
-  c.front = Percentile(static_cast<int>(own_depths.size()) >= options.min_points ? own_depths : depths, 0.1);
+  c.front_from_own = static_cast<int>(own_depths.size()) >= options.min_points;
+  c.front = Percentile(c.front_from_own ? own_depths : depths, 0.1);
   // Far away, depth noise grows and the object's back may lie beyond the sensor's range.
   c.measurable = c.measurable && c.front <= options.max_distance_m;
   c.width_m = (box.x_max - box.x_min) * c.front / camera.fx;
@@ -83,9 +90,10 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
 bool ObjectCandidate::Claims(std::size_t pixel, int width, float depth) const {
   const int u = static_cast<int>(pixel % static_cast<std::size_t>(width));
   const int v = static_cast<int>(pixel / static_cast<std::size_t>(width));
-  // A detector's box sides are only known to a few pixels: the object's fringe outside its box
-  // is still its own, not the farther object's behind it.
-  const double grow_u = 2.0 + 0.1 * (box.x_max - box.x_min), grow_v = 2.0 + 0.1 * (box.y_max - box.y_min);
+  // A detector's box sides are only known to a few pixels (about the border margin): the
+  // object's fringe outside its box is still its own, not the farther object's behind it.
+  const double grow_u = 0.5 * border_px + 0.1 * (box.x_max - box.x_min);
+  const double grow_v = 0.5 * border_px + 0.1 * (box.y_max - box.y_min);
   return u >= box.x_min - grow_u && u <= box.x_max + grow_u && v >= box.y_min - grow_v &&
          v <= box.y_max + grow_v && depth >= front - 0.05 && depth <= front + depth_m;
 }

@@ -97,9 +97,12 @@ bool Near(const WallLine& a, const WallLine& b, const WallDetectorOptions& optio
 }  // namespace
 
 std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<std::uint8_t>& mask,
-                                         const WallDetectorOptions& options) {
+                                         const CameraIntrinsics& camera, const WallDetectorOptions& options) {
   const auto& cloud = frame.cloud;
   const int height = static_cast<int>(cloud.height), width = static_cast<int>(cloud.width);
+  // Columns at a fixed angular spacing: a row yields as many points at 640x480 as at 320x240,
+  // so that min_inliers and the RANSAC iterations mean the same at any image size.
+  const int step = std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(options.column_spacing_deg * kDegree))));
   std::vector<RowLine> lines;
   for (int k = 0; k < options.rows_sampled; ++k) {
     const double fraction =
@@ -109,7 +112,7 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
                                              k / (options.rows_sampled - 1);
     const int v = std::clamp(static_cast<int>(std::lround(fraction * (height - 1))), 0, height - 1);
     std::vector<Eigen::Vector2d> points;
-    for (int u = 0; u < width; ++u) {
+    for (int u = 0; u < width; u += step) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
       const pcl::PointXYZRGB& p = cloud.points[i];
       if (!std::isfinite(p.x) || (!mask.empty() && mask[i])) continue;

@@ -1,5 +1,6 @@
 #include "core/io/g2o_export.h"
 
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +18,31 @@ void Append(std::string* out, const char* format, auto... values) {
   *out += line;
 }
 
+// A wall measurement as g2o's EDGE_SE2_LINE2D takes it: (theta, rho), g2o's order.
+struct G2oLine {
+  double theta = 0.0, rho = 0.0;
+};
+
+G2oLine G2oWallMeasurement(const WallObservation& observation) {
+  // roomslam compares the measurement with the prediction flipped to (-rho, theta + pi) when
+  // sign < 0 (core/slam/internal/residuals.h); g2o compares the unflipped prediction, so the
+  // measurement is flipped instead: the same residual up to the sign of its rho component.
+  if (observation.sign >= 0) return {WrapAngle(observation.measured.theta), observation.measured.rho};
+  return {WrapAngle(observation.measured.theta + std::numbers::pi), -observation.measured.rho};
+}
+
+Eigen::Matrix3d G2oOdometryInformation(const Pose2& motion, const Eigen::Vector3d& sigma) {
+  // roomslam's translation residual is R(a)^T (b - a) - u, g2o's is R(u)^T of that: the same
+  // cost needs the information rotated into the frame at the end of the measured motion.
+  const Eigen::Matrix2d rotation = Eigen::Rotation2Dd(motion.theta()).toRotationMatrix();
+  const Eigen::Matrix2d translation =
+      rotation.transpose() * sigma.head<2>().cwiseInverse().cwiseAbs2().asDiagonal() * rotation;
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
+  information.topLeftCorner<2, 2>() = translation;
+  information(2, 2) = 1.0 / (sigma[2] * sigma[2]);
+  return information;
+}
+
 }  // namespace
 
 std::string GraphToG2o(const SlamMap& map, const SlamOptions& options) {
@@ -24,17 +50,20 @@ std::string GraphToG2o(const SlamMap& map, const SlamOptions& options) {
   const int poses = static_cast<int>(map.keyframes.size());
   const int wall_base = poses;
   const int object_base = poses + static_cast<int>(map.walls.size());
+  // Full precision, so that g2o evaluates the graph at exactly roomslam's estimate.
   for (const Keyframe& kf : map.keyframes) {
-    Append(&out, "VERTEX_SE2 %d %.9g %.9g %.9g\n", kf.id, kf.pose.x(), kf.pose.y(), kf.pose.theta());
+    Append(&out, "VERTEX_SE2 %d %.17g %.17g %.17g\n", kf.id, kf.pose.x(), kf.pose.y(), kf.pose.theta());
   }
   for (const Wall& wall : map.walls) {
     if (!wall.real) continue;
-    const WallLine line = wall.line.Canonical();
-    Append(&out, "VERTEX_LINE2D %d %.9g %.9g\n", wall_base + wall.id, line.theta, line.rho);
+    // As estimated, not canonicalised: the observations' signs refer to this (rho, theta).
+    // The two -1 are g2o's ids of the segment's end points: none.
+    Append(&out, "VERTEX_LINE2D %d %.17g %.17g -1 -1\n", wall_base + wall.id, WrapAngle(wall.line.theta),
+           wall.line.rho);
   }
   for (const Object& object : map.objects) {
     if (object.room < 0) continue;
-    Append(&out, "VERTEX_XY %d %.9g %.9g\n", object_base + object.id, object.position.x(), object.position.y());
+    Append(&out, "VERTEX_XY %d %.17g %.17g\n", object_base + object.id, object.position.x(), object.position.y());
   }
   if (poses > 0) Append(&out, "FIX %d\n", 0);
   const double wall_rho_information = 1.0 / std::pow(options.walls.sigma_rho_m, 2);
@@ -43,20 +72,21 @@ std::string GraphToG2o(const SlamMap& map, const SlamOptions& options) {
     if (kf.id > 0) {
       const Keyframe& previous = map.keyframes[kf.id - 1];
       const Pose2 motion = previous.odometry.inverse() * kf.odometry;
-      const Eigen::Vector3d sigma = OdometrySigma(motion, options.motion);
-      Append(&out, "EDGE_SE2 %d %d %.9g %.9g %.9g %.9g 0 0 %.9g 0 %.9g\n", previous.id, kf.id, motion.x(), motion.y(),
-             motion.theta(), 1.0 / (sigma[0] * sigma[0]), 1.0 / (sigma[1] * sigma[1]), 1.0 / (sigma[2] * sigma[2]));
+      const Eigen::Matrix3d i = G2oOdometryInformation(motion, OdometrySigma(motion, options.motion));
+      Append(&out, "EDGE_SE2 %d %d %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", previous.id, kf.id,
+             motion.x(), motion.y(), motion.theta(), i(0, 0), i(0, 1), i(0, 2), i(1, 1), i(1, 2), i(2, 2));
     }
     for (const WallObservation& o : kf.walls) {
       if (!map.walls[o.wall].real) continue;
-      // g2o's Line2D measurement is (theta, rho) in the pose's frame, with rho's sign as measured.
-      Append(&out, "EDGE_SE2_LINE2D %d %d %.9g %.9g %.9g 0 %.9g\n", kf.id, wall_base + o.wall, o.measured.theta,
-             o.measured.rho, wall_theta_information, wall_rho_information);
+      const G2oLine z = G2oWallMeasurement(o);
+      Append(&out, "EDGE_SE2_LINE2D %d %d %.17g %.17g %.17g 0 %.17g\n", kf.id, wall_base + o.wall, z.theta, z.rho,
+             wall_theta_information, wall_rho_information);
     }
     for (const ObjectObservation& o : kf.objects) {
+      if (map.objects[o.object].room < 0) continue;
       const Eigen::Matrix2d information = o.covariance.inverse();
-      Append(&out, "EDGE_SE2_XY %d %d %.9g %.9g %.9g %.9g %.9g\n", kf.id, object_base + o.object, o.position.x(),
-             o.position.y(), information(0, 0), information(0, 1), information(1, 1));
+      Append(&out, "EDGE_SE2_XY %d %d %.17g %.17g %.17g %.17g %.17g\n", kf.id, object_base + o.object,
+             o.position.x(), o.position.y(), information(0, 0), information(0, 1), information(1, 1));
     }
   }
   return out;

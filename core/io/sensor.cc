@@ -11,6 +11,8 @@ namespace roomslam {
 using json_util::Json;
 using json_util::JsonNode;
 
+double CameraIntrinsics::PixelsForAngle(double radians) const { return fx * std::tan(radians); }
+
 Eigen::Isometry3d PoseFromXyzRpy(double x, double y, double z, double roll, double pitch,
                                  double yaw) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

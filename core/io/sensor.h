@@ -13,6 +13,9 @@ struct CameraIntrinsics {
   double fx = 525.0, fy = 525.0, cx = 319.5, cy = 239.5;
   int width = 640, height = 480;
   double depth_factor = 5000.0;
+  // The image distance, in pixels, that an angle at the camera spans near the optical axis: how
+  // thresholds stated as angles become pixels at any resolution.
+  double PixelsForAngle(double radians) const;
 };
 
 // Where the camera sits on the robot and what groundtruth.txt describes.

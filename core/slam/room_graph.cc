@@ -194,6 +194,53 @@ void GraphJob::Apply(SlamMap* map) const {
   for (const auto& [o, p] : data_->objects) map->objects[o].position = Eigen::Vector2d(p[0], p[1]);
 }
 
+double GraphFit::Chi2PerDegreeOfFreedom() const {
+  const int dof = DegreesOfFreedom();
+  return dof > 0 ? chi2 / dof : 0.0;
+}
+
+GraphFit EvaluateWholeGraph(const SlamMap& map, const SlamOptions& options) {
+  GraphFit fit;
+  auto add = [&](const double* residual, int size) {
+    for (int i = 0; i < size; ++i) fit.chi2 += residual[i] * residual[i];
+    fit.residuals += size;
+    ++fit.edges;
+  };
+  const double sigma_rho = options.walls.sigma_rho_m;
+  const double sigma_theta = options.walls.sigma_theta_deg * kDegree;
+  for (const Keyframe& kf : map.keyframes) {
+    const std::array<double, 3> pose{kf.pose.x(), kf.pose.y(), kf.pose.theta()};
+    if (kf.id > 0) {
+      const Keyframe& previous = map.keyframes[kf.id - 1];
+      const std::array<double, 3> before{previous.pose.x(), previous.pose.y(), previous.pose.theta()};
+      const Pose2 motion = previous.odometry.inverse() * kf.odometry;
+      double r[3];
+      backend::OdometryResidual(motion, OdometrySigma(motion, options.motion))(before.data(), pose.data(), r);
+      add(r, 3);
+    }
+    for (const WallObservation& o : kf.walls) {
+      const Wall& wall = map.walls[o.wall];
+      if (!wall.real) continue;
+      const std::array<double, 2> line{wall.line.rho, wall.line.theta};
+      double r[2];
+      backend::WallResidual(o.measured, o.sign, sigma_rho, sigma_theta)(pose.data(), line.data(), r);
+      add(r, 2);
+    }
+    for (const ObjectObservation& o : kf.objects) {
+      const Object& object = map.objects[o.object];
+      if (object.room < 0) continue;
+      double r[2];
+      backend::ObjectResidual(o.position, o.covariance)(pose.data(), object.position.data(), r);
+      add(r, 2);
+    }
+  }
+  int walls = 0, objects = 0;
+  for (const Wall& wall : map.walls) walls += wall.real;
+  for (const Object& object : map.objects) objects += object.room >= 0;
+  fit.parameters = 3 * std::max(0, static_cast<int>(map.keyframes.size()) - 1) + 2 * walls + 2 * objects;
+  return fit;
+}
+
 GraphSummary OptimiseGraph(SlamMap* map, const GraphSelection& selection, const SlamOptions& options) {
   GraphJob job(*map, selection, options);
   job.Solve();

@@ -67,6 +67,20 @@ class GraphJob {
 GraphSummary OptimiseGraph(SlamMap* map, const GraphSelection& selection,
                            const SlamOptions& options);
 
+// The whole map as one graph, as `run --g2o` exports it: every graph pose (the first fixed),
+// real wall and mapped object, odometry between consecutive poses and every measurement,
+// evaluated at the current estimate without the robust loss. A chi2 per degree of freedom near
+// 1 says that the noise models describe the residuals; well below 1, that they are too loose.
+struct GraphFit {
+  double chi2 = 0.0;         // sum of the squared whitened residuals
+  int edges = 0;
+  int residuals = 0;         // scalar residuals
+  int parameters = 0;        // free scalar parameters
+  int DegreesOfFreedom() const { return residuals - parameters; }
+  double Chi2PerDegreeOfFreedom() const;
+};
+GraphFit EvaluateWholeGraph(const SlamMap& map, const SlamOptions& options);
+
 // The size the selection's graph would have, without solving.
 GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection);
 

@@ -23,6 +23,9 @@ struct WallDetectorOptions {            // paper, Section III-D
   double ransac_distance_m = 0.03;
   int ransac_iterations = 100;
   int max_lines_per_row = 3;            // the paper finds 0 to 2; a corner view can show 3
+  // Every n-th pixel of a row is read, n the pixels this angle spans (1 at 320x240): the
+  // thresholds in points below then mean the same at any image size.
+  double column_spacing_deg = 0.22;
   int min_inliers = 12;
   double min_line_length_m = 0.6;       // shorter lines are discarded
   double max_gap_m = 0.4;               // a line's inliers are split at larger gaps
@@ -40,13 +43,15 @@ struct ObjectMeasurementOptions {       // paper, Section III-C
   double min_cuboid_depth_m = 0.4;      // the cuboid behind the box's front face is twice as deep
   double max_cuboid_depth_m = 1.5;      // as the box is wide, within these bounds
   double max_guessed_depth_m = 0.8;     // an object showing one face is taken this deep at most
-  double border_margin_px = 4.0;        // boxes this close to the left or right border: skipped
+  // Angles at the camera, turned into pixels with the intrinsics, so that they mean the same at
+  // any image size (a detector's boxes are only known to some fraction of the image).
+  double border_margin_deg = 0.9;       // boxes this close to the left or right border: skipped
   double cut_box_sigma_scale = 10.0;    // boxes cut at the top or bottom: their sigma times this
-  double min_box_px = 8.0;              // narrower or lower boxes are skipped
+  double min_box_deg = 1.75;            // narrower or lower boxes are skipped
   double max_distance_m = 4.0;          // objects whose front is farther are skipped
   int min_points = 25;
   double min_sigma_m = 0.05;            // floor of the point standard deviation
-  int pixel_step = 2;                   // every n-th pixel of the box is used
+  double sample_spacing_deg = 0.44;     // the box is read on a grid of this spacing (2 px at 320x240)
   double wall_exclusion_m = 0.1;        // points this close to a wall seen in the frame are not
                                         // the object's (not in the paper)
 };

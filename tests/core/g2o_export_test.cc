@@ -2,13 +2,20 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <deque>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 
+#include "core/common/assets.h"
 #include "core/frontend/object_detector.h"
 #include "core/pipeline/run.h"
 #include "core/sim/simulator.h"
+#include "core/slam/internal/residuals.h"
+#include "core/slam/room_graph.h"
 #include "core/slam/room_slam.h"
 #include "tests/sim_util.h"
 #include "tests/test_util.h"
@@ -71,6 +78,200 @@ TEST(G2oExport, TheGraphReadsBackWithEveryVertexAndEdge) {
   const Keyframe& last = map.keyframes.back();
   EXPECT_NEAR(vertices.at(last.id)[0], last.pose.x(), 1e-6);
   EXPECT_NEAR(vertices.at(last.id)[2], last.pose.theta(), 1e-6);
+}
+
+// g2o's error definitions, written out from its documented types (slam2d and slam2d_addons),
+// independently of the exporter.
+double NormalizeTheta(double angle) {
+  return angle - 2.0 * std::numbers::pi * std::floor((angle + std::numbers::pi) / (2.0 * std::numbers::pi));
+}
+
+Eigen::Matrix2d Rotation(double angle) {
+  Eigen::Matrix2d r;
+  r << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+  return r;
+}
+
+// EDGE_SE2: z^-1 (x_i^-1 x_j), as (x, y, theta).
+Eigen::Vector3d Se2Error(const std::vector<double>& xi, const std::vector<double>& xj, const std::vector<double>& z) {
+  const Eigen::Vector2d delta_t = Rotation(xi[2]).transpose() * Eigen::Vector2d(xj[0] - xi[0], xj[1] - xi[1]);
+  const double delta_theta = NormalizeTheta(xj[2] - xi[2]);
+  const Eigen::Vector2d e = Rotation(z[2]).transpose() * (delta_t - Eigen::Vector2d(z[0], z[1]));
+  return {e.x(), e.y(), NormalizeTheta(delta_theta - z[2])};
+}
+
+// EDGE_SE2_XY: the point in the pose's frame minus z.
+Eigen::Vector2d PointError(const std::vector<double>& x, const std::vector<double>& point, const std::vector<double>& z) {
+  return Rotation(x[2]).transpose() * Eigen::Vector2d(point[0] - x[0], point[1] - x[1]) - Eigen::Vector2d(z[0], z[1]);
+}
+
+// EDGE_SE2_LINE2D: the line (theta, rho) moved into the pose's frame by x^-1, minus z, theta
+// difference normalised.
+Eigen::Vector2d LineError(const std::vector<double>& x, const std::vector<double>& line, const std::vector<double>& z) {
+  const double inverse_angle = -x[2];
+  const Eigen::Vector2d inverse_translation = -(Rotation(x[2]).transpose() * Eigen::Vector2d(x[0], x[1]));
+  const double theta = NormalizeTheta(line[0] + inverse_angle);
+  const double rho = line[1] + Eigen::Vector2d(std::cos(theta), std::sin(theta)).dot(inverse_translation);
+  return {NormalizeTheta(theta - z[0]), rho - z[1]};
+}
+
+// The information matrix from g2o's upper triangle, row by row.
+template <int N>
+Eigen::Matrix<double, N, N> Information(const std::vector<double>& values, std::size_t offset) {
+  Eigen::Matrix<double, N, N> information;
+  for (int i = 0; i < N; ++i) {
+    for (int j = i; j < N; ++j) information(i, j) = information(j, i) = values[offset++];
+  }
+  return information;
+}
+
+struct G2oEdge {
+  std::vector<double> values;  // measurement, then information
+  bool used = false;
+};
+
+TEST(G2oExport, EveryEdgeErrorInG2oEqualsRoomslamsResidual) {
+  testing::TempDir dir;
+  // Four rooms with doors between them: every inner wall is seen from both of its sides.
+  SimulatorOptions simulator;
+  simulator.width = 160;
+  simulator.height = 120;
+  simulator.rate_hz = 5.0;
+  Simulate(ParseWorld(std::string(BundledAsset("worlds/suite.json")), "suite.json"), dir / "seq", simulator);
+  const Sequence sequence = Sequence::Open(dir / "seq", {});
+  const SlamOptions options;
+  RoomSlam slam(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
+  RunEstimator(sequence, &slam);
+  WriteG2o(dir / "graph.g2o", slam.map(), options);
+  const SlamMap& map = slam.map();
+
+  std::map<int, std::vector<double>> vertices;
+  std::map<std::tuple<std::string, int, int>, std::deque<G2oEdge>> edges;
+  std::istringstream text(testing::ReadText(dir / "graph.g2o"));
+  for (std::string line; std::getline(text, line);) {
+    std::istringstream fields(line);
+    std::string tag;
+    fields >> tag;
+    if (tag.rfind("VERTEX_", 0) == 0) {
+      int id;
+      fields >> id;
+      auto& values = vertices[id];
+      for (double v; fields >> v;) values.push_back(v);
+    } else if (tag.rfind("EDGE_", 0) == 0) {
+      int from, to;
+      fields >> from >> to;
+      G2oEdge edge;
+      for (double v; fields >> v;) edge.values.push_back(v);
+      edges[{tag, from, to}].push_back(edge);
+    }
+  }
+  auto take = [&](const std::string& tag, int from, int to) -> G2oEdge& {
+    auto& list = edges[{tag, from, to}];
+    for (G2oEdge& edge : list) {
+      if (!edge.used) {
+        edge.used = true;
+        return edge;
+      }
+    }
+    ADD_FAILURE() << "no " << tag << " " << from << " " << to << " in the file";
+    static G2oEdge missing{std::vector<double>(12, 0.0), true};
+    return missing;
+  };
+  const int wall_base = static_cast<int>(map.keyframes.size());
+  const int object_base = wall_base + static_cast<int>(map.walls.size());
+  const double sigma_rho = options.walls.sigma_rho_m;
+  const double sigma_theta = options.walls.sigma_theta_deg * std::numbers::pi / 180.0;
+
+  // roomslam's residual at the estimate as the file holds it, and g2o's error there.
+  double total_chi2 = 0.0;
+  int line_edges = 0, flipped = 0, checked = 0;
+  std::map<int, std::set<int>> wall_signs;
+  for (const Keyframe& kf : map.keyframes) {
+    const std::vector<double>& pose = vertices.at(kf.id);
+    ASSERT_NEAR(pose[0], kf.pose.x(), 1e-12);
+    ASSERT_NEAR(pose[2], kf.pose.theta(), 1e-12);
+    if (kf.id > 0) {
+      const std::vector<double>& before = vertices.at(kf.id - 1);
+      const Pose2 motion = map.keyframes[kf.id - 1].odometry.inverse() * kf.odometry;
+      double r[3];
+      backend::OdometryResidual(motion, OdometrySigma(motion, options.motion))(before.data(), pose.data(), r);
+      const G2oEdge& edge = take("EDGE_SE2", kf.id - 1, kf.id);
+      const Eigen::Vector3d e = Se2Error(before, pose, edge.values);
+      const double g2o_chi2 = e.dot(Information<3>(edge.values, 3) * e);
+      const double own_chi2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      EXPECT_NEAR(g2o_chi2, own_chi2, 1e-6 * (1.0 + own_chi2)) << "odometry " << kf.id;
+      total_chi2 += g2o_chi2;
+      ++checked;
+    }
+    for (const WallObservation& o : kf.walls) {
+      if (!map.walls[o.wall].real) continue;  // only real walls are in the graph
+      const std::vector<double>& line = vertices.at(wall_base + o.wall);
+      const double wall[2] = {line[1], line[0]};  // roomslam's block is (rho, theta)
+      double r[2];
+      backend::WallResidual(o.measured, o.sign, sigma_rho, sigma_theta)(pose.data(), wall, r);
+      const G2oEdge& edge = take("EDGE_SE2_LINE2D", kf.id, wall_base + o.wall);
+      const Eigen::Vector2d e = LineError(pose, line, edge.values);
+      const Eigen::Matrix2d information = Information<2>(edge.values, 2);
+      // Whitened: information is diagonal, (theta, rho), against roomslam's (rho, theta).
+      ASSERT_DOUBLE_EQ(information(0, 1), 0.0);
+      EXPECT_NEAR(std::fabs(std::sqrt(information(0, 0)) * e[0]), std::fabs(r[1]), 1e-6) << "wall edge " << kf.id;
+      EXPECT_NEAR(std::fabs(std::sqrt(information(1, 1)) * e[1]), std::fabs(r[0]), 1e-6) << "wall edge " << kf.id;
+      total_chi2 += e.dot(information * e);
+      flipped += o.sign < 0;
+      wall_signs[o.wall].insert(o.sign);
+      ++line_edges, ++checked;
+    }
+    for (const ObjectObservation& o : kf.objects) {
+      if (map.objects[o.object].room < 0) continue;
+      const std::vector<double>& point = vertices.at(object_base + o.object);
+      double r[2];
+      backend::ObjectResidual(o.position, o.covariance)(pose.data(), point.data(), r);
+      const G2oEdge& edge = take("EDGE_SE2_XY", kf.id, object_base + o.object);
+      const Eigen::Vector2d e = PointError(pose, point, edge.values);
+      const Eigen::Vector2d whitened = Eigen::LLT<Eigen::Matrix2d>(Information<2>(edge.values, 2)).matrixU() * e;
+      EXPECT_NEAR(whitened[0], r[0], 1e-6) << "object edge " << kf.id;
+      EXPECT_NEAR(whitened[1], r[1], 1e-6) << "object edge " << kf.id;
+      total_chi2 += whitened.squaredNorm();
+      ++checked;
+    }
+  }
+  for (const auto& [key, list] : edges) {
+    for (const G2oEdge& edge : list) EXPECT_TRUE(edge.used) << std::get<0>(key) << " " << std::get<1>(key) << " not in the map";
+  }
+  // The run has walls seen from both sides, and measurements that g2o must take flipped.
+  int both_sides = 0;
+  for (const auto& [wall, signs] : wall_signs) both_sides += signs.size() == 2;
+  EXPECT_GT(both_sides, 0);
+  EXPECT_GT(flipped, 10);
+  EXPECT_GT(line_edges, 50);
+  // The file's estimate is an optimum: about one unit of chi2 per edge or less, and the same
+  // figure as roomslam's own evaluation of the whole graph.
+  EXPECT_LT(total_chi2, checked);
+  const GraphFit fit = EvaluateWholeGraph(map, options);
+  EXPECT_EQ(fit.edges, checked);
+  EXPECT_NEAR(fit.chi2, total_chi2, 1e-6 * (1.0 + total_chi2));
+
+  // Optimising the exported graph as a whole, from the exported estimate, barely moves it.
+  SlamMap optimised = map;
+  GraphSelection whole;
+  for (const Keyframe& kf : map.keyframes) whole.keyframes.push_back(kf.id);
+  for (const Wall& wall : map.walls) {
+    if (wall.real) whole.walls.push_back(wall.id);
+  }
+  for (const Object& object : map.objects) {
+    if (object.room >= 0) whole.objects.push_back(object.id);
+  }
+  whole.fixed_keyframes.insert(0);
+  OptimiseGraph(&optimised, whole, options);
+  double moved = 0.0;
+  for (const Keyframe& kf : map.keyframes) {
+    moved += (optimised.keyframes[kf.id].pose.translation() - kf.pose.translation()).norm();
+  }
+  moved /= static_cast<double>(map.keyframes.size());
+  RecordProperty("mean_pose_change_m", std::to_string(moved));
+  RecordProperty("chi2_per_dof", std::to_string(fit.Chi2PerDegreeOfFreedom()));
+  RecordProperty("chi2_after_whole_optimisation", std::to_string(EvaluateWholeGraph(optimised, options).chi2));
+  EXPECT_LT(moved, 0.05);
 }
 
 }  // namespace

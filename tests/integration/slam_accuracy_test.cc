@@ -1,5 +1,6 @@
 // End-to-end: simulate worlds at the default noise models, run RoomSLAM, and hold the result to
-// the accuracy the method must reach (issue 3): trajectory error, rooms, objects, graph size.
+// the accuracy the method must reach: trajectory error, rooms, objects, graph size, at both the
+// default 640x480 and 320x240.
 
 #include <gtest/gtest.h>
 
@@ -43,6 +44,13 @@ std::vector<Scenario> Scenarios() {
   five.corridor_width_m = 1.8;
   five.min_room_width_m = 3.5;
   scenarios.push_back({"corridor_5_narrow", GenerateCorridorWorld(five)});
+  GeneratedWorldOptions wide;  // a 3 m corridor with 4 m x 5 m rooms off both sides
+  wide.rooms = 4;
+  wide.seed = 5;
+  wide.corridor_width_m = 3.0;
+  wide.room_depth_m = 5.0;
+  wide.min_room_width_m = wide.max_room_width_m = 4.0;
+  scenarios.push_back({"corridor_4_wide", GenerateCorridorWorld(wide)});
   return scenarios;
 }
 
@@ -53,10 +61,16 @@ struct Outcome {
   std::vector<StampedPose> trajectory;
 };
 
-Outcome RunScenario(const World& world, const std::filesystem::path& folder, SlamOptions options = {}) {
-  SimulatorOptions simulator;  // the default noise models; a smaller image keeps CI fast
-  simulator.width = 320;
-  simulator.height = 240;
+struct ImageSize {
+  int width = 320, height = 240;
+};
+
+// The default noise models at 10 Hz; 320x240 unless told.
+Outcome RunScenario(const World& world, const std::filesystem::path& folder, SlamOptions options = {},
+                    ImageSize size = {}) {
+  SimulatorOptions simulator;
+  simulator.width = size.width;
+  simulator.height = size.height;
   simulator.rate_hz = 10.0;
   if (!std::filesystem::exists(folder)) Simulate(world, folder, simulator);
   const Sequence sequence = Sequence::Open(folder, {});
@@ -78,22 +92,17 @@ Outcome RunScenario(const World& world, const std::filesystem::path& folder, Sla
 
 class SlamAccuracy : public ::testing::TestWithParam<Scenario> {};
 
-TEST_P(SlamAccuracy, MeetsTheAccuracyTargets) {
-  testing::TempDir dir;
-  const Scenario& s = GetParam();
-  const Outcome o = RunScenario(s.world, dir / "seq");
-  RecordProperty("ate_m", std::to_string(o.ate));
-  RecordProperty("odometry_ate_m", std::to_string(o.odometry_ate));
+void ExpectAccuracyTargets(const Outcome& o, const std::string& name) {
   // Trajectory: at most half the odometry's error and at most 0.25 m.
-  EXPECT_LE(o.ate, 0.5 * o.odometry_ate) << s.name;
-  EXPECT_LE(o.ate, 0.25) << s.name;
+  EXPECT_LE(o.ate, 0.5 * o.odometry_ate) << name;
+  EXPECT_LE(o.ate, 0.25) << name;
   // Rooms: one per true room, plus or minus one; no two overlapping by more than 10 %.
-  EXPECT_NEAR(o.map.mapped_rooms, o.map.true_rooms, 1) << s.name;
-  EXPECT_LE(o.map.worst_overlap, 0.10) << s.name;
+  EXPECT_NEAR(o.map.mapped_rooms, o.map.true_rooms, 1) << name;
+  EXPECT_LE(o.map.worst_overlap, 0.10) << name;
   // Objects: median error under 0.25 m, no instance mapped twice in one room.
-  EXPECT_GE(o.map.mapped_objects, 3) << s.name;
-  EXPECT_LT(o.map.median_object_error_m, 0.25) << s.name;
-  EXPECT_EQ(o.map.duplicate_objects, 0) << s.name;
+  EXPECT_GE(o.map.mapped_objects, 3) << name;
+  EXPECT_LT(o.map.median_object_error_m, 0.25) << name;
+  EXPECT_EQ(o.map.duplicate_objects, 0) << name;
   // The current room's graph stays a room's size: when the robot changes rooms the count
   // becomes the new room's, far below the whole map's.
   int total_nodes = 0, changes = 0, fell = 0, largest = 0;
@@ -104,10 +113,29 @@ TEST_P(SlamAccuracy, MeetsTheAccuracyTargets) {
     fell += o.run.frames[i].nodes < o.run.frames[i - 1].nodes;
   }
   for (const auto& f : o.run.frames) total_nodes = std::max(total_nodes, f.frame);
-  EXPECT_GE(changes, 2) << s.name;
-  EXPECT_GE(fell, changes / 2) << s.name;  // entering a smaller room than the one left
+  EXPECT_GE(changes, 2) << name;
+  EXPECT_GE(fell, changes / 2) << name;  // entering a smaller room than the one left
   const int keyframes_and_landmarks = static_cast<int>(o.run.map.rooms.size() + o.run.map.objects.size());
-  EXPECT_LT(largest, 0.8 * (keyframes_and_landmarks + total_nodes / 3)) << s.name;
+  EXPECT_LT(largest, 0.8 * (keyframes_and_landmarks + total_nodes / 3)) << name;
+}
+
+// The same world (and the same odometry: the same seed) at the default camera's 640x480 and at
+// 320x240: each meets the targets, and the method does not depend on the image size.
+TEST_P(SlamAccuracy, MeetsTheAccuracyTargetsAtBothImageSizes) {
+  testing::TempDir dir;
+  const Scenario& s = GetParam();
+  const Outcome small = RunScenario(s.world, dir / "small", {}, {320, 240});
+  const Outcome full = RunScenario(s.world, dir / "full", {}, {640, 480});
+  RecordProperty("ate_320x240_m", std::to_string(small.ate));
+  RecordProperty("ate_640x480_m", std::to_string(full.ate));
+  RecordProperty("odometry_ate_m", std::to_string(small.odometry_ate));
+  ExpectAccuracyTargets(small, s.name + " at 320x240");
+  ExpectAccuracyTargets(full, s.name + " at 640x480");
+  EXPECT_DOUBLE_EQ(small.odometry_ate, full.odometry_ate) << "the same odometry at both sizes";
+  // Within 1.5 times of each other; below 1 cm the difference is noise, not a dependence.
+  const double a = std::max(small.ate, 0.01), b = std::max(full.ate, 0.01);
+  EXPECT_LE(std::max(a, b) / std::min(a, b), 1.5)
+      << s.name << ": ATE " << small.ate << " m at 320x240, " << full.ate << " m at 640x480";
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, SlamAccuracy, ::testing::ValuesIn(Scenarios()),

@@ -36,7 +36,7 @@ class CloudBuilder {
 
 // Paper, Section III-D. `mask` marks pixels to ignore (inside object boxes); it may be empty.
 std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<std::uint8_t>& mask,
-                                         const WallDetectorOptions& options);
+                                         const CameraIntrinsics& camera, const WallDetectorOptions& options);
 
 // Paper, Section III-C, in two steps. First the points behind one detection box: the box as
 // the front face of a cuboid, its front at a low percentile of the depths, floor points and
@@ -47,8 +47,10 @@ struct ObjectCandidate {
   std::vector<std::size_t> pixels;
   std::vector<float> depths;
   double front = 0.0;                  // optical-axis depth of the front face
+  bool front_from_own = true;          // read where no other box overlaps (else from all)
   double width_m = 0.0;                // the box's width at the front
   double depth_m = 0.0;                // the cuboid's depth
+  double border_px = 0.0;              // objects.border_margin_deg in this image's pixels
   // Not measured (cut by a side of the image, or too far) but still an object: its points are
   // kept out of the boxes of objects behind it.
   bool measurable = true;
