@@ -26,6 +26,12 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED)
 
+# The layers of docs/architecture.md: an include that points upward fails the build.
+add_custom_target(roomslam_layering ALL
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/scripts/check_layers.cmake
+  COMMENT "Checking the layering (docs/architecture.md)"
+  VERBATIM)
+
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(ui)

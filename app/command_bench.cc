@@ -45,14 +45,14 @@ struct Measured {
   bool ok = false;
 };
 
-Measured Measure(const fs::path& sequence_folder, const std::string& estimator, const std::string& graph) {
+Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, GraphMode graph) {
   Measured m;
   const Sequence sequence = Sequence::Open(sequence_folder, {});
   std::unique_ptr<Estimator> run;
   SlamOptions options;
   options.backend.graph = graph;
   RoomSlam* slam = nullptr;
-  if (estimator == "odometry") {
+  if (estimator == EstimatorKind::kOdometry) {
     run = std::make_unique<OdometryEstimator>();
   } else {
     auto room_slam = std::make_unique<RoomSlam>(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
@@ -76,7 +76,7 @@ Measured Measure(const fs::path& sequence_folder, const std::string& estimator, 
   if (!sequence.groundtruth().empty()) {
     m.ate_m = ComputeAte(sequence.groundtruth(), TrajectoryInGroundTruthFrame(result, sequence.sensor())).rmse;
   }
-  if (slam) m.chi2_per_dof = EvaluateWholeGraph(slam->map(), options).Chi2PerDegreeOfFreedom();
+  if (slam) m.chi2_per_dof = EvaluateWholeGraph(slam->map(), options.graph()).Chi2PerDegreeOfFreedom();
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   m.peak_rss_kb = usage.ru_maxrss;
@@ -85,7 +85,7 @@ Measured Measure(const fs::path& sequence_folder, const std::string& estimator, 
 }
 
 // Runs Measure() in a child process: the peak resident memory is then the configuration's own.
-Measured MeasureInChild(const fs::path& sequence, const std::string& estimator, const std::string& graph) {
+Measured MeasureInChild(const fs::path& sequence, EstimatorKind estimator, GraphMode graph) {
   int pipe_fds[2];
   if (pipe(pipe_fds) != 0) throw std::runtime_error("bench: pipe failed");
   std::fflush(stdout);
@@ -108,7 +108,7 @@ Measured MeasureInChild(const fs::path& sequence, const std::string& estimator, 
   close(pipe_fds[0]);
   int status = 0;
   waitpid(child, &status, 0);
-  if (got != sizeof(m) || !m.ok) throw std::runtime_error("bench: the " + estimator + " run failed");
+  if (got != sizeof(m) || !m.ok) throw std::runtime_error("bench: the " + std::string(kEstimatorKinds.Name(estimator)) + " run failed");
   return m;
 }
 
@@ -172,9 +172,9 @@ Command AddBenchCommand(CLI::App& parent) {
             report += "| " + sequence.filename().string() +
                       " | ATE | back-end total | back-end per frame | per optimisation | largest graph (nodes / edges) | chi2 / dof | frames per second | peak memory |\n";
             report += "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-            const Measured odometry = MeasureInChild(sequence, "odometry", "room");
-            const Measured room = MeasureInChild(sequence, "roomslam", "room");
-            const Measured global = MeasureInChild(sequence, "roomslam", "global");
+            const Measured odometry = MeasureInChild(sequence, EstimatorKind::kOdometry, GraphMode::kRoom);
+            const Measured room = MeasureInChild(sequence, EstimatorKind::kRoomSlam, GraphMode::kRoom);
+            const Measured global = MeasureInChild(sequence, EstimatorKind::kRoomSlam, GraphMode::kGlobal);
             report += Row("odometry alone", odometry) + Row("RoomSLAM, per-room graphs", room) +
                       Row("same front-end, one global graph", global);
             char line[256];
@@ -195,8 +195,8 @@ Command AddBenchCommand(CLI::App& parent) {
                 simulator.width = 160, simulator.height = 120, simulator.rate_hz = 5.0, simulator.speed_m_per_s = 0.8;
                 const fs::path folder = work / ("rooms_" + std::to_string(n));
                 Simulate(GenerateCorridorWorld(generated), folder, simulator);
-                const Measured r = MeasureInChild(folder, "roomslam", "room");
-                const Measured g = MeasureInChild(folder, "roomslam", "global");
+                const Measured r = MeasureInChild(folder, EstimatorKind::kRoomSlam, GraphMode::kRoom);
+                const Measured g = MeasureInChild(folder, EstimatorKind::kRoomSlam, GraphMode::kGlobal);
                 std::snprintf(line, sizeof(line), "| %d | %d | %.3f ms | %.3f ms | %.1fx | %d | %d | %.1f MB | %.1f MB |\n", n,
                               r.frames, r.backend_per_frame_ms, g.backend_per_frame_ms,
                               g.backend_per_frame_ms / std::max(1e-9, r.backend_per_frame_ms), r.largest_nodes,

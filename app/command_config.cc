@@ -12,7 +12,7 @@ Command AddConfigCommand(CLI::App& parent) {
   auto file = std::make_shared<std::string>();
   command->add_option("--config", *file, "configuration file to check");
   return {command, [file] {
-            const SlamOptions options = file->empty() ? SlamOptions() : SlamOptions::FromFile(*file);
+            const SlamOptions options = SlamOptions::Load(*file);
             std::fputs(options.ToJson().c_str(), stdout);
           }};
 }

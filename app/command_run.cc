@@ -12,13 +12,20 @@ namespace roomslam::app {
 namespace {
 
 void AddSequenceOptions(CLI::App* command, RunJob* job) {
-  command->add_option("--camera", job->sequence_options.camera_preset,
-                      "camera preset for a folder without sequence.json: fr1, fr2, fr3, ros");
-  command->add_option("--odometry", job->sequence_options.odometry_file,
-                      "odometry file (TUM format) to use instead of SEQ/odometry.txt");
-  command->add_option("--config", job->config, "configuration file (roomslam-config/1 JSON)");
-  command->add_option("--estimator", job->estimator, "roomslam, or odometry (dead reckoning)")
-      ->capture_default_str();
+  AddInputFlags(command, &job->sequence_options, &job->config);
+  command
+      ->add_option_function<std::string>(
+          "--estimator",
+          [job](const std::string& name) {
+            const auto kind = kEstimatorKinds.Parse(name);
+            if (!kind) {
+              throw CLI::ValidationError("--estimator", "unknown estimator '" + name + "' (known: " +
+                                                            kEstimatorKinds.List() + ")");
+            }
+            job->estimator = *kind;
+          },
+          "roomslam, or odometry (dead reckoning)")
+      ->default_str(std::string(kEstimatorKinds.Name(job->estimator)));
   command->add_option("--snapshot-every", job->snapshot_every,
                       "write a rendered 3D view every N frames into OUT/snapshots/");
 }
@@ -42,6 +49,14 @@ void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
 }
 
 }  // namespace
+
+void AddInputFlags(CLI::App* command, SequenceOptions* sequence, std::filesystem::path* config) {
+  command->add_option("--camera", sequence->camera_preset,
+                      "camera preset for a folder without sequence.json: fr1, fr2, fr3, ros");
+  command->add_option("--odometry", sequence->odometry_file,
+                      "odometry file (TUM format) to use instead of SEQ/odometry.txt");
+  command->add_option("--config", *config, "configuration file (roomslam-config/1 JSON)");
+}
 
 Command AddRunCommand(CLI::App& parent) {
   auto* command = parent.add_subcommand("run", "run RoomSLAM over a sequence folder, headless");

@@ -10,11 +10,7 @@ Command AddViewCommand(CLI::App& parent) {
   auto* command = parent.add_subcommand("view", "step through a sequence in the interactive viewer");
   auto options = std::make_shared<ViewerOptions>();
   command->add_option("SEQ", options->sequence, "sequence folder")->required();
-  command->add_option("--config", options->config, "configuration file");
-  command->add_option("--camera", options->sequence_options.camera_preset,
-                      "camera preset for a folder without sequence.json");
-  command->add_option("--odometry", options->sequence_options.odometry_file,
-                      "odometry file (TUM format) to use instead of SEQ/odometry.txt");
+  AddInputFlags(command, &options->sequence_options, &options->config);
   command->add_option("--screenshots", options->screenshots, "folder for the screenshot key's PNGs")
       ->capture_default_str();
   command->add_option("--keys", options->keys,

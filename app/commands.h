@@ -1,7 +1,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
+
+#include "core/io/sequence.h"
 
 namespace roomslam::app {
 
@@ -12,6 +15,10 @@ struct Command {
   CLI::App* app = nullptr;
   std::function<void()> action;
 };
+
+// The flags of `run`, `demo` and `view` that say how to read a sequence and the method's
+// configuration: --camera, --odometry, --config.
+void AddInputFlags(CLI::App* command, SequenceOptions* sequence, std::filesystem::path* config);
 
 Command AddSimulateCommand(CLI::App& parent);
 Command AddRunCommand(CLI::App& parent);

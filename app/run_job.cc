@@ -7,7 +7,7 @@
 #include "core/common/error.h"
 #include "core/eval/map_evaluation.h"
 #include "core/eval/trajectory_error.h"
-#include "core/io/g2o_export.h"
+#include "core/slam/g2o_export.h"
 #include "core/io/world.h"
 #include "core/frontend/object_detector.h"
 #include "core/pipeline/run.h"
@@ -24,13 +24,8 @@ namespace fs = std::filesystem;
 
 std::unique_ptr<Estimator> MakeEstimator(const RunJob& job, const Sequence& sequence,
                                          const SlamOptions& options) {
-  if (job.estimator == "odometry") return std::make_unique<OdometryEstimator>();
-  if (job.estimator == "roomslam") {
-    return std::make_unique<RoomSlam>(options, sequence.sensor(),
-                                      MakeObjectDetector(options.detector, sequence));
-  }
-  throw InputError("--estimator", 0,
-                   "unknown estimator '" + job.estimator + "' (known: roomslam, odometry)");
+  if (job.estimator == EstimatorKind::kOdometry) return std::make_unique<OdometryEstimator>();
+  return std::make_unique<RoomSlam>(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
 }
 
 // The rigid 2D fit of the estimated robot positions onto the ground truth's: the map frame in
@@ -59,9 +54,9 @@ std::optional<Alignment> AlignToGroundTruth(const Sequence& sequence, const RunR
 RunJobSummary ExecuteRunJob(const RunJob& job) {
   if (job.snapshot_every < 0) throw InputError("--snapshot-every", 0, "must be >= 0");
   const Sequence sequence = Sequence::Open(job.sequence, job.sequence_options);
-  const SlamOptions options = job.config.empty() ? SlamOptions() : SlamOptions::FromFile(job.config);
+  const SlamOptions options = SlamOptions::Load(job.config);
   std::unique_ptr<Estimator> estimator = MakeEstimator(job, sequence, options);
-  if (!job.g2o.empty() && job.estimator != "roomslam") {
+  if (!job.g2o.empty() && job.estimator != EstimatorKind::kRoomSlam) {
     throw InputError("--g2o", 0, "only the roomslam estimator has a graph to export");
   }
   fs::create_directories(job.output);
@@ -86,7 +81,7 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   }
   const RunResult result = RunEstimator(sequence, estimator.get(), observer);
   WriteRunOutputs(job.output, result, sequence);
-  if (!job.g2o.empty()) WriteG2o(job.g2o, static_cast<const RoomSlam&>(*estimator).map(), options);
+  if (!job.g2o.empty()) WriteG2o(job.g2o, static_cast<const RoomSlam&>(*estimator).map(), options.graph());
 
   FloorPlanInput plan;
   plan.map = result.map;

@@ -6,6 +6,7 @@
 
 #include "core/eval/map_evaluation.h"
 #include "core/io/sequence.h"
+#include "core/slam/estimator.h"
 
 namespace roomslam::app {
 
@@ -13,7 +14,7 @@ namespace roomslam::app {
 struct RunJob {
   std::filesystem::path sequence, output;
   SequenceOptions sequence_options;
-  std::string estimator = "roomslam";
+  EstimatorKind estimator = EstimatorKind::kRoomSlam;
   std::filesystem::path config;  // empty: the defaults (assets/config/default.json)
   int snapshot_every = 0;
   std::filesystem::path g2o;     // with a path, the whole graph in g2o's format

@@ -1,5 +1,5 @@
-# roomslam_core: the SLAM method, the simulator, file formats. Eigen in public headers only;
-# OpenCV, PCL and Ceres stay inside .cc files. No VTK.
+# The core: the SLAM method, the simulator, file formats, in layers. Eigen in public headers
+# only; OpenCV, PCL and Ceres stay inside .cc files. No VTK.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs imgproc dnn)
 find_package(Ceres 2.1 REQUIRED)
 # Only the PCL parts without VTK (docs/headless.md): pcl_io would drag in VTK and Qt.
@@ -28,51 +28,52 @@ add_custom_command(
   COMMENT "Embedding assets/"
   VERBATIM)
 
-add_library(roomslam_core
-  common/assets.cc
-  common/atomic_file.cc
-  common/error.cc
-  common/object_class.cc
-  common/pose2.cc
-  common/progress.cc
-  common/random.cc
-  eval/map_evaluation.cc
-  eval/trajectory_error.cc
-  frontend/cloud_accumulator.cc
-  frontend/cloud_builder.cc
-  frontend/depth_cloud.cc
-  frontend/front_end.cc
-  frontend/object_measurement.cc
-  frontend/wall_detector.cc
-  frontend/yolo_detector.cc
-  io/detections_file.cc
-  io/g2o_export.cc
-  io/image_io.cc
-  io/json_util.cc
-  io/map_json.cc
-  io/sensor.cc
-  io/sequence.cc
-  io/text_table.cc
-  io/tum_trajectory.cc
-  io/world.cc
-  pipeline/estimator.cc
-  pipeline/run.cc
-  sim/raycaster.cc
-  sim/robot_path.cc
-  sim/simulator.cc
-  sim/world_generator.cc
-  slam/data_association.cc
-  slam/room_graph.cc
-  slam/room_slam.cc
-  slam/rooms.cc
-  slam/slam_map.cc
-  slam/slam_options.cc
-  slam/wall_line.cc
-  ${bundled_assets_cc})
+# One library per layer, each linking only the layers below it (docs/architecture.md; the
+# layering check, scripts/check_layers.cmake, fails the build on an include that points upward).
+function(roomslam_layer name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LAYERS;PRIVATE" ${ARGN})
+  add_library(roomslam_${name} STATIC ${ARG_SOURCES})
+  add_library(roomslam::${name} ALIAS roomslam_${name})
+  target_include_directories(roomslam_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(roomslam_${name} PUBLIC Eigen3::Eigen ${ARG_LAYERS} PRIVATE roomslam_warnings ${ARG_PRIVATE})
+endfunction()
+
+roomslam_layer(common
+  SOURCES common/assets.cc common/atomic_file.cc common/error.cc common/object_class.cc common/pose2.cc
+          common/progress.cc common/random.cc ${bundled_assets_cc})
+roomslam_layer(types
+  SOURCES types/wall_line.cc
+  LAYERS roomslam::common)
+roomslam_layer(io
+  SOURCES io/detections_file.cc io/image_io.cc io/json_util.cc io/map_json.cc io/sensor.cc io/sequence.cc
+          io/text_table.cc io/tum_trajectory.cc io/world.cc
+  LAYERS roomslam::types roomslam::common nlohmann_json::nlohmann_json
+  PRIVATE ${OpenCV_LIBS})
+target_include_directories(roomslam_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+roomslam_layer(sim
+  SOURCES sim/raycaster.cc sim/robot_path.cc sim/simulator.cc sim/world_generator.cc
+  LAYERS roomslam::io roomslam::types roomslam::common)
+roomslam_layer(eval
+  SOURCES eval/map_evaluation.cc eval/trajectory_error.cc
+  LAYERS roomslam::io roomslam::types roomslam::common)
+roomslam_layer(frontend
+  SOURCES frontend/cloud_accumulator.cc frontend/cloud_builder.cc frontend/depth_cloud.cc frontend/front_end.cc
+          frontend/object_measurement.cc frontend/wall_detector.cc frontend/yolo_detector.cc
+  LAYERS roomslam::io roomslam::types roomslam::common
+  PRIVATE ${OpenCV_LIBS} pcl_common pcl_sample_consensus)
+target_include_directories(roomslam_frontend SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
+roomslam_layer(slam
+  SOURCES slam/background_solver.cc slam/data_association.cc slam/estimator.cc slam/g2o_export.cc
+          slam/loop_closure.cc slam/room_graph.cc slam/room_slam.cc slam/room_slam_association.cc
+          slam/rooms.cc slam/slam_map.cc slam/slam_map_retirement.cc slam/slam_options.cc
+  LAYERS roomslam::frontend roomslam::io roomslam::types roomslam::common
+  PRIVATE Ceres::ceres Threads::Threads)
+roomslam_layer(pipeline
+  SOURCES pipeline/run.cc
+  LAYERS roomslam::slam roomslam::io roomslam::types roomslam::common)
+
+# All of the core, for the programs and tests that use several layers.
+add_library(roomslam_core INTERFACE)
 add_library(roomslam::core ALIAS roomslam_core)
-target_include_directories(roomslam_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(roomslam_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE roomslam_warnings nlohmann_json::nlohmann_json ${OpenCV_LIBS} Ceres::ceres
-          pcl_common pcl_sample_consensus Threads::Threads)
-target_include_directories(roomslam_core SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
+target_link_libraries(roomslam_core INTERFACE roomslam::pipeline roomslam::slam roomslam::frontend
+                      roomslam::eval roomslam::sim roomslam::io roomslam::types roomslam::common)

@@ -139,65 +139,49 @@ void AddLegendAndScale(const Layout& layout, Drawing* d) {
   item(kGroundTruth, true, 1.5, "ground truth");
 }
 
-}  // namespace
-
-FloorPlanFrame FloorPlanFrameOf(const FloorPlanInput& input, const FloorPlanStyle& style) {
-  return ComputeLayout(input, style).frame;
-}
-
-Drawing BuildFloorPlan(const FloorPlanInput& input, const FloorPlanStyle& style) {
-  const Layout layout = ComputeLayout(input, style);
-  const FloorPlanFrame& f = layout.frame;
-  Drawing d;
-  d.width = layout.width;
-  d.height = layout.height;
-
-  // A 1 m grid over the map area.
+// A 1 m grid over the map area.
+void AddGrid(const FloorPlanFrame& f, Drawing* d) {
   const Eigen::Vector2d top_left = f.origin;
-  const Eigen::Vector2d bottom_right = f.origin + Eigen::Vector2d(d.width, -d.height) / f.scale;
-  const double map_top = kHeaderPx, map_bottom = d.height - kFooterPx;
+  const Eigen::Vector2d bottom_right = f.origin + Eigen::Vector2d(d->width, -d->height) / f.scale;
+  const double map_top = kHeaderPx, map_bottom = d->height - kFooterPx;
   for (double gx = std::ceil(top_left.x()); gx <= bottom_right.x(); gx += 1.0) {
     const double px = f.ToPixel({gx, 0}).x();
-    d.elements.push_back(Line({{px, map_top}, {px, map_bottom}}, kGrid, 1.0));
+    d->elements.push_back(Line({{px, map_top}, {px, map_bottom}}, kGrid, 1.0));
   }
   for (double gy = std::ceil(bottom_right.y()); gy <= top_left.y(); gy += 1.0) {
     const double py = f.ToPixel({0, gy}).y();
     if (py < map_top || py > map_bottom) continue;
-    d.elements.push_back(Line({{0, py}, {static_cast<double>(d.width), py}}, kGrid, 1.0));
+    d->elements.push_back(Line({{0, py}, {static_cast<double>(d->width), py}}, kGrid, 1.0));
   }
+}
 
-  // Rooms: fills first, then virtual walls, then real walls on top (a wall shared by two rooms
-  // may be real in one and still virtual in the other).
-  for (const RoomSnapshot& room : input.map.rooms) {
+// Rooms: fills first, then virtual walls, then real walls on top (a wall shared by two rooms
+// may be real in one and still virtual in the other).
+void AddRooms(const std::vector<RoomSnapshot>& rooms, const FloorPlanFrame& f, Drawing* d) {
+  for (const RoomSnapshot& room : rooms) {
     PolylineElement fill;
     for (const auto& corner : room.polygon) fill.points.push_back(f.ToPixel(corner));
     fill.closed = true;
     fill.filled = true;
     fill.fill = room.corridor ? kCorridorFill : kRoomFill;
     fill.stroke.width = 0.0;
-    d.elements.push_back(std::move(fill));
+    d->elements.push_back(std::move(fill));
   }
   for (const bool real : {false, true}) {
-    for (const RoomSnapshot& room : input.map.rooms) {
+    for (const RoomSnapshot& room : rooms) {
       for (int k = 0; k < 4; ++k) {
         if (room.walls[k].real != real) continue;
         const Eigen::Vector2d a = f.ToPixel(room.polygon[(k + 3) % 4]);
         const Eigen::Vector2d b = f.ToPixel(room.polygon[k]);
-        d.elements.push_back(real ? Line({a, b}, kRealWall, 3.5) : Line({a, b}, kVirtualWall, 2.5, true));
+        d->elements.push_back(real ? Line({a, b}, kRealWall, 3.5) : Line({a, b}, kVirtualWall, 2.5, true));
       }
     }
   }
+}
 
-  AddTrajectory(input.groundtruth, f, kGroundTruth, 1.5, true, &d);
-  AddTrajectory(input.odometry, f, kOdometry, 1.2, false, &d);
-  AddTrajectory(input.estimate, f, kEstimate, 2.0, false, &d);
-  if (!input.estimate.empty()) {
-    d.elements.push_back(CircleElement{f.ToPixel(input.estimate.front()), 5.0, {255, 255, 255}, {kEstimate, 2.0}});
-    d.elements.push_back(CircleElement{f.ToPixel(input.estimate.back()), 5.0, kEstimate, {kEstimate, 1.0}});
-  }
-
-  // Object labels go beside their marker, on whichever side does not cover a label already
-  // placed (boxes estimated from the text's length).
+// Object markers; their labels go beside them, on whichever side does not cover a label
+// already placed (boxes estimated from the text's length).
+void AddObjects(const std::vector<ObjectSnapshot>& objects, const FloorPlanFrame& f, bool labels, Drawing* d) {
   struct Box {
     Eigen::Vector2d low, high;
     bool Overlaps(const Box& o) const {
@@ -205,11 +189,11 @@ Drawing BuildFloorPlan(const FloorPlanInput& input, const FloorPlanStyle& style)
     }
   };
   std::vector<Box> placed;
-  for (const ObjectSnapshot& object : input.map.objects) {
+  for (const ObjectSnapshot& object : objects) {
     const Rgb c = ObjectClassColor(object.class_name);
     const Eigen::Vector2d p = f.ToPixel(object.position);
-    d.elements.push_back(CircleElement{p, 5.5, {c.r, c.g, c.b}, {{50, 50, 50}, 1.0}});
-    if (!style.labels) continue;
+    d->elements.push_back(CircleElement{p, 5.5, {c.r, c.g, c.b}, {{50, 50, 50}, 1.0}});
+    if (!labels) continue;
     const double width = 6.2 * static_cast<double>(object.class_name.size()), height = 12.0;
     const Eigen::Vector2d offsets[] = {{8, 4}, {8, 17}, {8, -9}, {-8 - width, 4}, {-8 - width, 17}, {-8 - width, -9}};
     Eigen::Vector2d at = p + offsets[0];
@@ -223,22 +207,45 @@ Drawing BuildFloorPlan(const FloorPlanInput& input, const FloorPlanStyle& style)
       }
     }
     placed.push_back({at - Eigen::Vector2d(0, height - 2), at + Eigen::Vector2d(width, 2)});
-    d.elements.push_back(Text(at, object.class_name, 11, kText));
+    d->elements.push_back(Text(at, object.class_name, 11, kText));
   }
-  if (style.labels) {
-    for (const RoomSnapshot& room : input.map.rooms) {
-      Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-      for (const auto& corner : room.polygon) centre += corner / 4.0;
-      const Eigen::Vector2d p = f.ToPixel(centre);
-      d.elements.push_back(Text(p, "R" + std::to_string(room.id), 14, kText,
-                                TextElement::Anchor::kMiddle, true));
-      if (room.corridor) {
-        d.elements.push_back(Text(p + Eigen::Vector2d(0, 14), "corridor", 10, kText,
-                                  TextElement::Anchor::kMiddle));
-      }
+}
+
+void AddRoomLabels(const std::vector<RoomSnapshot>& rooms, const FloorPlanFrame& f, Drawing* d) {
+  for (const RoomSnapshot& room : rooms) {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& corner : room.polygon) centre += corner / 4.0;
+    const Eigen::Vector2d p = f.ToPixel(centre);
+    d->elements.push_back(Text(p, "R" + std::to_string(room.id), 14, kText, TextElement::Anchor::kMiddle, true));
+    if (room.corridor) {
+      d->elements.push_back(Text(p + Eigen::Vector2d(0, 14), "corridor", 10, kText, TextElement::Anchor::kMiddle));
     }
   }
+}
 
+}  // namespace
+
+FloorPlanFrame FloorPlanFrameOf(const FloorPlanInput& input, const FloorPlanStyle& style) {
+  return ComputeLayout(input, style).frame;
+}
+
+Drawing BuildFloorPlan(const FloorPlanInput& input, const FloorPlanStyle& style) {
+  const Layout layout = ComputeLayout(input, style);
+  const FloorPlanFrame& f = layout.frame;
+  Drawing d;
+  d.width = layout.width;
+  d.height = layout.height;
+  AddGrid(f, &d);
+  AddRooms(input.map.rooms, f, &d);
+  AddTrajectory(input.groundtruth, f, kGroundTruth, 1.5, true, &d);
+  AddTrajectory(input.odometry, f, kOdometry, 1.2, false, &d);
+  AddTrajectory(input.estimate, f, kEstimate, 2.0, false, &d);
+  if (!input.estimate.empty()) {
+    d.elements.push_back(CircleElement{f.ToPixel(input.estimate.front()), 5.0, {255, 255, 255}, {kEstimate, 2.0}});
+    d.elements.push_back(CircleElement{f.ToPixel(input.estimate.back()), 5.0, kEstimate, {kEstimate, 1.0}});
+  }
+  AddObjects(input.map.objects, f, style.labels, &d);
+  if (style.labels) AddRoomLabels(input.map.rooms, f, &d);
   d.elements.push_back(Text({20, 24}, input.title, 17, kText, TextElement::Anchor::kStart, true));
   d.elements.push_back(Text({20, 40}, input.map.method, 11, {110, 110, 110}));
   AddLegendAndScale(layout, &d);

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/map/map_snapshot.h"
+#include "core/types/map_snapshot.h"
 #include "render/drawing.h"
 
 namespace roomslam {

@@ -1,6 +1,7 @@
 #include "render/scene.h"
 
 #include <vtkActor.h>
+#include <vtkAbstractWidget.h>
 #include <vtkActor2D.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkCamera.h>
@@ -354,6 +355,29 @@ void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
   staging->RemoveAllViewProps();
   for (const auto& prop : s.props) s.renderer->AddViewProp(prop);
   s.Frame();
+}
+
+void SceneRenderer::AttachTo(vtkRenderWindow* window) { window->AddRenderer(internal_->renderer); }
+
+void SceneRenderer::AttachWidget(vtkAbstractWidget* widget) { widget->SetCurrentRenderer(internal_->renderer); }
+
+SceneRenderer::Camera SceneRenderer::SaveCamera() const {
+  vtkCamera* active = internal_->renderer->GetActiveCamera();
+  Camera camera;
+  active->GetPosition(camera.position);
+  active->GetFocalPoint(camera.focal_point);
+  active->GetViewUp(camera.view_up);
+  camera.parallel_scale = active->GetParallelScale();
+  return camera;
+}
+
+void SceneRenderer::RestoreCamera(const Camera& camera) {
+  vtkCamera* active = internal_->renderer->GetActiveCamera();
+  active->SetPosition(camera.position);
+  active->SetFocalPoint(camera.focal_point);
+  active->SetViewUp(camera.view_up);
+  active->SetParallelScale(camera.parallel_scale);
+  internal_->renderer->ResetCameraClippingRange();
 }
 
 void SceneRenderer::WritePng(const std::filesystem::path& path, int width, int height) {

@@ -8,13 +8,16 @@
 #include <vector>
 
 #include "core/common/pose2.h"
-#include "core/frontend/measurements.h"
+#include "core/types/measurements.h"
 #include "core/io/sensor.h"
-#include "core/map/map_snapshot.h"
+#include "core/types/map_snapshot.h"
+
+class vtkAbstractWidget;
+class vtkRenderWindow;
 
 namespace roomslam {
 
-// The 3D scene of one step (issue 4): everything is in the map frame, z up. It is built from an
+// The 3D scene of one step: everything is in the map frame, z up. It is built from an
 // immutable snapshot; the renderer never reaches into the SLAM state.
 struct SceneHud {
   int frame = 0, frames = 0;
@@ -55,8 +58,8 @@ struct SceneLayers {
 
 enum class SceneView { kTopDown, kPerspective };
 
-// The scene in VTK actors. No VTK type shows here: the ui module reaches the renderer through
-// render/internal/scene_internal.h.
+// The scene in VTK actors. No VTK header is included here: a window and a widget are only
+// named, for the interactive viewer to hand them over.
 class SceneRenderer {
  public:
   SceneRenderer();
@@ -75,10 +78,21 @@ class SceneRenderer {
   // kept) and writes a PNG atomically.
   void WritePng(const std::filesystem::path& path, int width, int height);
 
-  struct Internal;
-  Internal& internal() { return *internal_; }
+  // The interactive viewer's hooks: the scene draws into its window, and a widget of the
+  // window's (the frame slider) draws over the scene.
+  void AttachTo(vtkRenderWindow* window);
+  void AttachWidget(vtkAbstractWidget* widget);
+
+  // The camera as the user left it: Show() frames the scene anew, the viewer puts it back.
+  struct Camera {
+    double position[3] = {0, 0, 1}, focal_point[3] = {0, 0, 0}, view_up[3] = {0, 1, 0};
+    double parallel_scale = 1.0;
+  };
+  Camera SaveCamera() const;
+  void RestoreCamera(const Camera& camera);
 
  private:
+  struct Internal;
   std::unique_ptr<Internal> internal_;
 };
 

@@ -1,23 +1,62 @@
 #include "render/scene_recorder.h"
 
-#include <cstdio>
+#include <algorithm>
 
 #include "core/frontend/depth_cloud.h"
 
 namespace roomslam {
 namespace {
 
-// At most `limit` points of a polyline, evenly picked, the last one kept.
-std::vector<Eigen::Vector2d> Thinned(const std::vector<Eigen::Vector2d>& line, std::size_t limit) {
-  if (line.size() <= limit) return line;
+constexpr std::size_t kMaxLinePoints = 5000;
+
+// At most kMaxLinePoints of the first `count` poses' positions, evenly picked, the last kept.
+std::vector<Eigen::Vector2d> Thinned(const std::vector<Pose2>& poses, std::size_t count) {
+  count = std::min(count, poses.size());
   std::vector<Eigen::Vector2d> out;
-  const double step = static_cast<double>(line.size()) / limit;
-  for (double i = 0; i < static_cast<double>(line.size()); i += step) out.push_back(line[static_cast<std::size_t>(i)]);
-  out.push_back(line.back());
+  const std::size_t step = std::max<std::size_t>(1, count / kMaxLinePoints);
+  for (std::size_t i = 0; i < count; i += step) out.push_back(poses[i].translation());
+  if (count > 0) out.push_back(poses[count - 1].translation());
   return out;
 }
 
 }  // namespace
+
+SceneFrame AssembleScene(SceneSources s) {
+  SceneFrame scene;
+  scene.map = std::move(s.map);
+  const Sequence& sequence = *s.sequence;
+  const auto& frames = sequence.frames();
+  scene.sensor = sequence.sensor();
+  scene.accumulated = &s.accumulator->points();
+  scene.accumulated_count = s.accumulated_count;
+  scene.accumulated_version = s.accumulator->version();
+  if (!s.record) return scene;
+  const FrameRecord& record = *s.record;
+  const std::size_t shown = static_cast<std::size_t>(record.frame) + 1;
+  scene.estimate = Thinned(*s.trajectory, shown);
+  scene.odometry = Thinned(*s.dead_reckoning, shown);
+  if (const auto& first = frames.front().groundtruth_base) {
+    std::vector<Pose2> truth;
+    for (std::size_t i = 0; i < shown && i < frames.size(); ++i) {
+      if (frames[i].groundtruth_base) truth.push_back(first->inverse() * *frames[i].groundtruth_base);
+    }
+    scene.groundtruth = Thinned(truth, truth.size());
+  }
+  scene.has_robot = true;
+  scene.robot = record.frame < static_cast<int>(s.trajectory->size()) ? (*s.trajectory)[record.frame] : record.pose;
+  scene.cloud = Transformed(*s.cloud, scene.robot);
+  SceneHud& hud = scene.hud;
+  hud.frame = record.frame;
+  hud.frames = static_cast<int>(frames.size());
+  hud.timestamp = record.timestamp - frames.front().timestamp;
+  hud.room = record.room;
+  for (const auto& room : scene.map.rooms) hud.corridor = hud.corridor || (room.id == record.room && room.corridor);
+  hud.nodes = record.nodes;
+  hud.edges = record.edges;
+  hud.frontend_ms = record.frontend_ms;
+  hud.backend_ms = record.backend_ms;
+  return scene;
+}
 
 SceneRecorder::SceneRecorder(const Sequence& sequence, int cloud_step, int accumulate_every)
     : sequence_(sequence), cloud_step_(cloud_step), accumulate_every_(accumulate_every),
@@ -33,41 +72,9 @@ void SceneRecorder::Record(const FrameRecord& record, const FrameInput& input, c
 }
 
 SceneFrame SceneRecorder::Current(const Estimator& estimator) const {
-  SceneFrame frame;
-  frame.map = estimator.Snapshot();
-  frame.sensor = sequence_.sensor();
-  frame.accumulated = &accumulator_.points();
-  frame.accumulated_count = accumulator_.size();
-  frame.accumulated_version = accumulator_.version();
-  if (!any_) return frame;
-  const int n = last_.frame + 1;
-  std::vector<Eigen::Vector2d> estimate, odometry, truth;
   const std::vector<Pose2> trajectory = estimator.Trajectory();
-  for (int i = 0; i < n && i < static_cast<int>(trajectory.size()); ++i) estimate.push_back(trajectory[i].translation());
-  for (int i = 0; i < n; ++i) odometry.push_back(dead_reckoning_[i].translation());
-  const auto& first_truth = sequence_.frames().front().groundtruth_base;
-  for (int i = 0; i < n && first_truth; ++i) {
-    if (const auto& gt = sequence_.frames()[i].groundtruth_base) {
-      truth.push_back((first_truth->inverse() * *gt).translation());
-    }
-  }
-  frame.estimate = Thinned(estimate, 5000);
-  frame.odometry = Thinned(odometry, 5000);
-  frame.groundtruth = Thinned(truth, 5000);
-  frame.has_robot = true;
-  frame.robot = trajectory.empty() ? last_.pose : trajectory.back();
-  frame.cloud = Transformed(cloud_, frame.robot);
-  SceneHud& hud = frame.hud;
-  hud.frame = last_.frame;
-  hud.frames = static_cast<int>(sequence_.frames().size());
-  hud.timestamp = last_.timestamp - sequence_.frames().front().timestamp;
-  hud.room = last_.room;
-  for (const auto& room : frame.map.rooms) hud.corridor = hud.corridor || (room.id == last_.room && room.corridor);
-  hud.nodes = last_.nodes;
-  hud.edges = last_.edges;
-  hud.frontend_ms = last_.frontend_ms;
-  hud.backend_ms = last_.backend_ms;
-  return frame;
+  return AssembleScene({&sequence_, estimator.Snapshot(), any_ ? &last_ : nullptr, &trajectory, &dead_reckoning_,
+                        &cloud_, &accumulator_, accumulator_.size()});
 }
 
 }  // namespace roomslam

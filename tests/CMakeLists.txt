@@ -15,30 +15,36 @@ function(roomslam_add_test name)
 endfunction()
 
 roomslam_add_test(core_common_test LABEL core
-  SOURCES core/pose2_test.cc core/random_test.cc core/atomic_file_test.cc core/object_class_test.cc
-  LIBS roomslam::core)
+  SOURCES core/common/pose2_test.cc core/common/random_test.cc core/common/atomic_file_test.cc
+          core/common/object_class_test.cc
+  LIBS roomslam::common)
+roomslam_add_test(core_types_test LABEL core
+  SOURCES core/types/wall_line_test.cc
+  LIBS roomslam::types)
+# The sequence tests write their sequences with the simulator.
 roomslam_add_test(core_io_test LABEL core
-  SOURCES core/world_test.cc core/text_io_test.cc core/sequence_test.cc core/map_json_test.cc
-  LIBS roomslam::core ${OpenCV_LIBS})
+  SOURCES core/io/world_test.cc core/io/text_io_test.cc core/io/sequence_test.cc core/io/map_json_test.cc
+  LIBS roomslam::io roomslam::sim ${OpenCV_LIBS})
 find_package(Ceres 2.1 REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus)
 roomslam_add_test(core_slam_test LABEL core
-  SOURCES core/wall_line_test.cc core/residuals_test.cc core/association_test.cc
-          core/rooms_test.cc core/room_graph_test.cc core/slam_options_test.cc
+  SOURCES core/slam/residuals_test.cc core/slam/association_test.cc core/slam/rooms_test.cc
+          core/slam/room_graph_test.cc core/slam/slam_options_test.cc core/slam/g2o_export_test.cc
+          core/slam/room_slam_test.cc
   LIBS roomslam::core Ceres::ceres)
 roomslam_add_test(core_frontend_test LABEL core
-  SOURCES core/front_end_test.cc core/yolo_detector_test.cc
+  SOURCES core/frontend/front_end_test.cc core/frontend/yolo_detector_test.cc
   LIBS roomslam::core pcl_common)
 target_include_directories(core_frontend_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 roomslam_add_test(slam_accuracy_test LABEL integration
   SOURCES integration/slam_accuracy_test.cc
   LIBS roomslam::core)
 roomslam_add_test(core_sim_test LABEL core
-  SOURCES core/raycaster_test.cc core/simulator_test.cc
-  LIBS roomslam::core)
+  SOURCES core/sim/raycaster_test.cc core/sim/simulator_test.cc
+  LIBS roomslam::sim)
 roomslam_add_test(core_eval_test LABEL core
-  SOURCES core/trajectory_error_test.cc core/map_evaluation_test.cc core/g2o_export_test.cc
-  LIBS roomslam::core Ceres::ceres)
+  SOURCES core/eval/trajectory_error_test.cc core/eval/map_evaluation_test.cc
+  LIBS roomslam::core)
 roomslam_add_test(render_test LABEL render
   SOURCES render/floorplan_test.cc render/svg_test.cc render/scene_test.cc
           render/floorplan_baseline_test.cc
@@ -47,6 +53,16 @@ roomslam_add_test(cli_test LABEL integration
   SOURCES integration/cli_test.cc
   LIBS roomslam::core ${OpenCV_LIBS})
 add_dependencies(cli_test roomslam)
+
+# The layering check on the tree, and on a fixture with an upward include and a use of another
+# layer's internals, which it must report.
+add_test(NAME layering COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/scripts/check_layers.cmake)
+add_test(NAME layering_reports_upward_includes
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/fixtures/upward_include
+          -DTABLE=${PROJECT_SOURCE_DIR}/docs/architecture.md -P ${PROJECT_SOURCE_DIR}/scripts/check_layers.cmake)
+set_tests_properties(layering layering_reports_upward_includes PROPERTIES LABELS core)
+set_tests_properties(layering_reports_upward_includes PROPERTIES
+  PASS_REGULAR_EXPRESSION "upward.h includes \"core/slam/room_slam.h\".*uses_internal.cc includes .*layering: 2 violations")
 
 # Benchmarks (Google Benchmark): built with the tests, run by hand; see README "Measured".
 find_package(benchmark REQUIRED)

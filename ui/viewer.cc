@@ -1,7 +1,6 @@
 #include "ui/viewer.h"
 
 #include <vtkCallbackCommand.h>
-#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkObjectFactory.h>
@@ -24,7 +23,6 @@
 #include <stdexcept>
 
 #include "core/common/atomic_file.h"
-#include "render/internal/scene_internal.h"
 #include "ui/viewer_controller.h"
 #include "ui/viewer_session.h"
 
@@ -62,7 +60,7 @@ class Viewer {
     window_->SetSize(options_.width, options_.height);
     window_->SetWindowName("roomslam view");
     window_->SetMultiSamples(0);
-    window_->AddRenderer(scene_.internal().renderer);
+    scene_.AttachTo(window_);
     interactor_ = vtkSmartPointer<vtkRenderWindowInteractor>::New();
     interactor_->SetRenderWindow(window_);
     auto style = vtkSmartPointer<KeyStyle>::New();
@@ -113,7 +111,7 @@ class Viewer {
     slider_->SetInteractor(interactor_);
     slider_->SetRepresentation(slider_rep_);
     slider_->SetAnimationModeToJump();
-    slider_->SetCurrentRenderer(scene_.internal().renderer);
+    scene_.AttachWidget(slider_);
     slider_->EnabledOn();
     auto moved = vtkSmartPointer<vtkCallbackCommand>::New();
     moved->SetClientData(this);
@@ -160,17 +158,10 @@ class Viewer {
     frame.hud.fps = fps_;
     scene_.SetHelp(controller_.state().help ? ViewerController::HelpText() : "");
     // The scene places its camera for a new view; otherwise the user's camera is kept.
-    vtkCamera* camera = scene_.internal().renderer->GetActiveCamera();
-    double position[3], focal[3], up[3];
-    camera->GetPosition(position), camera->GetFocalPoint(focal), camera->GetViewUp(up);
-    const double scale = camera->GetParallelScale();
+    const SceneRenderer::Camera camera = scene_.SaveCamera();
     scene_.Show(frame, controller_.state().layers);
     const auto t2 = Clock::now();
-    if (!reset_camera && rendered_frames_ > 0) {
-      camera->SetPosition(position), camera->SetFocalPoint(focal), camera->SetViewUp(up);
-      camera->SetParallelScale(scale);
-      scene_.internal().renderer->ResetCameraClippingRange();
-    }
+    if (!reset_camera && rendered_frames_ > 0) scene_.RestoreCamera(camera);
     slider_rep_->SetMaximumValue(std::max(1, session_.processed() - 1));
     slider_rep_->SetValue(session_.cursor());
     window_->Render();

@@ -1,5 +1,8 @@
 #include "core/common/error.h"
 
+#include <cstdio>
+#include <cstdlib>
+
 namespace roomslam {
 namespace {
 
@@ -21,5 +24,10 @@ InputError InputError::AtKey(const std::string& file, const std::string& key,
 
 InputError::InputError(std::string file, int line, const std::string& what, bool)
     : std::runtime_error(what), file_(std::move(file)), line_(line) {}
+
+void CheckFailed(const char* condition, const char* file, int line) {
+  std::fprintf(stderr, "roomslam: internal error: %s:%d: check failed: %s\n", file, line, condition);
+  std::abort();
+}
 
 }  // namespace roomslam

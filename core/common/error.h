@@ -26,4 +26,12 @@ class InputError : public std::runtime_error {
   int line_ = 0;
 };
 
+// A broken invariant: a bug, never bad input. Prints the condition, file and line, and aborts.
+[[noreturn]] void CheckFailed(const char* condition, const char* file, int line);
+
 }  // namespace roomslam
+
+// Checks an invariant that only a bug can break (an index into the map, a state the method
+// guarantees), in every build type. Bad input is reported with InputError instead.
+#define ROOMSLAM_CHECK(condition) \
+  ((condition) ? static_cast<void>(0) : ::roomslam::CheckFailed(#condition, __FILE__, __LINE__))

@@ -1,8 +1,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <numbers>
 
 namespace roomslam {
+
+// One degree in radians: configuration angles are in degrees, the method works in radians.
+inline constexpr double kDegree = std::numbers::pi / 180.0;
 
 // Wraps an angle to (-pi, pi].
 double WrapAngle(double angle);

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/io/world.h"
-#include "core/map/map_snapshot.h"
+#include "core/types/map_snapshot.h"
 
 namespace roomslam {
 

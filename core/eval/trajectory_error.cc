@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/pose2.h"
 #include "core/io/sequence.h"
 
 namespace roomslam {
@@ -78,7 +79,7 @@ RpeResult ComputeRpe(const std::vector<StampedPose>& groundtruth,
     const Eigen::Isometry3d moved = estimate[matches[i].second].pose.inverse() * estimate[matches[j].second].pose;
     const Eigen::Isometry3d error = truth.inverse() * moved;
     const double t = error.translation().norm();
-    const double r = Eigen::AngleAxisd(error.rotation()).angle() * 180.0 / 3.14159265358979323846;
+    const double r = Eigen::AngleAxisd(error.rotation()).angle() / kDegree;
     sum_t2 += t * t, sum_t += t, sum_r2 += r * r;
     ++result.pairs;
   }

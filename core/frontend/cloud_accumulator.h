@@ -5,7 +5,7 @@
 #include <unordered_map>
 #include <vector>
 
-#include "core/frontend/measurements.h"
+#include "core/types/measurements.h"
 
 namespace roomslam {
 

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "core/common/pose2.h"
-#include "core/frontend/measurements.h"
+#include "core/types/measurements.h"
 #include "core/io/image.h"
 #include "core/io/sensor.h"
 

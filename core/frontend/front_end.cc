@@ -31,16 +31,16 @@ double Overlap(const Detection& a, const Detection& b) {
 }  // namespace
 
 struct FrontEnd::Impl {
-  Impl(const SlamOptions& o, const SensorSetup& s) : options(o), sensor(s), builder(s, o.cloud) {}
+  Impl(const FrontEndOptions& o, const SensorSetup& s) : options(o), sensor(s), builder(s, o.cloud) {}
 
-  SlamOptions options;
+  FrontEndOptions options;
   SensorSetup sensor;
   frontend_internal::CloudBuilder builder;
   frontend_internal::Frame frame;
   std::vector<std::uint8_t> mask;
 };
 
-FrontEnd::FrontEnd(const SlamOptions& options, const SensorSetup& sensor)
+FrontEnd::FrontEnd(const FrontEndOptions& options, const SensorSetup& sensor)
     : impl_(std::make_unique<Impl>(options, sensor)) {}
 
 FrontEnd::~FrontEnd() = default;

@@ -3,10 +3,10 @@
 #include <memory>
 #include <vector>
 
-#include "core/frontend/measurements.h"
+#include "core/types/measurements.h"
 #include "core/io/image.h"
 #include "core/io/sensor.h"
-#include "core/slam/slam_options.h"
+#include "core/frontend/front_end_options.h"
 
 namespace roomslam {
 
@@ -15,7 +15,7 @@ namespace roomslam {
 // rows, objects from the points behind each detection box. PCL stays inside the .cc file.
 class FrontEnd {
  public:
-  FrontEnd(const SlamOptions& options, const SensorSetup& sensor);
+  FrontEnd(const FrontEndOptions& options, const SensorSetup& sensor);
   ~FrontEnd();
   FrontEnd(const FrontEnd&) = delete;
   FrontEnd& operator=(const FrontEnd&) = delete;

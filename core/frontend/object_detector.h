@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "core/frontend/detection.h"
+#include "core/types/detection.h"
 #include "core/io/image.h"
 #include "core/io/sequence.h"
-#include "core/slam/slam_options.h"
+#include "core/frontend/front_end_options.h"
 
 namespace roomslam {
 

@@ -17,7 +17,6 @@ bool InBox(const Detection& box, int u, int v) {
   return u >= box.x_min && u <= box.x_max && v >= box.y_min && v <= box.y_max;
 }
 
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 }  // namespace
 
@@ -98,17 +97,15 @@ bool ObjectCandidate::Claims(std::size_t pixel, int width, float depth) const {
          v <= box.y_max + grow_v && depth >= front - 0.05 && depth <= front + depth_m;
 }
 
-std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectCandidate& candidate,
-                                               const std::vector<const ObjectCandidate*>& occluders,
-                                               const SensorSetup& sensor,
-                                               const ObjectMeasurementOptions& options) {
-  const Eigen::Vector3d camera_position = sensor.camera_in_base.translation();
+namespace {
+
+// Something nearer just beside the box (a door frame, a wall's end, another object) hides part
+// of the object, which would pull its centre sideways, as the image border does; a detector's
+// box may show only the visible part. Not in the paper. Columns from just inside each side of
+// the box to a little outside it are probed, since the box's sides are only known to a few
+// pixels. A nearer object inside the box is left out by CollectVisiblePoints instead.
+bool SideHidden(const Frame& frame, const ObjectCandidate& candidate) {
   const int width = static_cast<int>(frame.cloud.width);
-  // Something nearer just beside the box (a door frame, a wall's end, another object) hides part
-  // of the object, which would pull its centre sideways, as the image border does; a detector's
-  // box may show only the visible part. Not in the paper. Columns from just inside each side of
-  // the box to a little outside it are probed, since the box's sides are only known to a few
-  // pixels. A nearer object inside the box is left out below instead.
   const int probe = std::max(3, width / 60);
   for (const int side : {-1, 1}) {
     const double edge = side < 0 ? candidate.box.x_min : candidate.box.x_max;
@@ -121,11 +118,23 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
         const float z = frame.depth_m[i];
         nearer += z > 0.0f && z < candidate.front - 0.15;
       }
-      if (rows > 0 && nearer > 0.3 * rows) return std::nullopt;
+      if (rows > 0 && nearer > 0.3 * rows) return true;
     }
   }
-  std::vector<Eigen::Vector2d> inside;
-  std::vector<double> inside_heights;
+  return false;
+}
+
+// The candidate's points within its cuboid that no nearer detected object claims.
+struct VisiblePoints {
+  std::vector<Eigen::Vector2d> xy;
+  std::vector<double> heights;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+};
+
+VisiblePoints CollectVisiblePoints(const Frame& frame, const ObjectCandidate& candidate,
+                                   const std::vector<const ObjectCandidate*>& occluders) {
+  const int width = static_cast<int>(frame.cloud.width);
+  VisiblePoints visible;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (std::size_t k = 0; k < candidate.pixels.size(); ++k) {
     const float depth = candidate.depths[k];
@@ -135,49 +144,61 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
     for (const ObjectCandidate* o : occluders) occluded = occluded || o->Claims(candidate.pixels[k], width, depth);
     if (occluded) continue;
     const auto& p = frame.cloud.points[candidate.pixels[k]];
-    inside.emplace_back(p.x, p.y);
-    inside_heights.push_back(p.z);
-    sum += inside.back();
+    visible.xy.emplace_back(p.x, p.y);
+    visible.heights.push_back(p.z);
+    sum += visible.xy.back();
   }
-  const int count = static_cast<int>(inside.size());
-  if (count < options.min_points) return std::nullopt;
+  if (!visible.xy.empty()) visible.centroid = sum / static_cast<int>(visible.xy.size());
+  return visible;
+}
 
-  // The points lie on the surfaces facing the camera, so their centroid sits in front of the
-  // object's centre (by about 0.25 m for a chair). The centre along the view is placed from what
-  // the points show instead: where the camera looks down on the top, halfway along the top;
-  // where two sides recede from a front corner, at the sides' far end (a box's centre lines up
-  // with its side corners); behind a lone face, half the box's width, capped at a furniture-like
-  // depth. Not in the paper, which takes the centroid.
+// Where the object's centre lies, and how deep the object is along the view.
+struct PlacedCentre {
+  Eigen::Vector2d centre;
+  Eigen::Vector2d view;  // unit direction from the camera to the points' centroid
+  double object_depth = 0.0;
+};
+
+// The points lie on the surfaces facing the camera, so their centroid sits in front of the
+// object's centre (by about 0.25 m for a chair). The centre along the view is placed from what
+// the points show instead: where the camera looks down on the top, halfway along the top;
+// where two sides recede from a front corner, at the sides' far end (a box's centre lines up
+// with its side corners); behind a lone face, half the box's width, capped at a furniture-like
+// depth. Not in the paper, which takes the centroid.
+PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& candidate,
+                         const SensorSetup& sensor, const ObjectMeasurementOptions& options) {
+  const Eigen::Vector3d camera_position = sensor.camera_in_base.translation();
   const Eigen::Vector2d camera_xy = camera_position.head<2>();
-  const Eigen::Vector2d centroid = sum / count;
-  const Eigen::Vector2d view = (centroid - camera_xy).normalized();
+  PlacedCentre placed;
+  const Eigen::Vector2d view = (visible.centroid - camera_xy).normalized();
+  placed.view = view;
   const Eigen::Vector2d side(-view.y(), view.x());
   std::vector<double> along, across;
-  for (const auto& p : inside) {
+  for (const auto& p : visible.xy) {
     along.push_back((p - camera_xy).dot(view));
     across.push_back((p - camera_xy).dot(side));
   }
   const double near = Percentile(along, 0.03), far = Percentile(along, 0.97);
-  const double top = Percentile(inside_heights, 0.98);
+  const double top = Percentile(visible.heights, 0.98);
   std::vector<double> top_along;
-  for (std::size_t k = 0; k < inside.size(); ++k) {
-    if (inside_heights[k] > top - 0.04) top_along.push_back(along[k]);
+  for (std::size_t k = 0; k < visible.xy.size(); ++k) {
+    if (visible.heights[k] > top - 0.04) top_along.push_back(along[k]);
   }
-  double centre_along = 0.0, object_depth = 0.0;
+  double centre_along = 0.0;
   // The top is only read where the camera looks down on it steeply enough for it to span rows.
   const double top_depth = !candidate.top_cut && (camera_position.z() - top) / near > 0.05 &&
                                    top_along.size() >= 15
                                ? Percentile(top_along, 0.97) - Percentile(top_along, 0.03)
                                : 0.0;
   if (top_depth >= 0.15) {
-    object_depth = top_depth;
+    placed.object_depth = top_depth;
     centre_along = near + 0.5 * top_depth;
   } else if (far - near >= 0.3 * candidate.width_m) {
-    object_depth = 2.0 * (far - near);
+    placed.object_depth = 2.0 * (far - near);
     centre_along = far;
   } else {
-    object_depth = std::clamp(candidate.width_m, options.min_cuboid_depth_m, options.max_guessed_depth_m);
-    centre_along = near + 0.5 * object_depth;
+    placed.object_depth = std::clamp(candidate.width_m, options.min_cuboid_depth_m, options.max_guessed_depth_m);
+    centre_along = near + 0.5 * placed.object_depth;
   }
   // Sideways, the centre lies on the bearing of the box's middle column, which a detected object
   // hiding part of this one inside its box does not move, unlike the points' median.
@@ -187,14 +208,28 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   const Eigen::Vector3d ray = sensor.camera_in_base.linear() *
                               Eigen::Vector3d((u_mid - camera.cx) / camera.fx, (v_mid - camera.cy) / camera.fy, 1.0);
   Eigen::Vector2d bearing = ray.head<2>();
-  Eigen::Vector2d centre = camera_xy + centre_along * view + Percentile(across, 0.5) * side;
+  placed.centre = camera_xy + centre_along * view + Percentile(across, 0.5) * side;
   if (bearing.norm() > 1e-6 && bearing.normalized().dot(view) > 0.5) {
     bearing.normalize();
-    centre = camera_xy + (centre_along / bearing.dot(view)) * bearing;
+    placed.centre = camera_xy + (centre_along / bearing.dot(view)) * bearing;
   }
+  return placed;
+}
+
+}  // namespace
+
+std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectCandidate& candidate,
+                                               const std::vector<const ObjectCandidate*>& occluders,
+                                               const SensorSetup& sensor,
+                                               const ObjectMeasurementOptions& options) {
+  if (SideHidden(frame, candidate)) return std::nullopt;
+  const VisiblePoints visible = CollectVisiblePoints(frame, candidate, occluders);
+  const int count = static_cast<int>(visible.xy.size());
+  if (count < options.min_points) return std::nullopt;
+  const PlacedCentre placed = PlaceCentre(visible, candidate, sensor, options);
 
   Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
-  for (const auto& p : inside) spread += (p - centroid) * (p - centroid).transpose();
+  for (const auto& p : visible.xy) spread += (p - visible.centroid) * (p - visible.centroid).transpose();
   spread /= count;
 
   ObjectMeasurement m;
@@ -202,12 +237,12 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   m.score = candidate.box.score;
   m.box = candidate.box;
   m.points = count;
-  m.position = centre;
+  m.position = placed.centre;
   // Floor the spread: a flat face seen edge-on would otherwise claim certainty along the view;
   // the guess of the depth behind the front adds its own uncertainty along the view.
   const double floor = options.min_sigma_m * options.min_sigma_m;
   Eigen::Matrix2d covariance = 0.5 * (spread + spread.transpose());
-  covariance += std::pow(0.25 * object_depth, 2) * view * view.transpose();
+  covariance += std::pow(0.25 * placed.object_depth, 2) * placed.view * placed.view.transpose();
   covariance.diagonal() = covariance.diagonal().cwiseMax(floor);
   if (covariance.determinant() < floor * floor) covariance += floor * Eigen::Matrix2d::Identity();
   m.point_covariance = covariance;

@@ -10,8 +10,6 @@
 namespace roomslam::frontend_internal {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-
 // A line found in one image row: its points (robot frame, on the floor plane) and fitted line.
 struct RowLine {
   int row = 0;

@@ -175,8 +175,8 @@ std::vector<Detection> YoloDetector::Detect(const ColorImage& image) {
 
 std::unique_ptr<ObjectDetector> MakeObjectDetector(const DetectorOptions& options,
                                                    const Sequence& sequence) {
-  if (options.type == "yolo") return std::make_unique<YoloDetector>(options);
-  if (options.type == "none") return std::make_unique<NoDetector>();
+  if (options.type == DetectorType::kYolo) return std::make_unique<YoloDetector>(options);
+  if (options.type == DetectorType::kNone) return std::make_unique<NoDetector>();
   if (!sequence.has_detections()) {
     std::fprintf(stderr,
                  "roomslam: warning: %s has no detections.txt; no objects will be mapped "

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "core/frontend/detection.h"
+#include "core/types/detection.h"
 
 namespace roomslam {
 

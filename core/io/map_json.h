@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <string>
 
-#include "core/map/map_snapshot.h"
+#include "core/types/map_snapshot.h"
 
 namespace roomslam {
 

@@ -34,6 +34,23 @@ SensorSetup LoadSensor(const fs::path& folder, const SequenceOptions& options) {
                                       "' (known: fr1, fr2, fr3, ros)");
 }
 
+// Gives each detection in the file to the frame nearest in time, within the tolerance.
+void AttachDetections(const fs::path& path, double tolerance_s, std::vector<SequenceFrame>* frames) {
+  std::vector<double> frame_times;
+  for (const auto& f : *frames) frame_times.push_back(f.timestamp);
+  for (StampedDetection& d : ReadDetectionsFile(path)) {
+    const auto it = std::lower_bound(frame_times.begin(), frame_times.end(), d.timestamp);
+    std::size_t best = frame_times.size();
+    double best_gap = tolerance_s;
+    for (auto candidate : {it, it == frame_times.begin() ? it : it - 1}) {
+      if (candidate == frame_times.end()) continue;
+      const double gap = std::fabs(*candidate - d.timestamp);
+      if (gap <= best_gap) best_gap = gap, best = static_cast<std::size_t>(candidate - frame_times.begin());
+    }
+    if (best < frame_times.size()) (*frames)[best].detections.push_back(std::move(d.detection));
+  }
+}
+
 }  // namespace
 
 std::vector<ImageIndexEntry> ReadImageIndex(const fs::path& path) {
@@ -173,19 +190,7 @@ Sequence Sequence::Open(const fs::path& folder, const SequenceOptions& options) 
   const fs::path detections_path = folder / "detections.txt";
   if (fs::exists(detections_path)) {
     sequence.has_detections_ = true;
-    std::vector<double> frame_times;
-    for (const auto& f : sequence.frames_) frame_times.push_back(f.timestamp);
-    for (StampedDetection& d : ReadDetectionsFile(detections_path)) {
-      const auto it = std::lower_bound(frame_times.begin(), frame_times.end(), d.timestamp);
-      std::size_t best = frame_times.size();
-      double best_gap = options.association_tolerance_s;
-      for (auto candidate : {it, it == frame_times.begin() ? it : it - 1}) {
-        if (candidate == frame_times.end()) continue;
-        const double gap = std::fabs(*candidate - d.timestamp);
-        if (gap <= best_gap) best_gap = gap, best = static_cast<std::size_t>(candidate - frame_times.begin());
-      }
-      if (best < frame_times.size()) sequence.frames_[best].detections.push_back(std::move(d.detection));
-    }
+    AttachDetections(detections_path, options.association_tolerance_s, &sequence.frames_);
   }
   return sequence;
 }

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/common/pose2.h"
-#include "core/frontend/detection.h"
+#include "core/types/detection.h"
 #include "core/io/image.h"
 #include "core/io/sensor.h"
 #include "core/io/tum_trajectory.h"

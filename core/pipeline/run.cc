@@ -9,6 +9,10 @@
 
 namespace roomslam {
 
+FrameRecord MakeFrameRecord(const SequenceFrame& frame, const StepResult& step) {
+  return {frame.index, frame.timestamp, step.pose, step.room, step.nodes, step.edges, step.frontend_ms, step.backend_ms};
+}
+
 RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
                        const StepObserver& observer) {
   RunResult result;
@@ -24,8 +28,7 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
     color = sequence.ReadColor(frame);
     const FrameInput input{&frame, &depth, &color};
     const StepResult step = estimator->Step(input);
-    FrameRecord record{frame.index, frame.timestamp, step.pose, step.room, step.nodes,
-                       step.edges,  step.frontend_ms, step.backend_ms};
+    const FrameRecord record = MakeFrameRecord(frame, step);
     result.frames.push_back(record);
     if (observer) observer(record, input, *estimator);
     progress.Update(frame.index + 1);
@@ -41,10 +44,9 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
 }
 
 std::vector<Pose2> DeadReckoning(const Sequence& sequence) {
-  std::vector<Pose2> poses;
-  const Pose2 origin_inverse = sequence.frames().front().odometry.inverse();
-  for (const SequenceFrame& frame : sequence.frames()) poses.push_back(origin_inverse * frame.odometry);
-  return poses;
+  OdometryEstimator odometry;  // it reads nothing but the frames' odometry
+  for (const SequenceFrame& frame : sequence.frames()) odometry.Step({&frame, nullptr, nullptr});
+  return odometry.Trajectory();
 }
 
 namespace {

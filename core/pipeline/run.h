@@ -6,7 +6,7 @@
 
 #include "core/io/sequence.h"
 #include "core/io/tum_trajectory.h"
-#include "core/pipeline/estimator.h"
+#include "core/slam/estimator.h"
 
 namespace roomslam {
 
@@ -19,6 +19,8 @@ struct FrameRecord {
   int nodes = 0, edges = 0;
   double frontend_ms = 0.0, backend_ms = 0.0;
 };
+
+FrameRecord MakeFrameRecord(const SequenceFrame& frame, const StepResult& step);
 
 struct RunResult {
   std::string method;

@@ -34,13 +34,6 @@ double FaceLight(const Eigen::Vector2d& normal) {
   return 0.68 + 0.32 * std::fabs(normal.normalized().dot(light));
 }
 
-// The hit of a ray with one prism along an image column.
-struct ColumnHit {
-  double t_in, t_out;
-  int prism;
-  int entry_axis;  // box axis of the face entered (0 or 1); walls: 0
-};
-
 constexpr std::uint8_t kWallColor[3] = {214, 206, 192};
 constexpr std::uint8_t kSkirtingColor[3] = {120, 108, 96};
 constexpr std::uint8_t kGlassColor[3] = {168, 212, 232};
@@ -49,6 +42,19 @@ constexpr std::uint8_t kFloorLight[3] = {178, 146, 108};
 constexpr std::uint8_t kCeilingColor[3] = {238, 238, 232};
 
 }  // namespace
+
+struct Raycaster::ColumnHit {
+  double t_in, t_out;
+  int prism;
+  int entry_axis;  // box axis of the face entered (0 or 1); walls: 0
+};
+
+struct Raycaster::SurfaceHit {
+  double t;
+  const Prism* surface = nullptr;
+  bool top_face = false;
+  int entry_axis = 0;
+};
 
 Raycaster::Raycaster(const World& world, const SensorSetup& sensor)
     : sensor_(sensor), ceiling_(world.CeilingHeight()) {
@@ -85,6 +91,69 @@ Raycaster::Raycaster(const World& world, const SensorSetup& sensor)
   }
 }
 
+void Raycaster::CastColumn(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                           std::vector<ColumnHit>* hits) const {
+  hits->clear();
+  for (std::size_t p = 0; p < prisms_.size(); ++p) {
+    const Prism& prism = prisms_[p];
+    if (prism.object < 0) {
+      const Eigen::Vector2d edge = prism.to - prism.from;
+      const double denominator = Cross(direction, edge);
+      if (std::fabs(denominator) < kEpsilon) continue;
+      const Eigen::Vector2d offset = prism.from - origin;
+      const double t = Cross(offset, edge) / denominator;
+      const double along = Cross(offset, direction) / denominator;
+      if (t > 1e-6 && along >= 0.0 && along <= 1.0) hits->push_back({t, t, static_cast<int>(p), 0});
+      continue;
+    }
+    // Slab test in the box frame.
+    const Eigen::Vector2d o = prism.world_to_box * (origin - prism.center);
+    const Eigen::Vector2d d = prism.world_to_box * direction;
+    double t_in = -std::numeric_limits<double>::infinity();
+    double t_out = std::numeric_limits<double>::infinity();
+    int axis_in = 0;
+    bool missed = false;
+    for (int axis = 0; axis < 2 && !missed; ++axis) {
+      if (std::fabs(d[axis]) < kEpsilon) {
+        missed = std::fabs(o[axis]) > prism.half_extent[axis];
+        continue;
+      }
+      double t0 = (-prism.half_extent[axis] - o[axis]) / d[axis];
+      double t1 = (prism.half_extent[axis] - o[axis]) / d[axis];
+      if (t0 > t1) std::swap(t0, t1);
+      if (t0 > t_in) t_in = t0, axis_in = axis;
+      t_out = std::min(t_out, t1);
+    }
+    if (!missed && t_in <= t_out && t_in > 1e-6) {
+      hits->push_back({t_in, t_out, static_cast<int>(p), axis_in});
+    }
+  }
+  std::sort(hits->begin(), hits->end(),
+            [](const ColumnHit& a, const ColumnHit& b) { return a.t_in < b.t_in; });
+}
+
+Raycaster::SurfaceHit Raycaster::FirstSurface(const std::vector<ColumnHit>& hits, double camera_z,
+                                              double slope, double t_plane) const {
+  SurfaceHit first{t_plane};
+  for (const ColumnHit& hit : hits) {
+    if (hit.t_in >= first.t) break;
+    const Prism& prism = prisms_[hit.prism];
+    const double z_in = camera_z + slope * hit.t_in;
+    if (z_in >= 0.0 && z_in <= prism.height) {
+      first.t = hit.t_in, first.surface = &prism, first.entry_axis = hit.entry_axis;
+      break;
+    }
+    if (prism.object >= 0 && z_in > prism.height && slope < 0.0) {
+      const double t_top = (prism.height - camera_z) / slope;
+      if (t_top <= hit.t_out && t_top < first.t) {
+        first.t = t_top, first.surface = &prism, first.top_face = true;
+        break;
+      }
+    }
+  }
+  return first;
+}
+
 void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
   const CameraIntrinsics& k = sensor_.camera;
   const int width = k.width, height = k.height;
@@ -104,70 +173,15 @@ void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
   for (int u = 0; u < width; ++u) {
     // Parametrised by t = depth along the optical axis: the ray reaches forward distance t.
     const Eigen::Vector2d direction = forward + ((u - k.cx) / k.fx) * right;
-    hits.clear();
-    for (std::size_t p = 0; p < prisms_.size(); ++p) {
-      const Prism& prism = prisms_[p];
-      if (prism.object < 0) {
-        const Eigen::Vector2d edge = prism.to - prism.from;
-        const double denominator = Cross(direction, edge);
-        if (std::fabs(denominator) < kEpsilon) continue;
-        const Eigen::Vector2d offset = prism.from - origin;
-        const double t = Cross(offset, edge) / denominator;
-        const double along = Cross(offset, direction) / denominator;
-        if (t > 1e-6 && along >= 0.0 && along <= 1.0) hits.push_back({t, t, static_cast<int>(p), 0});
-        continue;
-      }
-      // Slab test in the box frame.
-      const Eigen::Vector2d o = prism.world_to_box * (origin - prism.center);
-      const Eigen::Vector2d d = prism.world_to_box * direction;
-      double t_in = -std::numeric_limits<double>::infinity();
-      double t_out = std::numeric_limits<double>::infinity();
-      int axis_in = 0;
-      bool missed = false;
-      for (int axis = 0; axis < 2 && !missed; ++axis) {
-        if (std::fabs(d[axis]) < kEpsilon) {
-          missed = std::fabs(o[axis]) > prism.half_extent[axis];
-          continue;
-        }
-        double t0 = (-prism.half_extent[axis] - o[axis]) / d[axis];
-        double t1 = (prism.half_extent[axis] - o[axis]) / d[axis];
-        if (t0 > t1) std::swap(t0, t1);
-        if (t0 > t_in) t_in = t0, axis_in = axis;
-        t_out = std::min(t_out, t1);
-      }
-      if (!missed && t_in <= t_out && t_in > 1e-6) {
-        hits.push_back({t_in, t_out, static_cast<int>(p), axis_in});
-      }
-    }
-    std::sort(hits.begin(), hits.end(),
-              [](const ColumnHit& a, const ColumnHit& b) { return a.t_in < b.t_in; });
-
+    CastColumn(origin, direction, &hits);
     for (int v = 0; v < height; ++v) {
       const double slope = -(v - k.cy) / k.fy;  // height gained per metre of depth
       double t_plane = std::numeric_limits<double>::infinity();
       if (slope < -kEpsilon) t_plane = -camera_z / slope;
       if (slope > kEpsilon) t_plane = (ceiling_ - camera_z) / slope;
-
-      double t_hit = t_plane;
-      const Prism* surface = nullptr;
-      bool top_face = false;
-      int entry_axis = 0;
-      for (const ColumnHit& hit : hits) {
-        if (hit.t_in >= t_hit) break;
-        const Prism& prism = prisms_[hit.prism];
-        const double z_in = camera_z + slope * hit.t_in;
-        if (z_in >= 0.0 && z_in <= prism.height) {
-          t_hit = hit.t_in, surface = &prism, entry_axis = hit.entry_axis;
-          break;
-        }
-        if (prism.object >= 0 && z_in > prism.height && slope < 0.0) {
-          const double t_top = (prism.height - camera_z) / slope;
-          if (t_top <= hit.t_out && t_top < t_hit) {
-            t_hit = t_top, surface = &prism, top_face = true;
-            break;
-          }
-        }
-      }
+      const SurfaceHit hit = FirstSurface(hits, camera_z, slope, t_plane);
+      const double t_hit = hit.t;
+      const Prism* surface = hit.surface;
 
       const std::size_t pixel = static_cast<std::size_t>(v) * width + u;
       std::uint8_t* rgb = &image->rgb[pixel * 3];
@@ -190,11 +204,11 @@ void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
       } else {
         image->depth[pixel] = static_cast<float>(t_hit);
         image->object[pixel] = surface->object;
-        if (top_face) {
+        if (hit.top_face) {
           color = Scale(surface->color, 1.12);
         } else {
           Eigen::Vector2d normal = Eigen::Vector2d::Zero();
-          normal[entry_axis] = 1.0;
+          normal[hit.entry_axis] = 1.0;
           color = Scale(surface->color, FaceLight(surface->world_to_box.transpose() * normal));
         }
       }

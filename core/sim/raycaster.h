@@ -40,6 +40,17 @@ class Raycaster {
     std::uint8_t color[3] = {0, 0, 0};
   };
 
+  struct ColumnHit;   // a ray's passage through one prism along an image column
+  struct SurfaceHit;  // the first surface a pixel's ray meets
+
+  // The prisms the horizontal ray of one image column passes, nearest entry first.
+  void CastColumn(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
+                  std::vector<ColumnHit>* hits) const;
+  // The first surface at a pixel's height along the column, or the floor or ceiling (surface
+  // nullptr) at t_plane.
+  SurfaceHit FirstSurface(const std::vector<ColumnHit>& hits, double camera_z, double slope,
+                          double t_plane) const;
+
   SensorSetup sensor_;
   double ceiling_ = 2.5;
   std::vector<Prism> prisms_;

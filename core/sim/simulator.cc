@@ -134,6 +134,37 @@ std::string SimulatorSettingsJson(const World& world, const SimulatorOptions& op
   return settings.dump();
 }
 
+// A hidden folder beside the output that the sequence is written into, moved into place when
+// complete and removed otherwise: a failed run leaves no half-written sequence.
+class StagingFolder {
+ public:
+  explicit StagingFolder(const fs::path& output) {
+    const fs::path parent = output.has_parent_path() ? output.parent_path() : fs::path(".");
+    fs::create_directories(parent);
+    path_ = parent / ("." + output.filename().string() + ".tmp-" + std::to_string(::getpid()));
+    fs::remove_all(path_);
+    fs::create_directories(path_ / "rgb");
+    fs::create_directories(path_ / "depth");
+  }
+  ~StagingFolder() {
+    std::error_code ignored;
+    if (!moved_) fs::remove_all(path_, ignored);
+  }
+  StagingFolder(const StagingFolder&) = delete;
+  StagingFolder& operator=(const StagingFolder&) = delete;
+
+  const fs::path& path() const { return path_; }
+  void MoveTo(const fs::path& output) {
+    fs::remove_all(output);
+    fs::rename(path_, output);
+    moved_ = true;
+  }
+
+ private:
+  fs::path path_;
+  bool moved_ = false;
+};
+
 }  // namespace
 
 bool SimulatorOptions::IsValid(std::string* error) const {
@@ -186,22 +217,7 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   const std::vector<Pose2> truth = SampleRobotPath(
       world.path, {options.speed_m_per_s, options.turn_rate_rad_per_s, options.rate_hz});
 
-  const fs::path parent = output.has_parent_path() ? output.parent_path() : fs::path(".");
-  fs::create_directories(parent);
-  const fs::path staging =
-      parent / ("." + output.filename().string() + ".tmp-" + std::to_string(::getpid()));
-  fs::remove_all(staging);
-  fs::create_directories(staging / "rgb");
-  fs::create_directories(staging / "depth");
-  struct StagingGuard {
-    fs::path folder;
-    bool keep = false;
-    ~StagingGuard() {
-      std::error_code ignored;
-      if (!keep) fs::remove_all(folder, ignored);
-    }
-  } guard{staging};
-
+  StagingFolder staging(output);
   Random odometry_random(options.seed ^ kOdometryStream);
   Random depth_random(options.seed ^ kDepthStream);
   Random detection_random(options.seed ^ kDetectionStream);
@@ -231,8 +247,8 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
     color.width = image.width;
     color.height = image.height;
     color.rgb = image.rgb;
-    WriteColorPng(staging / "rgb" / (stamp + ".png"), color);
-    WriteDepthPng(staging / "depth" / (stamp + ".png"), depth);
+    WriteColorPng(staging.path() / "rgb" / (stamp + ".png"), color);
+    WriteDepthPng(staging.path() / "depth" / (stamp + ".png"), depth);
     rgb_txt += stamp + " rgb/" + stamp + ".png\n";
     depth_txt += stamp + " depth/" + stamp + ".png\n";
     groundtruth.push_back({t, ToIsometry(truth[i])});
@@ -245,20 +261,18 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   }
   summary.frames = static_cast<int>(truth.size());
 
-  WriteFileAtomically(staging / "rgb.txt", rgb_txt);
-  WriteFileAtomically(staging / "depth.txt", depth_txt);
-  WriteFileAtomically(staging / "detections.txt", detections_txt);
-  WriteTumTrajectory(staging / "groundtruth.txt", groundtruth,
+  WriteFileAtomically(staging.path() / "rgb.txt", rgb_txt);
+  WriteFileAtomically(staging.path() / "depth.txt", depth_txt);
+  WriteFileAtomically(staging.path() / "detections.txt", detections_txt);
+  WriteTumTrajectory(staging.path() / "groundtruth.txt", groundtruth,
                      {"ground truth of the robot base (planar), simulated", "timestamp tx ty tz qx qy qz qw"});
-  WriteTumTrajectory(staging / "odometry.txt", odometry,
+  WriteTumTrajectory(staging.path() / "odometry.txt", odometry,
                      {"wheel odometry of the robot base (planar), simulated", "timestamp tx ty tz qx qy qz qw"});
-  WriteFileAtomically(staging / "world.json", WorldToJson(world));
-  WriteSensorSetup(staging / "sequence.json", sensor, SimulatorSettingsJson(world, options));
+  WriteFileAtomically(staging.path() / "world.json", WorldToJson(world));
+  WriteSensorSetup(staging.path() / "sequence.json", sensor, SimulatorSettingsJson(world, options));
 
   CheckReplaceable(output);
-  fs::remove_all(output);
-  fs::rename(staging, output);
-  guard.keep = true;
+  staging.MoveTo(output);
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

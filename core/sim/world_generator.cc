@@ -33,6 +33,117 @@ void AddWall(World* world, Eigen::Vector2d a, Eigen::Vector2d b, double door_fro
   if (door_to < length - 1e-6) world->walls.push_back({a + door_to * u, b, 2.5, false});
 }
 
+// A room off the corridor: its extent along the corridor, its side, its doorway's centre.
+struct PlacedRoom {
+  double x0, x1;
+  bool north;
+  double door;
+};
+
+// Rooms alternate sides; each side is a row of rooms placed edge to edge. end_x: where the
+// longer row ends.
+std::vector<PlacedRoom> PlaceRooms(const GeneratedWorldOptions& o, Random* random, double* end_x) {
+  std::vector<double> widths;
+  for (int i = 0; i < o.rooms; ++i) widths.push_back(random->Uniform(o.min_room_width_m, o.max_room_width_m));
+  double north_x = 0.0, south_x = 1.0;  // the sides start staggered
+  std::vector<PlacedRoom> rooms;
+  for (int i = 0; i < o.rooms; ++i) {
+    const bool north = i % 2 == 0;
+    double& x = north ? north_x : south_x;
+    const double door = x + random->Uniform(1.2, widths[i] - 1.2);
+    rooms.push_back({x, x + widths[i], north, door});
+    x += widths[i];
+  }
+  *end_x = std::max(north_x, south_x);
+  return rooms;
+}
+
+// Corridor side walls, with the doorways; closed ends.
+void AddCorridor(const std::vector<PlacedRoom>& rooms, double half, double length, World* world) {
+  for (const bool north : {true, false}) {
+    const double y = north ? half : -half;
+    double from = 0.0;
+    for (const PlacedRoom& r : rooms) {
+      if (r.north != north) continue;
+      AddWall(world, {from, y}, {r.door - 0.5, y});
+      from = r.door + 0.5;
+    }
+    AddWall(world, {from, y}, {length, y});
+  }
+  AddWall(world, {0.0, -half}, {0.0, half});
+  AddWall(world, {length, -half}, {length, half});
+  world->rooms.push_back({"corridor", {{0, -half}, {length, -half}, {length, half}, {0, half}}});
+}
+
+// A room's far wall and side walls (shared walls are drawn once per room; two coincident
+// segments render and raycast the same as one), and its objects along them, clear of the path
+// in the middle.
+void AddRoom(const PlacedRoom& r, int index, double half, const GeneratedWorldOptions& o, Random* random,
+             World* world) {
+  const double y0 = r.north ? half : -half;
+  const double y1 = r.north ? half + o.room_depth_m : -half - o.room_depth_m;
+  AddWall(world, {r.x0, y0}, {r.x0, y1});
+  AddWall(world, {r.x1, y0}, {r.x1, y1});
+  AddWall(world, {r.x0, y1}, {r.x1, y1});
+  world->rooms.push_back({"room " + std::to_string(index),
+                          {{r.x0, std::min(y0, y1)}, {r.x1, std::min(y0, y1)},
+                           {r.x1, std::max(y0, y1)}, {r.x0, std::max(y0, y1)}}});
+  const double sign = r.north ? 1.0 : -1.0;
+  for (int k = 0; k < o.objects_per_room; ++k) {
+    const ObjectKind& kind = kKinds[static_cast<std::size_t>(random->Uniform() * std::size(kKinds)) % std::size(kKinds)];
+    Eigen::Vector2d position;
+    double yaw = 0.0;
+    switch (k % 3) {
+      case 0:  // far wall
+        position = {r.x0 + random->Uniform(1.0, r.x1 - r.x0 - 1.0), y1 - sign * (0.15 + kind.depth / 2)};
+        break;
+      case 1:  // left wall
+        position = {r.x0 + 0.15 + kind.depth / 2, y0 + sign * random->Uniform(2.2, o.room_depth_m - 1.0)};
+        yaw = M_PI / 2;
+        break;
+      default:  // right wall
+        position = {r.x1 - 0.15 - kind.depth / 2, y0 + sign * random->Uniform(2.2, o.room_depth_m - 1.0)};
+        yaw = M_PI / 2;
+        break;
+    }
+    world->objects.push_back({kind.name, position, {kind.width, kind.depth, kind.height}, yaw});
+  }
+}
+
+// The path: along the corridor's middle, into each room and around a triangle inside it.
+std::vector<Eigen::Vector2d> CorridorPath(const std::vector<PlacedRoom>& rooms, double half,
+                                          const GeneratedWorldOptions& o) {
+  std::vector<Eigen::Vector2d> waypoints{{0.8, 0.0}};
+  for (const PlacedRoom& r : rooms) {
+    const double sign = r.north ? 1.0 : -1.0;
+    const double y0 = sign * half;
+    const double middle_x = 0.5 * (r.x0 + r.x1);
+    waypoints.push_back({r.door, 0.0});
+    waypoints.push_back({r.door, y0 + sign * 1.5});
+    waypoints.push_back({middle_x + 0.8, y0 + sign * (o.room_depth_m - 2.0)});
+    waypoints.push_back({middle_x - 0.8, y0 + sign * (o.room_depth_m - 2.2)});
+    waypoints.push_back({r.door, y0 + sign * 1.2});
+    waypoints.push_back({r.door, 0.0});
+  }
+  if (o.return_along_corridor) waypoints.push_back({1.5, 0.0});
+  // Drop repeated waypoints (a door at the same x as the previous exit).
+  std::vector<Eigen::Vector2d> path;
+  for (const auto& p : waypoints) {
+    if (path.empty() || (p - path.back()).norm() > 1e-3) path.push_back(p);
+  }
+  return path;
+}
+
+void RotateWorld(double angle_rad, World* world) {
+  const Eigen::Rotation2Dd rotation(angle_rad);
+  for (auto& w : world->walls) w.from = rotation * w.from, w.to = rotation * w.to;
+  for (auto& obj : world->objects) obj.position = rotation * obj.position, obj.yaw += angle_rad;
+  for (auto& room : world->rooms) {
+    for (auto& p : room.polygon) p = rotation * p;
+  }
+  for (auto& p : world->path) p = rotation * p;
+}
+
 }  // namespace
 
 World GenerateCorridorWorld(const GeneratedWorldOptions& o) {
@@ -40,105 +151,13 @@ World GenerateCorridorWorld(const GeneratedWorldOptions& o) {
   World world;
   world.name = "corridor_" + std::to_string(o.rooms) + "_rooms";
   const double half = 0.5 * o.corridor_width_m;
-  // Rooms alternate sides; each side is a row of rooms placed edge to edge.
-  std::vector<double> widths;
-  for (int i = 0; i < o.rooms; ++i) widths.push_back(random.Uniform(o.min_room_width_m, o.max_room_width_m));
-  double north_x = 0.0, south_x = 1.0;  // the sides start staggered
-  struct Placed {
-    double x0, x1;
-    bool north;
-    double door;  // doorway centre along x
-  };
-  std::vector<Placed> rooms;
-  for (int i = 0; i < o.rooms; ++i) {
-    const bool north = i % 2 == 0;
-    double& x = north ? north_x : south_x;
-    const double door = x + random.Uniform(1.2, widths[i] - 1.2);
-    rooms.push_back({x, x + widths[i], north, door});
-    x += widths[i];
-  }
-  const double length = std::max(north_x, south_x) + 1.0;
-
-  // Corridor side walls, with the doorways; closed ends.
-  for (const bool north : {true, false}) {
-    const double y = north ? half : -half;
-    double from = 0.0;
-    for (const Placed& r : rooms) {
-      if (r.north != north) continue;
-      AddWall(&world, {from, y}, {r.door - 0.5, y});
-      from = r.door + 0.5;
-    }
-    AddWall(&world, {from, y}, {length, y});
-  }
-  AddWall(&world, {0.0, -half}, {0.0, half});
-  AddWall(&world, {length, -half}, {length, half});
-  world.rooms.push_back({"corridor", {{0, -half}, {length, -half}, {length, half}, {0, half}}});
-
-  // The rooms: the far wall and the side walls (shared walls are drawn once per room; two
-  // coincident segments render and raycast the same as one).
-  for (std::size_t i = 0; i < rooms.size(); ++i) {
-    const Placed& r = rooms[i];
-    const double y0 = r.north ? half : -half;
-    const double y1 = r.north ? half + o.room_depth_m : -half - o.room_depth_m;
-    AddWall(&world, {r.x0, y0}, {r.x0, y1});
-    AddWall(&world, {r.x1, y0}, {r.x1, y1});
-    AddWall(&world, {r.x0, y1}, {r.x1, y1});
-    world.rooms.push_back({"room " + std::to_string(i),
-                           {{r.x0, std::min(y0, y1)}, {r.x1, std::min(y0, y1)},
-                            {r.x1, std::max(y0, y1)}, {r.x0, std::max(y0, y1)}}});
-    // Objects along the far wall and the side walls, clear of the path in the middle.
-    const double sign = r.north ? 1.0 : -1.0;
-    for (int k = 0; k < o.objects_per_room; ++k) {
-      const ObjectKind& kind = kKinds[static_cast<std::size_t>(random.Uniform() * std::size(kKinds)) % std::size(kKinds)];
-      Eigen::Vector2d position;
-      double yaw = 0.0;
-      switch (k % 3) {
-        case 0:  // far wall
-          position = {r.x0 + random.Uniform(1.0, r.x1 - r.x0 - 1.0), y1 - sign * (0.15 + kind.depth / 2)};
-          break;
-        case 1:  // left wall
-          position = {r.x0 + 0.15 + kind.depth / 2, y0 + sign * random.Uniform(2.2, o.room_depth_m - 1.0)};
-          yaw = M_PI / 2;
-          break;
-        default:  // right wall
-          position = {r.x1 - 0.15 - kind.depth / 2, y0 + sign * random.Uniform(2.2, o.room_depth_m - 1.0)};
-          yaw = M_PI / 2;
-          break;
-      }
-      world.objects.push_back({kind.name, position, {kind.width, kind.depth, kind.height}, yaw});
-    }
-  }
-
-  // The path: along the corridor's middle, into each room and around a triangle inside it.
-  world.path.push_back({0.8, 0.0});
-  for (const Placed& r : rooms) {
-    const double sign = r.north ? 1.0 : -1.0;
-    const double y0 = sign * half;
-    const double middle_x = 0.5 * (r.x0 + r.x1);
-    world.path.push_back({r.door, 0.0});
-    world.path.push_back({r.door, y0 + sign * 1.5});
-    world.path.push_back({middle_x + 0.8, y0 + sign * (o.room_depth_m - 2.0)});
-    world.path.push_back({middle_x - 0.8, y0 + sign * (o.room_depth_m - 2.2)});
-    world.path.push_back({r.door, y0 + sign * 1.2});
-    world.path.push_back({r.door, 0.0});
-  }
-  if (o.return_along_corridor) world.path.push_back({1.5, 0.0});
-  // Drop repeated waypoints (a door at the same x as the previous exit).
-  std::vector<Eigen::Vector2d> path;
-  for (const auto& p : world.path) {
-    if (path.empty() || (p - path.back()).norm() > 1e-3) path.push_back(p);
-  }
-  world.path = path;
-
-  if (o.rotation_rad != 0.0) {
-    const Eigen::Rotation2Dd rotation(o.rotation_rad);
-    for (auto& w : world.walls) w.from = rotation * w.from, w.to = rotation * w.to;
-    for (auto& obj : world.objects) obj.position = rotation * obj.position, obj.yaw += o.rotation_rad;
-    for (auto& room : world.rooms) {
-      for (auto& p : room.polygon) p = rotation * p;
-    }
-    for (auto& p : world.path) p = rotation * p;
-  }
+  double end_x = 0.0;
+  const std::vector<PlacedRoom> rooms = PlaceRooms(o, &random, &end_x);
+  const double length = end_x + 1.0;
+  AddCorridor(rooms, half, length, &world);
+  for (std::size_t i = 0; i < rooms.size(); ++i) AddRoom(rooms[i], static_cast<int>(i), half, o, &random, &world);
+  world.path = CorridorPath(rooms, half, o);
+  if (o.rotation_rad != 0.0) RotateWorld(o.rotation_rad, &world);
   return world;
 }
 

@@ -9,17 +9,29 @@
 #include "core/slam/internal/residuals.h"
 
 namespace roomslam {
-namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-
-}  // namespace
-
+// The problem and its parameter blocks, which live as long as the job; the methods build it.
 struct GraphJob::Data {
+  explicit Data(const GraphOptions& options);
+
+  // A parameter block, set from the map's estimate when first asked for.
+  double* PoseBlock(const SlamMap& map, int k);
+  double* WallBlock(const SlamMap& map, int w);
+  double* ObjectBlock(const SlamMap& map, int o);
+  // Each returns the number of edges it added.
+  int AddPoseEdges(const SlamMap& map, const GraphSelection& selection, const std::unordered_set<int>& in);
+  int AddObservations(const SlamMap& map, int k, const std::unordered_set<int>& walls,
+                      const std::unordered_set<int>& objects);
+  int AddLandmarkPriors(const SlamMap& map, const GraphSelection& selection);
+
   std::map<int, std::array<double, 3>> poses;
   std::map<int, std::array<double, 2>> walls, objects;
   std::unordered_set<int> constant_poses;  // context keyframes: never written back
   ceres::Problem problem;
+
+  MotionOptions motion;
+  double huber_delta, sigma_rho, sigma_theta;
+  Eigen::Vector3d entry_prior_sigma;
 };
 
 Eigen::Vector3d OdometrySigma(const Pose2& motion, const MotionOptions& o) {
@@ -50,8 +62,100 @@ GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection) {
   return summary;
 }
 
-GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const SlamOptions& options)
-    : data_(std::make_unique<Data>()), max_iterations_(options.backend.max_iterations) {
+GraphJob::Data::Data(const GraphOptions& options)
+    : motion(options.motion),
+      huber_delta(options.backend.huber_delta),
+      sigma_rho(options.wall_sigma_rho_m),
+      sigma_theta(options.wall_sigma_theta_deg * kDegree),
+      entry_prior_sigma(options.backend.entry_prior_sigma_m, options.backend.entry_prior_sigma_m,
+                        options.backend.entry_prior_sigma_deg * kDegree) {}
+
+double* GraphJob::Data::PoseBlock(const SlamMap& map, int k) {
+  auto [it, added] = poses.try_emplace(k);
+  if (added) {
+    const Pose2& p = map.keyframes[k].pose;
+    it->second = {p.x(), p.y(), p.theta()};
+  }
+  return it->second.data();
+}
+
+double* GraphJob::Data::WallBlock(const SlamMap& map, int w) {
+  auto [it, added] = walls.try_emplace(w);
+  if (added) it->second = {map.walls[w].line.rho, map.walls[w].line.theta};
+  return it->second.data();
+}
+
+double* GraphJob::Data::ObjectBlock(const SlamMap& map, int o) {
+  auto [it, added] = objects.try_emplace(o);
+  if (added) it->second = {map.objects[o].position.x(), map.objects[o].position.y()};
+  return it->second.data();
+}
+
+// Odometry between consecutive keyframes; where the one before is not in the selection, the
+// prior that holds a visit's first pose where the previous room left it.
+int GraphJob::Data::AddPoseEdges(const SlamMap& map, const GraphSelection& selection,
+                                 const std::unordered_set<int>& in) {
+  int edges = 0;
+  for (const int k : selection.keyframes) {
+    const Keyframe& kf = map.keyframes[k];
+    double* pose = PoseBlock(map, k);
+    if (in.count(k - 1)) {
+      const Pose2 step = map.keyframes[k - 1].odometry.inverse() * kf.odometry;
+      problem.AddResidualBlock(backend::OdometryResidual::Create(step, OdometrySigma(step, motion)), nullptr,
+                               PoseBlock(map, k - 1), pose);
+      ++edges;
+    } else if (!selection.fixed_keyframes.count(k)) {
+      const Pose2 prior = kf.entry ? kf.entry_prior : kf.pose;
+      problem.AddResidualBlock(backend::PosePriorResidual::Create(prior, entry_prior_sigma), nullptr, pose);
+      ++edges;
+    }
+  }
+  return edges;
+}
+
+// Keyframe k's measurements of the given landmarks, under a robust loss (one loss object per
+// residual block; the problem owns and deletes them).
+int GraphJob::Data::AddObservations(const SlamMap& map, int k, const std::unordered_set<int>& selected_walls,
+                                    const std::unordered_set<int>& selected_objects) {
+  int edges = 0;
+  const Keyframe& kf = map.keyframes[k];
+  for (const WallObservation& o : kf.walls) {
+    if (!selected_walls.count(o.wall)) continue;
+    problem.AddResidualBlock(backend::WallResidual::Create(o.measured, o.sign, sigma_rho, sigma_theta),
+                             new ceres::HuberLoss(huber_delta), PoseBlock(map, k), WallBlock(map, o.wall));
+    ++edges;
+  }
+  for (const ObjectObservation& o : kf.objects) {
+    if (!selected_objects.count(o.object)) continue;
+    problem.AddResidualBlock(backend::ObjectResidual::Create(o.position, o.covariance),
+                             new ceres::HuberLoss(huber_delta), PoseBlock(map, k), ObjectBlock(map, o.object));
+    ++edges;
+  }
+  return edges;
+}
+
+// The priors that retired visits left on the selected walls and objects.
+int GraphJob::Data::AddLandmarkPriors(const SlamMap& map, const GraphSelection& selection) {
+  int edges = 0;
+  for (const int w : selection.walls) {
+    const Wall& wall = map.walls[w];
+    if (wall.prior_information.trace() <= 0.0) continue;
+    problem.AddResidualBlock(backend::WallPriorResidual::Create(wall.prior, wall.prior_information), nullptr,
+                             WallBlock(map, w));
+    ++edges;
+  }
+  for (const int o : selection.objects) {
+    const Object& object = map.objects[o];
+    if (object.prior_information.trace() <= 0.0) continue;
+    problem.AddResidualBlock(backend::PointPriorResidual::Create(object.prior, object.prior_information),
+                             nullptr, ObjectBlock(map, o));
+    ++edges;
+  }
+  return edges;
+}
+
+GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const GraphOptions& options)
+    : data_(std::make_unique<Data>(options)), max_iterations_(options.backend.max_iterations) {
   if (selection.keyframes.empty()) return;
   Data& d = *data_;
   const std::unordered_set<int> in(selection.keyframes.begin(), selection.keyframes.end());
@@ -60,82 +164,10 @@ GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const Sl
   newest_keyframe_ = *std::max_element(selection.keyframes.begin(), selection.keyframes.end());
   newest_before_ = map.keyframes[newest_keyframe_].pose;
 
-  auto pose_block = [&](int k) {
-    auto [it, added] = d.poses.try_emplace(k);
-    if (added) {
-      const Pose2& p = map.keyframes[k].pose;
-      it->second = {p.x(), p.y(), p.theta()};
-    }
-    return it->second.data();
-  };
-  auto wall_block = [&](int w) {
-    auto [it, added] = d.walls.try_emplace(w);
-    if (added) it->second = {map.walls[w].line.rho, map.walls[w].line.theta};
-    return it->second.data();
-  };
-  auto object_block = [&](int o) {
-    auto [it, added] = d.objects.try_emplace(o);
-    if (added) it->second = {map.objects[o].position.x(), map.objects[o].position.y()};
-    return it->second.data();
-  };
-  // One loss object per residual block; the problem owns and deletes them.
-  auto loss = [&]() -> ceres::LossFunction* { return new ceres::HuberLoss(options.backend.huber_delta); };
-  const double sigma_rho = options.walls.sigma_rho_m;
-  const double sigma_theta = options.walls.sigma_theta_deg * kDegree;
-  const Eigen::Vector3d prior_sigma(options.backend.entry_prior_sigma_m,
-                                    options.backend.entry_prior_sigma_m,
-                                    options.backend.entry_prior_sigma_deg * kDegree);
-
-  // Poses: odometry between consecutive keyframes; where the one before is not in the
-  // selection, the prior that holds a visit's first pose where the previous room left it.
-  for (const int k : selection.keyframes) {
-    const Keyframe& kf = map.keyframes[k];
-    double* pose = pose_block(k);
-    if (in.count(k - 1)) {
-      const Pose2 motion = map.keyframes[k - 1].odometry.inverse() * kf.odometry;
-      d.problem.AddResidualBlock(
-          backend::OdometryResidual::Create(motion, OdometrySigma(motion, options.motion)), nullptr,
-          pose_block(k - 1), pose);
-      ++summary_.edges;
-    } else if (!selection.fixed_keyframes.count(k)) {
-      const Pose2 prior = kf.entry ? kf.entry_prior : kf.pose;
-      d.problem.AddResidualBlock(backend::PosePriorResidual::Create(prior, prior_sigma), nullptr, pose);
-      ++summary_.edges;
-    }
-  }
-
-  auto add_observations = [&](int k) {
-    const Keyframe& kf = map.keyframes[k];
-    for (const WallObservation& o : kf.walls) {
-      if (!selected_walls.count(o.wall)) continue;
-      d.problem.AddResidualBlock(
-          backend::WallResidual::Create(o.measured, o.sign, sigma_rho, sigma_theta), loss(),
-          pose_block(k), wall_block(o.wall));
-      ++summary_.edges;
-    }
-    for (const ObjectObservation& o : kf.objects) {
-      if (!selected_objects.count(o.object)) continue;
-      d.problem.AddResidualBlock(backend::ObjectResidual::Create(o.position, o.covariance), loss(),
-                                 pose_block(k), object_block(o.object));
-      ++summary_.edges;
-    }
-  };
-  for (const int k : selection.keyframes) add_observations(k);
+  summary_.edges += d.AddPoseEdges(map, selection, in);
+  for (const int k : selection.keyframes) summary_.edges += d.AddObservations(map, k, selected_walls, selected_objects);
   if (selection.landmark_priors) {
-    for (const int w : selection.walls) {
-      const Wall& wall = map.walls[w];
-      if (wall.prior_information.trace() <= 0.0) continue;
-      d.problem.AddResidualBlock(backend::WallPriorResidual::Create(wall.prior, wall.prior_information), nullptr,
-                                 wall_block(w));
-      ++summary_.edges;
-    }
-    for (const int o : selection.objects) {
-      const Object& object = map.objects[o];
-      if (object.prior_information.trace() <= 0.0) continue;
-      d.problem.AddResidualBlock(backend::PointPriorResidual::Create(object.prior, object.prior_information),
-                                 nullptr, object_block(o));
-      ++summary_.edges;
-    }
+    summary_.edges += d.AddLandmarkPriors(map, selection);
     summary_.nodes = static_cast<int>(selection.keyframes.size() + d.walls.size() + d.objects.size());
     return;
   }
@@ -156,8 +188,7 @@ GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const Sl
   for (const int w : selection.walls) add_context(map.walls[w].observers);
   for (const int o : selection.objects) add_context(map.objects[o].observers);
   for (const int k : observers) {
-    if (in.count(k)) continue;
-    add_observations(k);
+    summary_.edges += d.AddObservations(map, k, selected_walls, selected_objects);
     d.constant_poses.insert(k);
     d.problem.SetParameterBlockConstant(d.poses.at(k).data());
   }
@@ -199,15 +230,15 @@ double GraphFit::Chi2PerDegreeOfFreedom() const {
   return dof > 0 ? chi2 / dof : 0.0;
 }
 
-GraphFit EvaluateWholeGraph(const SlamMap& map, const SlamOptions& options) {
+GraphFit EvaluateWholeGraph(const SlamMap& map, const GraphOptions& options) {
   GraphFit fit;
   auto add = [&](const double* residual, int size) {
     for (int i = 0; i < size; ++i) fit.chi2 += residual[i] * residual[i];
     fit.residuals += size;
     ++fit.edges;
   };
-  const double sigma_rho = options.walls.sigma_rho_m;
-  const double sigma_theta = options.walls.sigma_theta_deg * kDegree;
+  const double sigma_rho = options.wall_sigma_rho_m;
+  const double sigma_theta = options.wall_sigma_theta_deg * kDegree;
   for (const Keyframe& kf : map.keyframes) {
     const std::array<double, 3> pose{kf.pose.x(), kf.pose.y(), kf.pose.theta()};
     if (kf.id > 0) {
@@ -241,7 +272,7 @@ GraphFit EvaluateWholeGraph(const SlamMap& map, const SlamOptions& options) {
   return fit;
 }
 
-GraphSummary OptimiseGraph(SlamMap* map, const GraphSelection& selection, const SlamOptions& options) {
+GraphSummary OptimiseGraph(SlamMap* map, const GraphSelection& selection, const GraphOptions& options) {
   GraphJob job(*map, selection, options);
   job.Solve();
   job.Apply(map);

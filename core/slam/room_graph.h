@@ -41,7 +41,7 @@ Eigen::Vector3d OdometrySigma(const Pose2& motion, const MotionOptions& options)
 // wall is not pulled back and forth between two rooms' graphs. One thread: deterministic.
 class GraphJob {
  public:
-  GraphJob(const SlamMap& map, const GraphSelection& selection, const SlamOptions& options);
+  GraphJob(const SlamMap& map, const GraphSelection& selection, const GraphOptions& options);
   ~GraphJob();
   GraphJob(const GraphJob&) = delete;
   GraphJob& operator=(const GraphJob&) = delete;
@@ -64,8 +64,7 @@ class GraphJob {
 };
 
 // Prepare, solve and apply in one go.
-GraphSummary OptimiseGraph(SlamMap* map, const GraphSelection& selection,
-                           const SlamOptions& options);
+GraphSummary OptimiseGraph(SlamMap* map, const GraphSelection& selection, const GraphOptions& options);
 
 // The whole map as one graph, as `run --g2o` exports it: every graph pose (the first fixed),
 // real wall and mapped object, odometry between consecutive poses and every measurement,
@@ -79,7 +78,7 @@ struct GraphFit {
   int DegreesOfFreedom() const { return residuals - parameters; }
   double Chi2PerDegreeOfFreedom() const;
 };
-GraphFit EvaluateWholeGraph(const SlamMap& map, const SlamOptions& options);
+GraphFit EvaluateWholeGraph(const SlamMap& map, const GraphOptions& options);
 
 // The size the selection's graph would have, without solving.
 GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection);

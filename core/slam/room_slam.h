@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "core/frontend/measurements.h"
+#include "core/types/measurements.h"
 #include "core/frontend/object_detector.h"
 #include "core/io/sensor.h"
-#include "core/pipeline/estimator.h"
+#include "core/slam/estimator.h"
 #include "core/slam/slam_options.h"
 
 namespace roomslam {
@@ -39,11 +39,10 @@ class RoomSlam final : public Estimator {
   MapSnapshot Snapshot() const override;
   std::vector<Pose2> Trajectory() const override;
 
+  // What the last Step() did: its keyframe, associations, room event and loop closure.
   const RoomSlamStepInfo& last_step() const;
-  // The last frame's measurements (robot frame) and thinned cloud, for display.
-  const FrontEndOutput& last_front_end() const;
   const SlamMap& map() const;
-  // Number of the current room's graph poses, for tests of the graph's size.
+  // The id of the room the robot is in (-1 before the first frame).
   int current_room() const;
 
  private:

@@ -7,7 +7,6 @@ namespace roomslam {
 namespace {
 
 constexpr double kHalfPi = std::numbers::pi / 2;
-constexpr double kDegree = std::numbers::pi / 180.0;
 
 // A new virtual wall at distance `rho` from the robot, with robot-frame direction `theta`.
 int AddVirtualWall(SlamMap* map, const Pose2& robot, double rho, double theta) {

@@ -3,7 +3,7 @@
 #include <optional>
 
 #include "core/common/pose2.h"
-#include "core/frontend/measurements.h"
+#include "core/types/measurements.h"
 #include "core/slam/slam_map.h"
 #include "core/slam/slam_options.h"
 

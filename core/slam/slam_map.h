@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "core/common/pose2.h"
-#include "core/map/map_snapshot.h"
-#include "core/slam/wall_line.h"
+#include "core/types/map_snapshot.h"
+#include "core/types/wall_line.h"
 
 namespace roomslam {
 

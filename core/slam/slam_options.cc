@@ -18,11 +18,28 @@ namespace {
 constexpr char kFormat[] = "roomslam-config/1";
 
 // One configuration key: where it lives, its value in the options, and its valid range.
+// An enum-valued key, read and written through its EnumTable.
+struct EnumField {
+  std::function<std::string()> get;
+  std::function<bool(const std::string&)> set;
+  std::string choices;
+};
+
+template <typename E, std::size_t N>
+EnumField Choice(E* target, const EnumTable<E, N>& table) {
+  return {[target, &table] { return std::string(table.Name(*target)); },
+          [target, &table](const std::string& name) {
+            const auto value = table.Parse(name);
+            if (value) *target = *value;
+            return value.has_value();
+          },
+          table.List()};
+}
+
 struct Field {
   const char* key;
-  std::variant<double*, int*, bool*, std::string*> value;
+  std::variant<double*, int*, bool*, std::string*, EnumField> value;
   double min = -1e18, max = 1e18;
-  std::vector<std::string> choices = {};  // for strings; empty = any
 };
 
 struct Section {
@@ -71,7 +88,7 @@ std::vector<Section> Describe(SlamOptions& o) {
         {"sample_spacing_deg", &o.objects.sample_spacing_deg, 0.0, 10.0},
         {"wall_exclusion_m", &o.objects.wall_exclusion_m, 0.0, 10.0}}},
       {"detector",
-       {{"type", &o.detector.type, 0, 0, {"file", "yolo", "none"}},
+       {{"type", Choice(&o.detector.type, kDetectorTypes)},
         {"model", &o.detector.model},
         {"model_config", &o.detector.model_config},
         {"class_names", &o.detector.class_names},
@@ -102,7 +119,7 @@ std::vector<Section> Describe(SlamOptions& o) {
                    {"entry_prior_sigma_deg", &o.backend.entry_prior_sigma_deg, 1e-6, 180.0},
                    {"background", &o.backend.background},
                    {"max_room_poses", &o.backend.max_room_poses, 10, 1000000},
-                   {"graph", &o.backend.graph, 0, 0, {"room", "global"}}}},
+                   {"graph", Choice(&o.backend.graph, kGraphModes)}}},
       {"loop_closure", {{"enabled", &o.loop_closure.enabled},
                         {"any_room", &o.loop_closure.any_room},
                         {"corridor_max_width_m", &o.loop_closure.corridor_max_width_m, 0.1, 100.0},
@@ -120,8 +137,14 @@ void ReadField(const JsonNode& node, const Field& field) {
     }
   };
   std::visit(
-      [&](auto* target) {
-        using T = std::remove_pointer_t<decltype(target)>;
+      [&](auto& target) {
+        using V = std::decay_t<decltype(target)>;
+        if constexpr (std::is_same_v<V, EnumField>) {
+          const std::string name = node.String();
+          if (!target.set(name)) node.Fail("'" + name + "' is not one of " + target.choices);
+          return;
+        } else {
+        using T = std::remove_pointer_t<V>;
         if constexpr (std::is_same_v<T, double>) {
           *target = node.Number();
           in_range(*target);
@@ -132,15 +155,7 @@ void ReadField(const JsonNode& node, const Field& field) {
           *target = node.Bool();
         } else {
           *target = node.String();
-          if (!field.choices.empty()) {
-            bool known = false;
-            std::string list;
-            for (const std::string& choice : field.choices) {
-              known = known || choice == *target;
-              list += (list.empty() ? "" : ", ") + choice;
-            }
-            if (!known) node.Fail("'" + *target + "' is not one of " + list);
-          }
+        }
         }
       },
       field.value);
@@ -160,7 +175,7 @@ void CheckConsistency(const SlamOptions& o, const std::string& file) {
   if (o.objects.min_cuboid_depth_m > o.objects.max_cuboid_depth_m) {
     fail("objects.min_cuboid_depth_m", "must not exceed max_cuboid_depth_m");
   }
-  if (o.detector.type == "yolo" && o.detector.model.empty()) {
+  if (o.detector.type == DetectorType::kYolo && o.detector.model.empty()) {
     fail("detector.model", "the yolo detector needs a model file (.weights with a .cfg, or .onnx)");
   }
 }
@@ -205,13 +220,25 @@ SlamOptions SlamOptions::FromFile(const std::filesystem::path& path) {
   return FromNode(JsonNode::ParseFile(path));
 }
 
+SlamOptions SlamOptions::Load(const std::filesystem::path& path_or_empty) {
+  return path_or_empty.empty() ? SlamOptions() : FromFile(path_or_empty);
+}
+
 std::string SlamOptions::ToJson() const {
   SlamOptions copy = *this;
   Json root = {{"format", kFormat}};
   for (const Section& section : Describe(copy)) {
     Json values = Json::object();
     for (const Field& field : section.fields) {
-      std::visit([&](auto* target) { values[field.key] = *target; }, field.value);
+      std::visit(
+          [&](const auto& target) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(target)>, EnumField>) {
+              values[field.key] = target.get();
+            } else {
+              values[field.key] = *target;
+            }
+          },
+          field.value);
     }
     root[section.name] = values;
   }

@@ -1,6 +1,6 @@
 #pragma once
 
-// Private to render/ and ui/: the VTK side of SceneRenderer.
+// Private to render/: the VTK side of SceneRenderer.
 
 #include <vtkActor.h>
 #include <vtkPolyData.h>

@@ -51,7 +51,7 @@ Scene MakeScene(int width, int height) {
 
 void BM_FrontEnd(benchmark::State& state) {
   const Scene scene = MakeScene(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  FrontEnd front_end(SlamOptions{}, scene.sensor);
+  FrontEnd front_end(FrontEndOptions{}, scene.sensor);
   std::size_t walls = 0, objects = 0;
   for (auto _ : state) {
     const FrontEndOutput out = front_end.Process(scene.depth, scene.color, scene.detections);

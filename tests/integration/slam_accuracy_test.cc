@@ -183,7 +183,7 @@ TEST(SlamGlobalGraph, TheBaselineOptimisesEverythingWhileRoomsKeepOneVisit) {
   world.seed = 9;
   const World w = GenerateCorridorWorld(world);
   SlamOptions global;
-  global.backend.graph = "global";
+  global.backend.graph = GraphMode::kGlobal;
   const Outcome per_room = RunScenario(w, dir / "seq");
   const Outcome one = RunScenario(w, dir / "seq", global);
   int per_room_largest = 0, global_largest = 0;

@@ -9,10 +9,10 @@
 #include <optional>
 #include <vector>
 
-#include "core/frontend/measurements.h"
+#include "core/types/measurements.h"
 #include "core/io/image.h"
 #include "core/io/sensor.h"
-#include "core/slam/slam_options.h"
+#include "core/frontend/front_end_options.h"
 
 namespace roomslam::frontend_internal {
 

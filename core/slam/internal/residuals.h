@@ -11,7 +11,7 @@
 #include <numbers>
 
 #include "core/common/pose2.h"
-#include "core/slam/wall_line.h"
+#include "core/types/wall_line.h"
 
 namespace roomslam::backend {
 

@@ -59,7 +59,7 @@ TEST(WallDetector, FindsTheVisibleWallsWithTheirParameters) {
   const SensorSetup sensor = Sensor();
   const Pose2 pose(1.5, 2.0, 0.0);
   const Rendered r = Render(world, sensor, pose);
-  FrontEnd front_end(SlamOptions{}, sensor);
+  FrontEnd front_end(FrontEndOptions{}, sensor);
   const FrontEndOutput out = front_end.Process(r.depth, r.color, {});
   // Looking east from (1.5, 2) within 4.5 m the camera sees the east wall and both long walls.
   ASSERT_EQ(out.walls.size(), 3u);
@@ -79,7 +79,7 @@ TEST(WallDetector, IsRepeatable) {
   const World world = Room();
   const SensorSetup sensor = Sensor();
   const Rendered r = Render(world, sensor, Pose2(2.0, 1.0, 0.5));
-  FrontEnd a(SlamOptions{}, sensor), b(SlamOptions{}, sensor);
+  FrontEnd a(FrontEndOptions{}, sensor), b(FrontEndOptions{}, sensor);
   const auto wa = a.Process(r.depth, r.color, {}).walls, wb = b.Process(r.depth, r.color, {}).walls;
   ASSERT_EQ(wa.size(), wb.size());
   for (std::size_t i = 0; i < wa.size(); ++i) EXPECT_EQ(wa[i].line.rho, wb[i].line.rho);
@@ -104,7 +104,7 @@ TEST(ObjectMeasurement, PlacesTheChairNearItsCentreWithBothCovariances) {
   const Pose2 pose(0.6, 1.2, 0.0);  // the chair is 2.9 m straight ahead, wholly in view
   const Rendered r = Render(world, sensor, pose);
   const Detection box = ChairBox(r);
-  FrontEnd front_end(SlamOptions{}, sensor);
+  FrontEnd front_end(FrontEndOptions{}, sensor);
   const FrontEndOutput out = front_end.Process(r.depth, r.color, {box});
   ASSERT_EQ(out.objects.size(), 1u);
   const ObjectMeasurement& m = out.objects[0];
@@ -132,7 +132,7 @@ TEST(ObjectMeasurement, MeasuresANearChairWhoseFootLeavesTheView) {
   ASSERT_GE(box.y_max, r.truth.height - 1);
   ASSERT_GT(box.x_min, 10);
   ASSERT_LT(box.x_max, r.truth.width - 11);
-  FrontEnd front_end(SlamOptions{}, sensor);
+  FrontEnd front_end(FrontEndOptions{}, sensor);
   const FrontEndOutput out = front_end.Process(r.depth, r.color, {box});
   ASSERT_EQ(out.objects.size(), 1u);
   const Eigen::Vector2d truth = pose.inverse() * Eigen::Vector2d(3.5, 1.2);

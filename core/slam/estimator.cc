@@ -1,4 +1,4 @@
-#include "core/pipeline/estimator.h"
+#include "core/slam/estimator.h"
 
 namespace roomslam {
 

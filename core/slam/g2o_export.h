@@ -16,7 +16,7 @@ namespace roomslam {
 // row). Every edge is written in g2o's convention for its type, so that the error g2o computes
 // for it, weighted by its information, is the residual roomslam minimised (before the robust
 // loss). Ids: poses first, then walls, then objects; pose 0 is fixed.
-std::string GraphToG2o(const SlamMap& map, const SlamOptions& options);
-void WriteG2o(const std::filesystem::path& path, const SlamMap& map, const SlamOptions& options);
+std::string GraphToG2o(const SlamMap& map, const GraphOptions& options);
+void WriteG2o(const std::filesystem::path& path, const SlamMap& map, const GraphOptions& options);
 
 }  // namespace roomslam

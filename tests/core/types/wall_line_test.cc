@@ -1,4 +1,4 @@
-#include "core/slam/wall_line.h"
+#include "core/types/wall_line.h"
 
 #include <gtest/gtest.h>
 

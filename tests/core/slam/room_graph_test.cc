@@ -44,7 +44,7 @@ TEST(RoomGraph, WallsCorrectDriftingOdometry) {
   SlamOptions options;  // walls measured as precisely as a long wall's fit allows
   options.walls.sigma_rho_m = 0.02;
   options.walls.sigma_theta_deg = 0.5;
-  const GraphSummary summary = OptimiseGraph(&map, selection, options);
+  const GraphSummary summary = OptimiseGraph(&map, selection, options.graph());
   EXPECT_EQ(summary.nodes, 42);
   EXPECT_EQ(summary.edges, 1 + 39 + 80);  // prior, odometry, wall observations
   EXPECT_LT(summary.final_cost, summary.initial_cost);

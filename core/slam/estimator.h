@@ -3,10 +3,11 @@
 #include <string>
 #include <vector>
 
+#include "core/common/enum_table.h"
 #include "core/common/pose2.h"
 #include "core/io/image.h"
 #include "core/io/sequence.h"
-#include "core/map/map_snapshot.h"
+#include "core/types/map_snapshot.h"
 
 namespace roomslam {
 
@@ -24,6 +25,11 @@ struct StepResult {
   int nodes = 0, edges = 0;
   double frontend_ms = 0.0, backend_ms = 0.0;
 };
+
+// The estimators `run` offers (--estimator).
+enum class EstimatorKind { kRoomSlam, kOdometry };
+inline constexpr EnumTable<EstimatorKind, 2> kEstimatorKinds{
+    {{{EstimatorKind::kRoomSlam, "roomslam"}, {EstimatorKind::kOdometry, "odometry"}}}};
 
 // Anything `run` can drive frame by frame: RoomSLAM, or a baseline such as odometry alone.
 class Estimator {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "core/frontend/detection.h"
-#include "core/slam/wall_line.h"
+#include "core/types/detection.h"
+#include "core/types/wall_line.h"
 
 namespace roomslam {
 
@@ -26,7 +26,9 @@ struct WallMeasurement {
 struct ObjectMeasurement {
   std::string class_name;
   double score = 0.0;
-  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the points' centroid on the floor
+  // The object's centre on the floor, placed from the visible surfaces (not their centroid,
+  // which lies in front of it).
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
   // The spread of the points: the "point covariance", used in optimisation.
   Eigen::Matrix2d point_covariance = Eigen::Matrix2d::Identity();
   // Diagonal, variances twice the object's dimensions, dimensions twice the point standard

@@ -1,4 +1,4 @@
-#include "core/io/g2o_export.h"
+#include "core/slam/g2o_export.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -45,7 +45,7 @@ Eigen::Matrix3d G2oOdometryInformation(const Pose2& motion, const Eigen::Vector3
 
 }  // namespace
 
-std::string GraphToG2o(const SlamMap& map, const SlamOptions& options) {
+std::string GraphToG2o(const SlamMap& map, const GraphOptions& options) {
   std::string out;
   const int poses = static_cast<int>(map.keyframes.size());
   const int wall_base = poses;
@@ -66,8 +66,8 @@ std::string GraphToG2o(const SlamMap& map, const SlamOptions& options) {
     Append(&out, "VERTEX_XY %d %.17g %.17g\n", object_base + object.id, object.position.x(), object.position.y());
   }
   if (poses > 0) Append(&out, "FIX %d\n", 0);
-  const double wall_rho_information = 1.0 / std::pow(options.walls.sigma_rho_m, 2);
-  const double wall_theta_information = 1.0 / std::pow(options.walls.sigma_theta_deg * std::numbers::pi / 180.0, 2);
+  const double wall_rho_information = 1.0 / std::pow(options.wall_sigma_rho_m, 2);
+  const double wall_theta_information = 1.0 / std::pow(options.wall_sigma_theta_deg * kDegree, 2);
   for (const Keyframe& kf : map.keyframes) {
     if (kf.id > 0) {
       const Keyframe& previous = map.keyframes[kf.id - 1];
@@ -92,7 +92,7 @@ std::string GraphToG2o(const SlamMap& map, const SlamOptions& options) {
   return out;
 }
 
-void WriteG2o(const std::filesystem::path& path, const SlamMap& map, const SlamOptions& options) {
+void WriteG2o(const std::filesystem::path& path, const SlamMap& map, const GraphOptions& options) {
   WriteFileAtomically(path, GraphToG2o(map, options));
 }
 

@@ -1,4 +1,4 @@
-#include "core/io/g2o_export.h"
+#include "core/slam/g2o_export.h"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +30,7 @@ TEST(G2oExport, TheGraphReadsBackWithEveryVertexAndEdge) {
   const SlamOptions options;
   RoomSlam slam(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
   RunEstimator(sequence, &slam);
-  WriteG2o(dir / "graph.g2o", slam.map(), options);
+  WriteG2o(dir / "graph.g2o", slam.map(), options.graph());
 
   // Read it back.
   std::map<std::string, int> counts;
@@ -130,24 +130,28 @@ struct G2oEdge {
   bool used = false;
 };
 
-TEST(G2oExport, EveryEdgeErrorInG2oEqualsRoomslamsResidual) {
-  testing::TempDir dir;
-  // Four rooms with doors between them: every inner wall is seen from both of its sides.
-  SimulatorOptions simulator;
-  simulator.width = 160;
-  simulator.height = 120;
-  simulator.rate_hz = 5.0;
-  Simulate(ParseWorld(std::string(BundledAsset("worlds/suite.json")), "suite.json"), dir / "seq", simulator);
-  const Sequence sequence = Sequence::Open(dir / "seq", {});
-  const SlamOptions options;
-  RoomSlam slam(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
-  RunEstimator(sequence, &slam);
-  WriteG2o(dir / "graph.g2o", slam.map(), options);
-  const SlamMap& map = slam.map();
-
+// A g2o file's vertices and edges; each edge is taken once, so that one left over, or one
+// taken twice, shows.
+struct G2oFile {
   std::map<int, std::vector<double>> vertices;
   std::map<std::tuple<std::string, int, int>, std::deque<G2oEdge>> edges;
-  std::istringstream text(testing::ReadText(dir / "graph.g2o"));
+
+  const G2oEdge& Take(const std::string& tag, int from, int to) {
+    for (G2oEdge& edge : edges[{tag, from, to}]) {
+      if (!edge.used) {
+        edge.used = true;
+        return edge;
+      }
+    }
+    ADD_FAILURE() << "no " << tag << " " << from << " " << to << " in the file";
+    static const G2oEdge missing{std::vector<double>(12, 0.0), true};
+    return missing;
+  }
+};
+
+G2oFile ReadG2oFile(const std::filesystem::path& path) {
+  G2oFile file;
+  std::istringstream text(testing::ReadText(path));
   for (std::string line; std::getline(text, line);) {
     std::istringstream fields(line);
     std::string tag;
@@ -155,87 +159,114 @@ TEST(G2oExport, EveryEdgeErrorInG2oEqualsRoomslamsResidual) {
     if (tag.rfind("VERTEX_", 0) == 0) {
       int id;
       fields >> id;
-      auto& values = vertices[id];
+      auto& values = file.vertices[id];
       for (double v; fields >> v;) values.push_back(v);
     } else if (tag.rfind("EDGE_", 0) == 0) {
       int from, to;
       fields >> from >> to;
       G2oEdge edge;
       for (double v; fields >> v;) edge.values.push_back(v);
-      edges[{tag, from, to}].push_back(edge);
+      file.edges[{tag, from, to}].push_back(edge);
     }
   }
-  auto take = [&](const std::string& tag, int from, int to) -> G2oEdge& {
-    auto& list = edges[{tag, from, to}];
-    for (G2oEdge& edge : list) {
-      if (!edge.used) {
-        edge.used = true;
-        return edge;
-      }
-    }
-    ADD_FAILURE() << "no " << tag << " " << from << " " << to << " in the file";
-    static G2oEdge missing{std::vector<double>(12, 0.0), true};
-    return missing;
-  };
-  const int wall_base = static_cast<int>(map.keyframes.size());
-  const int object_base = wall_base + static_cast<int>(map.walls.size());
-  const double sigma_rho = options.walls.sigma_rho_m;
-  const double sigma_theta = options.walls.sigma_theta_deg * std::numbers::pi / 180.0;
+  return file;
+}
 
-  // roomslam's residual at the estimate as the file holds it, and g2o's error there.
+// One run on four rooms with doors between them, where every inner wall is seen from both of
+// its sides, exported once for the tests below.
+class G2oAgreement : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir;
+    testing::SimulateBundledWorld("suite", *dir_ / "seq", 160, 120, 5.0);
+    const Sequence sequence = Sequence::Open(*dir_ / "seq", {});
+    RoomSlam slam(options_, sequence.sensor(), MakeObjectDetector(options_.detector, sequence));
+    RunEstimator(sequence, &slam);
+    WriteG2o(*dir_ / "graph.g2o", slam.map(), options_.graph());
+    map_ = new SlamMap(slam.map());
+  }
+  static void TearDownTestSuite() {
+    delete map_;
+    delete dir_;
+  }
+
+  // Each checks one edge: roomslam's residual at the estimate as the file holds it against
+  // g2o's error there; returns g2o's chi2 of the edge.
+  double CheckOdometryEdge(const Keyframe& kf) {
+    const std::vector<double>& pose = file_.vertices.at(kf.id);
+    const std::vector<double>& before = file_.vertices.at(kf.id - 1);
+    const Pose2 motion = map_->keyframes[kf.id - 1].odometry.inverse() * kf.odometry;
+    double r[3];
+    backend::OdometryResidual(motion, OdometrySigma(motion, options_.motion))(before.data(), pose.data(), r);
+    const G2oEdge& edge = file_.Take("EDGE_SE2", kf.id - 1, kf.id);
+    const Eigen::Vector3d e = Se2Error(before, pose, edge.values);
+    const double g2o_chi2 = e.dot(Information<3>(edge.values, 3) * e);
+    const double own_chi2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    EXPECT_NEAR(g2o_chi2, own_chi2, 1e-6 * (1.0 + own_chi2)) << "odometry " << kf.id;
+    return g2o_chi2;
+  }
+
+  double CheckWallEdge(const Keyframe& kf, const WallObservation& o) {
+    const std::vector<double>& pose = file_.vertices.at(kf.id);
+    const int vertex = WallBase() + o.wall;
+    const std::vector<double>& line = file_.vertices.at(vertex);
+    const double wall[2] = {line[1], line[0]};  // roomslam's block is (rho, theta)
+    double r[2];
+    backend::WallResidual(o.measured, o.sign, options_.walls.sigma_rho_m,
+                          options_.walls.sigma_theta_deg * std::numbers::pi / 180.0)(pose.data(), wall, r);
+    const G2oEdge& edge = file_.Take("EDGE_SE2_LINE2D", kf.id, vertex);
+    const Eigen::Vector2d e = LineError(pose, line, edge.values);
+    const Eigen::Matrix2d information = Information<2>(edge.values, 2);
+    // Whitened: information is diagonal, (theta, rho), against roomslam's (rho, theta).
+    EXPECT_DOUBLE_EQ(information(0, 1), 0.0);
+    EXPECT_NEAR(std::fabs(std::sqrt(information(0, 0)) * e[0]), std::fabs(r[1]), 1e-6) << "wall edge " << kf.id;
+    EXPECT_NEAR(std::fabs(std::sqrt(information(1, 1)) * e[1]), std::fabs(r[0]), 1e-6) << "wall edge " << kf.id;
+    return e.dot(information * e);
+  }
+
+  double CheckObjectEdge(const Keyframe& kf, const ObjectObservation& o) {
+    const std::vector<double>& pose = file_.vertices.at(kf.id);
+    const int vertex = WallBase() + static_cast<int>(map_->walls.size()) + o.object;
+    const std::vector<double>& point = file_.vertices.at(vertex);
+    double r[2];
+    backend::ObjectResidual(o.position, o.covariance)(pose.data(), point.data(), r);
+    const G2oEdge& edge = file_.Take("EDGE_SE2_XY", kf.id, vertex);
+    const Eigen::Vector2d e = PointError(pose, point, edge.values);
+    const Eigen::Vector2d whitened = Eigen::LLT<Eigen::Matrix2d>(Information<2>(edge.values, 2)).matrixU() * e;
+    EXPECT_NEAR(whitened[0], r[0], 1e-6) << "object edge " << kf.id;
+    EXPECT_NEAR(whitened[1], r[1], 1e-6) << "object edge " << kf.id;
+    return whitened.squaredNorm();
+  }
+
+  static int WallBase() { return static_cast<int>(map_->keyframes.size()); }
+
+  static inline testing::TempDir* dir_ = nullptr;
+  static inline SlamMap* map_ = nullptr;
+  static inline const SlamOptions options_{};
+  G2oFile file_ = ReadG2oFile(*dir_ / "graph.g2o");
+};
+
+TEST_F(G2oAgreement, EveryEdgeErrorInG2oEqualsRoomslamsResidual) {
   double total_chi2 = 0.0;
   int line_edges = 0, flipped = 0, checked = 0;
   std::map<int, std::set<int>> wall_signs;
-  for (const Keyframe& kf : map.keyframes) {
-    const std::vector<double>& pose = vertices.at(kf.id);
-    ASSERT_NEAR(pose[0], kf.pose.x(), 1e-12);
-    ASSERT_NEAR(pose[2], kf.pose.theta(), 1e-12);
-    if (kf.id > 0) {
-      const std::vector<double>& before = vertices.at(kf.id - 1);
-      const Pose2 motion = map.keyframes[kf.id - 1].odometry.inverse() * kf.odometry;
-      double r[3];
-      backend::OdometryResidual(motion, OdometrySigma(motion, options.motion))(before.data(), pose.data(), r);
-      const G2oEdge& edge = take("EDGE_SE2", kf.id - 1, kf.id);
-      const Eigen::Vector3d e = Se2Error(before, pose, edge.values);
-      const double g2o_chi2 = e.dot(Information<3>(edge.values, 3) * e);
-      const double own_chi2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-      EXPECT_NEAR(g2o_chi2, own_chi2, 1e-6 * (1.0 + own_chi2)) << "odometry " << kf.id;
-      total_chi2 += g2o_chi2;
-      ++checked;
-    }
+  for (const Keyframe& kf : map_->keyframes) {
+    ASSERT_NEAR(file_.vertices.at(kf.id)[0], kf.pose.x(), 1e-12);
+    ASSERT_NEAR(file_.vertices.at(kf.id)[2], kf.pose.theta(), 1e-12);
+    if (kf.id > 0) total_chi2 += CheckOdometryEdge(kf), ++checked;
     for (const WallObservation& o : kf.walls) {
-      if (!map.walls[o.wall].real) continue;  // only real walls are in the graph
-      const std::vector<double>& line = vertices.at(wall_base + o.wall);
-      const double wall[2] = {line[1], line[0]};  // roomslam's block is (rho, theta)
-      double r[2];
-      backend::WallResidual(o.measured, o.sign, sigma_rho, sigma_theta)(pose.data(), wall, r);
-      const G2oEdge& edge = take("EDGE_SE2_LINE2D", kf.id, wall_base + o.wall);
-      const Eigen::Vector2d e = LineError(pose, line, edge.values);
-      const Eigen::Matrix2d information = Information<2>(edge.values, 2);
-      // Whitened: information is diagonal, (theta, rho), against roomslam's (rho, theta).
-      ASSERT_DOUBLE_EQ(information(0, 1), 0.0);
-      EXPECT_NEAR(std::fabs(std::sqrt(information(0, 0)) * e[0]), std::fabs(r[1]), 1e-6) << "wall edge " << kf.id;
-      EXPECT_NEAR(std::fabs(std::sqrt(information(1, 1)) * e[1]), std::fabs(r[0]), 1e-6) << "wall edge " << kf.id;
-      total_chi2 += e.dot(information * e);
+      if (!map_->walls[o.wall].real) continue;  // only real walls are in the graph
+      total_chi2 += CheckWallEdge(kf, o);
       flipped += o.sign < 0;
       wall_signs[o.wall].insert(o.sign);
       ++line_edges, ++checked;
     }
     for (const ObjectObservation& o : kf.objects) {
-      if (map.objects[o.object].room < 0) continue;
-      const std::vector<double>& point = vertices.at(object_base + o.object);
-      double r[2];
-      backend::ObjectResidual(o.position, o.covariance)(pose.data(), point.data(), r);
-      const G2oEdge& edge = take("EDGE_SE2_XY", kf.id, object_base + o.object);
-      const Eigen::Vector2d e = PointError(pose, point, edge.values);
-      const Eigen::Vector2d whitened = Eigen::LLT<Eigen::Matrix2d>(Information<2>(edge.values, 2)).matrixU() * e;
-      EXPECT_NEAR(whitened[0], r[0], 1e-6) << "object edge " << kf.id;
-      EXPECT_NEAR(whitened[1], r[1], 1e-6) << "object edge " << kf.id;
-      total_chi2 += whitened.squaredNorm();
-      ++checked;
+      if (map_->objects[o.object].room < 0) continue;
+      total_chi2 += CheckObjectEdge(kf, o), ++checked;
     }
   }
-  for (const auto& [key, list] : edges) {
+  for (const auto& [key, list] : file_.edges) {
     for (const G2oEdge& edge : list) EXPECT_TRUE(edge.used) << std::get<0>(key) << " " << std::get<1>(key) << " not in the map";
   }
   // The run has walls seen from both sides, and measurements that g2o must take flipped.
@@ -247,11 +278,15 @@ TEST(G2oExport, EveryEdgeErrorInG2oEqualsRoomslamsResidual) {
   // The file's estimate is an optimum: about one unit of chi2 per edge or less, and the same
   // figure as roomslam's own evaluation of the whole graph.
   EXPECT_LT(total_chi2, checked);
-  const GraphFit fit = EvaluateWholeGraph(map, options);
+  const GraphFit fit = EvaluateWholeGraph(*map_, options_.graph());
   EXPECT_EQ(fit.edges, checked);
   EXPECT_NEAR(fit.chi2, total_chi2, 1e-6 * (1.0 + total_chi2));
+  RecordProperty("chi2_per_dof", std::to_string(fit.Chi2PerDegreeOfFreedom()));
+}
 
-  // Optimising the exported graph as a whole, from the exported estimate, barely moves it.
+// Optimising the exported graph as a whole, from the exported estimate, barely moves it.
+TEST_F(G2oAgreement, OptimisingTheWholeGraphBarelyMovesTheEstimate) {
+  const SlamMap& map = *map_;
   SlamMap optimised = map;
   GraphSelection whole;
   for (const Keyframe& kf : map.keyframes) whole.keyframes.push_back(kf.id);
@@ -262,15 +297,14 @@ TEST(G2oExport, EveryEdgeErrorInG2oEqualsRoomslamsResidual) {
     if (object.room >= 0) whole.objects.push_back(object.id);
   }
   whole.fixed_keyframes.insert(0);
-  OptimiseGraph(&optimised, whole, options);
+  OptimiseGraph(&optimised, whole, options_.graph());
   double moved = 0.0;
   for (const Keyframe& kf : map.keyframes) {
     moved += (optimised.keyframes[kf.id].pose.translation() - kf.pose.translation()).norm();
   }
   moved /= static_cast<double>(map.keyframes.size());
   RecordProperty("mean_pose_change_m", std::to_string(moved));
-  RecordProperty("chi2_per_dof", std::to_string(fit.Chi2PerDegreeOfFreedom()));
-  RecordProperty("chi2_after_whole_optimisation", std::to_string(EvaluateWholeGraph(optimised, options).chi2));
+  RecordProperty("chi2_after_whole_optimisation", std::to_string(EvaluateWholeGraph(optimised, options_.graph()).chi2));
   EXPECT_LT(moved, 0.05);
 }
 

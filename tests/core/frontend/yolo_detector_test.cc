@@ -87,7 +87,7 @@ class YoloTest : public ::testing::Test {
     testing::WriteText(dir_ / "tiny.cfg", kCfg);
     WriteWeights(dir_ / "tiny.weights");
     testing::WriteText(dir_ / "tiny.names", "chair\nsofa\n");
-    options_.type = "yolo";
+    options_.type = DetectorType::kYolo;
     options_.model = (dir_ / "tiny.weights").string();
     options_.model_config = (dir_ / "tiny.cfg").string();
     options_.class_names = (dir_ / "tiny.names").string();

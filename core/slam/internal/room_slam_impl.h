@@ -1,0 +1,120 @@
+#pragma once
+
+// Private to core/slam: the state of RoomSlam, whose parts of the paper live in files of their
+// own: room_slam.cc (a step: motion, room changes, keyframes, the room's graph),
+// room_slam_association.cc (association bookkeeping: walls turning real, shared walls, objects),
+// loop_closure.cc (loops on re-entry, known corridors), slam_map_retirement.cc (a visit folded
+// into landmark priors) and background_solver.cc (the worker thread).
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "core/frontend/front_end.h"
+#include "core/frontend/object_detector.h"
+#include "core/slam/internal/background_solver.h"
+#include "core/slam/room_graph.h"
+#include "core/slam/room_slam.h"
+#include "core/slam/slam_map.h"
+
+namespace roomslam {
+
+struct RoomSlam::Impl {
+  Impl(const SlamOptions& o, const SensorSetup& s, std::unique_ptr<ObjectDetector> d)
+      : options(o), sensor(s), detector(std::move(d)), front_end(o.front_end(), s) {
+    if (o.backend.background) solver = std::make_unique<BackgroundSolver>();
+  }
+
+  using Clock = std::chrono::steady_clock;
+  static double Milliseconds(Clock::time_point since) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+  }
+  // Keyframes after re-entering a known room during which walls are matched with the wider
+  // relocalisation gate, and the evidence needed before the loop is closed.
+  static constexpr int kRelocalisationKeyframes = 8;
+  static constexpr int kLoopEvidence = 3;
+
+  // One processed frame: its odometry and the keyframe its pose hangs from.
+  struct FrameAnchor {
+    Pose2 odometry;
+    int keyframe = -1;
+  };
+
+  // A known room entered again: the loop is closed once the robot has re-observed enough of
+  // the room's old landmarks.
+  struct PendingLoop {
+    int room = -1;
+    int from_room = -1;
+    int start_keyframe = -1;   // the room's last keyframe of its previous visit
+    int entry_keyframe = -1;
+    int frame = 0;
+    int evidence = 0;
+  };
+
+  SlamOptions options;
+  SensorSetup sensor;
+  std::unique_ptr<ObjectDetector> detector;
+  FrontEnd front_end;
+  SlamMap map;
+  std::unique_ptr<BackgroundSolver> solver;
+
+  std::vector<FrameAnchor> frames;
+  Pose2 pose, last_odometry;
+  int current_room = -1;
+  int keyframes_since_optimisation = 0;
+  int relocalising = 0;
+  std::optional<PendingLoop> pending_loop;
+  std::vector<LoopClosureSnapshot> loop_closures;
+  GraphSummary room_graph;
+  RoomSlamStepInfo info;
+
+  // A step (room_slam.cc).
+  StepResult Step(const FrameInput& input);
+  // The room change DetectRoom finds at this frame; true when the robot entered another room.
+  bool ChangeRooms(const SequenceFrame& frame, double* backend_ms);
+  // A new graph pose: associations, corridors, loops, the room's window and optimisation.
+  int AddGraphPose(const SequenceFrame& frame, const FrontEndOutput& measured, bool entry, double* backend_ms);
+  // A new corridor that is a known corridor again is merged into it, closing a loop.
+  double MergeKnownCorridor(const SequenceFrame& frame);
+  // A long visit (a long corridor) keeps a window of its newest poses in the room's graph.
+  void WindowLongVisit();
+  void RetireCurrentVisit(std::size_t keep_newest = 0);
+  Pose2 PoseOf(const FrameAnchor& f) const;
+  GraphSelection RoomSelection(int room_id) const;
+  // The baseline: every graph pose, real wall and object in one graph, the first pose fixed.
+  GraphSelection GlobalSelection() const;
+  int AddKeyframe(int frame, double timestamp, const Pose2& odometry, bool entry);
+  bool NeedsKeyframe(const Pose2& odometry) const;
+  // The first room: made from the nearest measured wall, or of four virtual walls.
+  void CreateFirstRoom(const FrontEndOutput& measured);
+  // A virtual wall about to turn real may already exist as a real wall of a neighbouring room
+  // (the two rooms share it); reusing it keeps rooms from overlapping. Not in the paper.
+  std::optional<int> SharedWall(const WallMeasurement& m, int room_id) const;
+  // Counts a measured line towards turning a virtual wall real: the same line (within the wall
+  // gates) in confirm_keyframes graph poses. Returns true when the wall has turned real.
+  bool ConfirmVirtualWall(Wall* wall, const WallLine& measured) const;
+  void AssociateWalls(Keyframe* kf, const std::vector<WallMeasurement>& walls);
+  void AssociateObjects(Keyframe* kf, const std::vector<ObjectMeasurement>& objects);
+  // After an optimisation moved keyframe `newest` from `before` to its new pose, keyframes made
+  // since (while a worker was solving) follow it rigidly.
+  void CarryCorrection(int newest, const Pose2& before);
+  void ApplyFinished(bool wait);
+  // Optimises the current room's graph; returns the back-end time spent in this thread.
+  double OptimiseRoom(bool force_synchronous);
+  // Loop closure (paper, Section III-H): one optimisation across every keyframe from the
+  // revisited room's previous visit to now, the oldest held fixed; priors of the visits in
+  // between are re-anchored to the corrected poses.
+  double CloseLoop(const PendingLoop& loop);
+  // The room's last keyframe before its current visit began, or -1.
+  int PreviousVisitEnd(int room_id, int before_keyframe) const;
+  // A room that has just become a corridor may be a known corridor entered again with a drifted
+  // pose (paper, Section III-H): same direction, centre lines close, overlapping along the axis.
+  std::optional<int> KnownCorridor(int room_id) const;
+  // Folds room `from` into the known corridor `into`: its keyframes, observations and objects
+  // move over, its two corridor walls become the known corridor's walls on the same sides.
+  void MergeInto(int from, int into);
+  void UpdateCorridorFlag(int room_id);
+};
+
+}  // namespace roomslam

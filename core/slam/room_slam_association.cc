@@ -1,0 +1,157 @@
+// RoomSLAM's association bookkeeping (paper, Section III-G): the first room, measurements
+// matched to the current room's walls and objects, virtual walls turning real, shared walls.
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include "core/common/object_class.h"
+#include "core/slam/data_association.h"
+#include "core/slam/internal/room_slam_impl.h"
+#include "core/slam/rooms.h"
+
+namespace roomslam {
+
+// The first room: made from the nearest measured wall, or of four virtual walls.
+void RoomSlam::Impl::CreateFirstRoom(const FrontEndOutput& measured) {
+  const WallMeasurement* nearest = nullptr;
+  for (const WallMeasurement& w : measured.walls) {
+    if (!nearest || w.line.rho < nearest->line.rho) nearest = &w;
+  }
+  if (nearest) {
+    const int wall = map.AddWall(WallInWorldFrame(nearest->line, pose), true);
+    current_room = CreateRoom(&map, pose, wall, options.rooms);
+  } else {
+    current_room = CreateVirtualRoom(&map, pose, options.rooms);
+  }
+  map.rooms[current_room].visits = 1;
+}
+
+// A virtual wall about to turn real may already exist as a real wall of a neighbouring room
+// (the two rooms share it); reusing it keeps rooms from overlapping. Not in the paper.
+std::optional<int> RoomSlam::Impl::SharedWall(const WallMeasurement& m, int room_id) const {
+  const WallGates gates{options.association.wall_rho_m, options.association.wall_theta_deg * kDegree};
+  const Room& room = map.rooms[room_id];
+  std::optional<int> best;
+  double best_cost = 1e18;
+  for (const Room& other : map.rooms) {
+    if (other.id == room_id || other.merged_into >= 0) continue;
+    for (const int w : other.walls) {
+      const Wall& wall = map.walls[w];
+      if (!wall.real) continue;
+      bool already = false;
+      for (const int own : room.walls) already = already || own == w;
+      if (already) continue;
+      const WallLine predicted = WallInRobotFrame(wall.line, pose).Canonical();
+      const double d_rho = std::fabs(predicted.rho - m.line.rho);
+      const double d_theta = AngleDistance(predicted.theta, m.line.theta);
+      if (d_rho >= gates.rho_m || d_theta >= gates.theta_rad) continue;
+      const double cost = d_rho / gates.rho_m + d_theta / gates.theta_rad;
+      if (cost < best_cost) best_cost = cost, best = w;
+    }
+  }
+  return best;
+}
+
+// Counts a measured line towards turning a virtual wall real: the same line (within the wall
+// gates) in confirm_keyframes graph poses. Returns true when the wall has turned real.
+bool RoomSlam::Impl::ConfirmVirtualWall(Wall* wall, const WallLine& measured) const {
+  const WallLine m = measured.Canonical();
+  const WallLine c = wall->candidate.Canonical();
+  const bool same = wall->candidate_count > 0 &&
+                    std::fabs(m.rho - c.rho) < options.association.wall_rho_m &&
+                    AngleDistance(m.theta, c.theta) < options.association.wall_theta_deg * kDegree;
+  if (same) {
+    const double n = wall->candidate_count;
+    wall->candidate = {(n * c.rho + m.rho) / (n + 1), c.theta + WrapAngle(m.theta - c.theta) / (n + 1)};
+    ++wall->candidate_count;
+  } else {
+    wall->candidate = m;
+    wall->candidate_count = 1;
+  }
+  if (wall->candidate_count < options.rooms.confirm_keyframes) return false;
+  wall->line = wall->candidate;  // the virtual wall turns real
+  wall->real = true;
+  return true;
+}
+
+void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurement>& walls) {
+  Room& room = map.rooms[current_room];
+  const WallGates gates{relocalising > 0 ? options.loop_closure.relocalise_rho_m
+                                         : options.association.wall_rho_m,
+                        options.association.wall_theta_deg * kDegree};
+  std::array<const WallMeasurement*, 4> chosen{};
+  for (const WallMeasurement& m : walls) {
+    if (m.beyond_wall) continue;
+    // A wall seen beyond a real wall of this room belongs to another room.
+    const Eigen::Vector2d middle = pose * (0.5 * (m.from + m.to));
+    if (!map.InsideRealWalls(room, middle, options.rooms.outside_margin_m)) continue;
+    const auto k = AssociateWall(map, room, pose, m, gates);
+    if (!k) continue;
+    if (!chosen[*k] || m.points > chosen[*k]->points) chosen[*k] = &m;
+  }
+  for (int k = 0; k < 4; ++k) {
+    const WallMeasurement* m = chosen[k];
+    if (!m) continue;
+    ++info.walls_associated;
+    int id = room.walls[k];
+    if (!map.walls[id].real) {
+      const auto shared = options.rooms.share_walls ? SharedWall(*m, current_room) : std::nullopt;
+      if (shared) {
+        room.walls[k] = id = *shared;
+      } else if (!ConfirmVirtualWall(&map.walls[id], WallInWorldFrame(m->line, pose))) {
+        continue;  // not yet seen often enough to turn real
+      }
+    } else if (pending_loop && !map.walls[id].observers.empty() &&
+               map.walls[id].observers.front() < pending_loop->entry_keyframe) {
+      ++pending_loop->evidence;
+    }
+    Wall& wall = map.walls[id];
+    const int sign = WallInRobotFrame(wall.line, pose).rho >= 0.0 ? 1 : -1;
+    kf->walls.push_back({id, m->line, sign});
+    wall.observers.push_back(kf->id);
+    ++wall.observations;
+  }
+}
+
+void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeasurement>& objects) {
+  Room& room = map.rooms[current_room];
+  const Eigen::Matrix2d rotation = pose.rotation();
+  for (const ObjectMeasurement& m : objects) {
+    if (m.beyond_wall) continue;
+    const Eigen::Vector2d world = pose * m.position;
+    if (!map.InsideRealWalls(room, world, options.rooms.outside_margin_m)) continue;
+    const Eigen::Matrix2d covariance = rotation * m.point_covariance * rotation.transpose();
+    const Eigen::Matrix2d information = covariance.inverse();
+    auto id = AssociateObject(map, room, pose, m, options.association.object_chi2);
+    if (id) {
+      ++info.objects_associated;
+      if (pending_loop && map.objects[*id].observers.front() < pending_loop->entry_keyframe) {
+        ++pending_loop->evidence;
+      }
+    } else {
+      Object object;
+      object.id = static_cast<int>(map.objects.size());
+      object.class_name = m.class_name;
+      object.class_key = ObjectClassKey(m.class_name);
+      object.position = world;
+      object.room = room.id;
+      map.objects.push_back(object);
+      room.objects.push_back(object.id);
+      id = object.id;
+    }
+    Object& object = map.objects[*id];
+    // Information-weighted running mean until the next optimisation refines it.
+    const Eigen::Matrix2d total = object.information + information;
+    object.position = total.ldlt().solve(object.information * object.position + information * world);
+    object.information = total;
+    object.covariance = total.inverse();
+    object.observers.push_back(kf->id);
+    ++object.observations;
+    kf->objects.push_back({*id, m.position, m.point_covariance});
+  }
+}
+
+}  // namespace roomslam

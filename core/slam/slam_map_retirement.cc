@@ -1,0 +1,47 @@
+// The retirement of a room's visit into landmark priors (not in the paper): what keeps a room's
+// graph to one visit however often the room is revisited.
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/error.h"
+#include "core/slam/slam_map.h"
+
+namespace roomslam {
+
+void SlamMap::RetireVisit(int room_id, double sigma_rho, double sigma_theta, std::size_t keep_newest) {
+  ROOMSLAM_CHECK(room_id >= 0 && room_id < static_cast<int>(rooms.size()));
+  Room& room = rooms[room_id];
+  const std::size_t active = room.keyframes.size() - room.active_from;
+  std::size_t to_retire = active > keep_newest ? active - keep_newest : 0;
+  const Eigen::Matrix2d wall_q_inverse =
+      Eigen::Vector2d(1.0 / (sigma_rho * sigma_rho), 1.0 / (sigma_theta * sigma_theta)).asDiagonal();
+  for (; room.active_from < room.keyframes.size() && to_retire > 0; ++room.active_from, --to_retire) {
+    Keyframe& kf = keyframes[room.keyframes[room.active_from]];
+    kf.retired = true;
+    const Pose2& r = kf.pose;
+    for (const WallObservation& o : kf.walls) {
+      Wall& wall = walls[o.wall];
+      // d h / d (rho, theta) for eq. (2): [[1, x sin(theta) - y cos(theta)], [0, 1]].
+      Eigen::Matrix2d j;
+      j << 1.0, r.x() * std::sin(wall.line.theta) - r.y() * std::cos(wall.line.theta), 0.0, 1.0;
+      wall.prior_information += j.transpose() * wall_q_inverse * j;
+      wall.prior = wall.line;
+    }
+    for (const ObjectObservation& o : kf.objects) {
+      Object& object = objects[o.object];
+      // d g / d o for eq. (1) is R^-1: the information in the world frame is R Q^-1 R^T.
+      const Eigen::Matrix2d rotation = r.rotation();
+      object.prior_information += rotation * o.covariance.inverse() * rotation.transpose();
+      object.prior = object.position;
+    }
+  }
+}
+
+void SlamMap::RecentrePriors() {
+  for (Wall& wall : walls) wall.prior = wall.line;
+  for (Object& object : objects) object.prior = object.position;
+}
+
+}  // namespace roomslam
