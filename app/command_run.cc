@@ -5,6 +5,7 @@
 #include "app/run_job.h"
 #include "core/common/assets.h"
 #include "core/common/error.h"
+#include "core/io/bag_topics.h"
 #include "core/io/world.h"
 #include "core/sim/simulator.h"
 
@@ -33,6 +34,10 @@ void AddSequenceOptions(CLI::App* command, RunJob* job) {
 void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
   std::printf("processed %d frames: %d rooms, %d objects\n", summary.frames, summary.rooms,
               summary.objects);
+  if (summary.dropped_frames > 0) {
+    std::printf("dropped %d colour images: no depth image within the tolerance, or outside the odometry\n",
+                summary.dropped_frames);
+  }
   if (summary.ate_rmse_m) {
     std::printf("ate_rmse_m=%.4f (odometry alone: %.4f)\n", *summary.ate_rmse_m,
                 summary.odometry_ate_rmse_m.value_or(0.0));
@@ -48,6 +53,18 @@ void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
   std::printf("also written: %s/trajectory.txt, map.json, stats.csv\n", out.c_str());
 }
 
+// A flag parsed by a core function that throws InputError: CLI11 reports the error as its own.
+template <typename Assign>
+std::function<void(const std::string&)> Validated(const std::string& flag, Assign assign) {
+  return [flag, assign](const std::string& text) {
+    try {
+      assign(text);
+    } catch (const InputError& e) {
+      throw CLI::ValidationError(flag, e.what());
+    }
+  };
+}
+
 }  // namespace
 
 void AddInputFlags(CLI::App* command, SequenceOptions* sequence, std::filesystem::path* config) {
@@ -56,12 +73,27 @@ void AddInputFlags(CLI::App* command, SequenceOptions* sequence, std::filesystem
   command->add_option("--odometry", sequence->odometry_file,
                       "odometry file (TUM format) to use instead of SEQ/odometry.txt");
   command->add_option("--config", *config, "configuration file (roomslam-config/1 JSON)");
+  AddBagFlags(command, sequence);
+}
+
+void AddBagFlags(CLI::App* command, SequenceOptions* sequence) {
+  command->add_option("--detections", sequence->detections_file,
+                      "detections file (detections.txt format) to use instead of SEQ/detections.txt; for a bag, "
+                      "its timestamps are the bag's");
+  command->add_option_function<std::string>(
+      "--topics", Validated("--topics", [sequence](const std::string& text) { sequence->topics = ParseBagTopics(text); }),
+      "a bag's topics, where not found by layout: rgb=/a,depth=/b,odom=/c,info=/d,tf=/e");
+  command->add_option_function<std::string>(
+      "--extrinsics",
+      Validated("--extrinsics", [sequence](const std::string& text) { sequence->extrinsics = ParseExtrinsics(text); }),
+      "the camera's mounting on the base, \"x y z roll pitch yaw\" (m, degrees; camera body x forward, z up; "
+      "pitch positive = looking down), over sequence.json or the bag's tf");
 }
 
 Command AddRunCommand(CLI::App& parent) {
   auto* command = parent.add_subcommand("run", "run RoomSLAM over a sequence folder, headless");
   auto job = std::make_shared<RunJob>();
-  command->add_option("SEQ", job->sequence, "sequence folder (TUM RGB-D layout)")->required();
+  command->add_option("SEQ", job->sequence, "sequence folder (TUM RGB-D layout) or ROS1 bag")->required();
   command->add_option("-o,--output", job->output, "output folder")->required();
   AddSequenceOptions(command, job.get());
   command->add_option("--g2o", job->g2o, "also write the whole graph in g2o's text format");

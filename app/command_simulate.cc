@@ -2,6 +2,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "core/io/bag.h"
 #include "core/io/world.h"
 #include "core/sim/simulator.h"
 
@@ -11,7 +12,7 @@ Command AddSimulateCommand(CLI::App& parent) {
   auto* command = parent.add_subcommand(
       "simulate", "write a synthetic RGB-D sequence (TUM layout) for a roomslam-world/1 file");
   struct Settings {
-    std::string world, output;
+    std::string world, output, bag;
     SimulatorOptions options;
   };
   auto s = std::make_shared<Settings>();
@@ -30,12 +31,22 @@ Command AddSimulateCommand(CLI::App& parent) {
                       "scale of the box jitter and miss rate (0 = perfect boxes)")->capture_default_str();
   command->add_option("--width", s->options.width, "image width, pixels")->capture_default_str();
   command->add_option("--height", s->options.height, "image height, pixels")->capture_default_str();
+  command->add_option("--bag", s->bag,
+                      "also write the sequence as a ROS1 bag in the TUM fr2 pioneer layout (bz2 chunks, 32FC1 "
+                      "depth, odometry on /pose at 10 Hz) and its detections, in the bag's times, beside it as "
+                      "FILE.detections.txt");
   return {command, [s] {
     const World world = LoadWorld(s->world);
     const SimulationSummary summary = Simulate(world, s->output, s->options);
     std::printf("simulated %d frames (%.1f m, %d detections) of world '%s' in %.1f s -> %s\n",
                 summary.frames, summary.path_length_m, summary.detections, world.name.c_str(),
                 summary.seconds, s->output.c_str());
+    if (!s->bag.empty()) {
+      BagWriteOptions options;
+      options.detections_file = std::filesystem::path(s->bag).replace_extension(".detections.txt");
+      WriteSequenceBag(Sequence::Open(s->output, {}), s->bag, options);
+      std::printf("bag: %s, its detections: %s\n", s->bag.c_str(), options.detections_file.c_str());
+    }
   }};
 }
 

@@ -19,6 +19,8 @@ struct Command {
 // The flags of `run`, `demo` and `view` that say how to read a sequence and the method's
 // configuration: --camera, --odometry, --config.
 void AddInputFlags(CLI::App* command, SequenceOptions* sequence, std::filesystem::path* config);
+// --detections and --topics, which `info` and `import` take too.
+void AddBagFlags(CLI::App* command, SequenceOptions* sequence);
 
 Command AddSimulateCommand(CLI::App& parent);
 Command AddRunCommand(CLI::App& parent);
@@ -29,5 +31,7 @@ Command AddConfigCommand(CLI::App& parent);
 Command AddFloorPlanCommand(CLI::App& parent);
 Command AddPlotStatsCommand(CLI::App& parent);
 Command AddBenchCommand(CLI::App& parent);
+Command AddInfoCommand(CLI::App& parent);
+Command AddImportCommand(CLI::App& parent);
 
 }  // namespace roomslam::app

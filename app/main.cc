@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
                                          AddRunCommand(app), AddViewCommand(app),
                                          AddEvalCommand(app), AddConfigCommand(app),
                                          AddFloorPlanCommand(app), AddPlotStatsCommand(app),
-                                         AddBenchCommand(app)};
+                                         AddBenchCommand(app), AddInfoCommand(app),
+                                         AddImportCommand(app)};
 
   try {
     app.parse(argc, argv);

@@ -100,6 +100,7 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
 
   RunJobSummary summary;
   summary.frames = static_cast<int>(result.frames.size());
+  summary.dropped_frames = sequence.dropped_frames();
   summary.rooms = static_cast<int>(result.map.rooms.size());
   summary.objects = static_cast<int>(result.map.objects.size());
   if (!sequence.groundtruth().empty()) {

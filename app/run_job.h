@@ -23,6 +23,7 @@ struct RunJob {
 
 struct RunJobSummary {
   int frames = 0;
+  int dropped_frames = 0;  // colour images with no depth partner or outside the odometry
   int rooms = 0, objects = 0;
   std::optional<double> ate_rmse_m, odometry_ate_rmse_m;
   std::optional<MapEvaluation> map_evaluation;  // when the sequence has its world.json

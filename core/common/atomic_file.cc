@@ -44,4 +44,24 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
   file.Commit();
 }
 
+StagingFolder::StagingFolder(const std::filesystem::path& output) {
+  namespace fs = std::filesystem;
+  const fs::path parent = output.has_parent_path() ? output.parent_path() : fs::path(".");
+  fs::create_directories(parent);
+  path_ = parent / ("." + output.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  fs::remove_all(path_);
+  fs::create_directories(path_);
+}
+
+StagingFolder::~StagingFolder() {
+  std::error_code ignored;
+  if (!moved_) std::filesystem::remove_all(path_, ignored);
+}
+
+void StagingFolder::MoveTo(const std::filesystem::path& output) {
+  std::filesystem::remove_all(output);
+  std::filesystem::rename(path_, output);
+  moved_ = true;
+}
+
 }  // namespace roomslam

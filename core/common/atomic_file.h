@@ -27,6 +27,24 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+// An output folder that appears whole or not at all: its content goes to a hidden folder beside
+// it, which MoveTo() renames into place (replacing what was there). Destroyed before, it removes
+// the hidden folder.
+class StagingFolder {
+ public:
+  explicit StagingFolder(const std::filesystem::path& output);
+  ~StagingFolder();
+  StagingFolder(const StagingFolder&) = delete;
+  StagingFolder& operator=(const StagingFolder&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  void MoveTo(const std::filesystem::path& output);
+
+ private:
+  std::filesystem::path path_;
+  bool moved_ = false;
+};
+
 // Writes `content` to `path` atomically; throws std::runtime_error on an I/O failure.
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content);
 

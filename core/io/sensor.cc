@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "core/common/atomic_file.h"
+#include "core/common/error.h"
 #include "core/io/json_util.h"
 
 namespace roomslam {
@@ -36,6 +38,26 @@ Eigen::Matrix<double, 6, 1> XyzRpyFromPose(const Eigen::Isometry3d& pose) {
 
 Eigen::Isometry3d LevelForwardCamera(double forward, double height) {
   return PoseFromXyzRpy(forward, 0.0, height, -std::numbers::pi / 2, 0.0, -std::numbers::pi / 2);
+}
+
+Eigen::Isometry3d CameraFromBodyPose(double x, double y, double z, double roll_deg, double pitch_deg,
+                                     double yaw_deg) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  const Eigen::Isometry3d body = PoseFromXyzRpy(x, y, z, roll_deg * kDeg, pitch_deg * kDeg, yaw_deg * kDeg);
+  return body * LevelForwardCamera(0.0, 0.0);  // the optical frame in the body frame
+}
+
+Eigen::Isometry3d ParseExtrinsics(const std::string& text) {
+  std::istringstream in(text);
+  double v[6];
+  for (double& value : v) {
+    if (!(in >> value) || !std::isfinite(value)) {
+      throw InputError("--extrinsics", 0, "'" + text + "' is not six numbers: x y z (m) roll pitch yaw (degrees)");
+    }
+  }
+  std::string rest;
+  if (in >> rest) throw InputError("--extrinsics", 0, "'" + text + "' has more than six numbers");
+  return CameraFromBodyPose(v[0], v[1], v[2], v[3], v[4], v[5]);
 }
 
 std::optional<SensorSetup> CameraPreset(const std::string& name) {

@@ -37,6 +37,13 @@ Eigen::Matrix<double, 6, 1> XyzRpyFromPose(const Eigen::Isometry3d& pose);
 // A forward-looking camera at `height` m, `forward` m ahead of the base origin, optical axis level.
 Eigen::Isometry3d LevelForwardCamera(double forward, double height);
 
+// The optical frame in the base frame for a camera body (x forward, y left, z up, as ROS's
+// camera_link) at (x, y, z) m turned by roll, pitch, yaw in degrees, R = Rz(yaw) Ry(pitch) Rx(roll):
+// pitch positive = looking down. All zero but z is a level camera z m up.
+Eigen::Isometry3d CameraFromBodyPose(double x, double y, double z, double roll_deg, double pitch_deg, double yaw_deg);
+// `--extrinsics "x y z roll pitch yaw"` as above; throws InputError naming `--extrinsics`.
+Eigen::Isometry3d ParseExtrinsics(const std::string& text);
+
 // Published TUM RGB-D intrinsics: "fr1", "fr2", "fr3", and "ros" (the ROS default 525/319.5/239.5).
 // Depth factor 5000. The camera is assumed level and forward-looking at `kPresetCameraHeight`.
 std::optional<SensorSetup> CameraPreset(const std::string& name);

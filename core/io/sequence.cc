@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "core/common/error.h"
+#include "core/io/bag.h"
 #include "core/io/detections_file.h"
+#include "core/io/internal/bag_frames.h"
 #include "core/io/text_table.h"
 
 namespace roomslam {
@@ -32,23 +34,6 @@ SensorSetup LoadSensor(const fs::path& folder, const SequenceOptions& options) {
   if (auto preset = CameraPreset(options.camera_preset)) return *preset;
   throw InputError("--camera", 0, "unknown camera preset '" + options.camera_preset +
                                       "' (known: fr1, fr2, fr3, ros)");
-}
-
-// Gives each detection in the file to the frame nearest in time, within the tolerance.
-void AttachDetections(const fs::path& path, double tolerance_s, std::vector<SequenceFrame>* frames) {
-  std::vector<double> frame_times;
-  for (const auto& f : *frames) frame_times.push_back(f.timestamp);
-  for (StampedDetection& d : ReadDetectionsFile(path)) {
-    const auto it = std::lower_bound(frame_times.begin(), frame_times.end(), d.timestamp);
-    std::size_t best = frame_times.size();
-    double best_gap = tolerance_s;
-    for (auto candidate : {it, it == frame_times.begin() ? it : it - 1}) {
-      if (candidate == frame_times.end()) continue;
-      const double gap = std::fabs(*candidate - d.timestamp);
-      if (gap <= best_gap) best_gap = gap, best = static_cast<std::size_t>(candidate - frame_times.begin());
-    }
-    if (best < frame_times.size()) (*frames)[best].detections.push_back(std::move(d.detection));
-  }
 }
 
 }  // namespace
@@ -122,14 +107,64 @@ std::optional<Eigen::Isometry3d> PoseAtTime(const std::vector<StampedPose>& traj
   return std::nullopt;
 }
 
+void Sequence::AttachDetections(const fs::path& path, double tolerance_s) {
+  has_detections_ = true;
+  std::vector<double> frame_times;
+  for (const auto& f : frames_) frame_times.push_back(f.timestamp);
+  for (StampedDetection& d : ReadDetectionsFile(path)) {
+    const auto it = std::lower_bound(frame_times.begin(), frame_times.end(), d.timestamp);
+    std::size_t best = frame_times.size();
+    double best_gap = tolerance_s;
+    for (auto candidate : {it, it == frame_times.begin() ? it : it - 1}) {
+      if (candidate == frame_times.end()) continue;
+      const double gap = std::fabs(*candidate - d.timestamp);
+      if (gap <= best_gap) best_gap = gap, best = static_cast<std::size_t>(candidate - frame_times.begin());
+    }
+    if (best < frame_times.size()) frames_[best].detections.push_back(std::move(d.detection));
+  }
+}
+
+std::vector<std::pair<std::size_t, std::size_t>> Sequence::AddFrames(const std::vector<double>& rgb_times,
+                                                                    const std::vector<double>& depth_times,
+                                                                    const std::vector<StampedPose>& odometry,
+                                                                    const SequenceOptions& options) {
+  std::vector<std::pair<std::size_t, std::size_t>> kept;
+  const Eigen::Isometry3d base_in_camera = sensor_.camera_in_base.inverse();
+  for (const auto& [i, j] : AssociateTimestamps(rgb_times, depth_times, options.association_tolerance_s)) {
+    // At the depth image's time: the depth is what places the walls and objects.
+    const auto odom = PoseAtTime(odometry, depth_times[j], options.association_tolerance_s,
+                                 options.interpolation_max_gap_s);
+    if (!odom) continue;
+    SequenceFrame frame;
+    frame.index = static_cast<int>(frames_.size());
+    frame.timestamp = rgb_times[i];
+    frame.depth_timestamp = depth_times[j];
+    frame.odometry = ToPose2(*odom);
+    if (const auto gt = PoseAtTime(groundtruth_, frame.timestamp, options.association_tolerance_s,
+                                   options.interpolation_max_gap_s)) {
+      frame.groundtruth_base =
+          ToPose2(sensor_.groundtruth_frame == SensorSetup::Frame::kBase ? *gt : *gt * base_in_camera);
+    }
+    frames_.push_back(std::move(frame));
+    kept.emplace_back(i, j);
+  }
+  return kept;
+}
+
 Sequence Sequence::Open(const fs::path& folder, const SequenceOptions& options) {
+  if (fs::is_regular_file(folder) && IsBagFile(folder)) return OpenBag(folder, options);
   if (!fs::is_directory(folder)) {
     throw InputError(folder.string(), 0,
-                     fs::exists(folder) ? "is not a folder" : "no such sequence folder");
+                     fs::exists(folder) ? "is neither a sequence folder nor a ROS1 bag"
+                                        : "no such sequence folder or bag");
   }
   Sequence sequence;
   sequence.folder_ = folder;
   sequence.sensor_ = LoadSensor(folder, options);
+  if (options.extrinsics) {
+    sequence.sensor_.camera_in_base = *options.extrinsics;
+    sequence.sensor_.description += ", mounting from --extrinsics";
+  }
 
   const fs::path rgb_txt = folder / "rgb.txt", depth_txt = folder / "depth.txt";
   const std::vector<ImageIndexEntry> rgb = ReadImageIndex(rgb_txt);
@@ -150,17 +185,10 @@ Sequence Sequence::Open(const fs::path& folder, const SequenceOptions& options) 
   std::vector<double> rgb_times, depth_times;
   for (const auto& e : rgb) rgb_times.push_back(e.timestamp);
   for (const auto& e : depth) depth_times.push_back(e.timestamp);
-  const auto pairs = AssociateTimestamps(rgb_times, depth_times, options.association_tolerance_s);
-
-  const Eigen::Isometry3d base_in_camera = sequence.sensor_.camera_in_base.inverse();
-  for (const auto& [i, j] : pairs) {
-    const auto odom = PoseAtTime(odometry, rgb[i].timestamp, options.association_tolerance_s,
-                                 options.interpolation_max_gap_s);
-    if (!odom) continue;
-    SequenceFrame frame;
-    frame.index = static_cast<int>(sequence.frames_.size());
-    frame.timestamp = rgb[i].timestamp;
-    frame.depth_timestamp = depth[j].timestamp;
+  const auto kept = sequence.AddFrames(rgb_times, depth_times, odometry, options);
+  for (std::size_t f = 0; f < kept.size(); ++f) {
+    const auto [i, j] = kept[f];
+    SequenceFrame& frame = sequence.frames_[f];
     frame.rgb_path = folder / rgb[i].path;
     frame.depth_path = folder / depth[j].path;
     for (const auto& [path, entry, index] :
@@ -169,14 +197,6 @@ Sequence Sequence::Open(const fs::path& folder, const SequenceOptions& options) 
         throw InputError(index->string(), entry->line, "image " + entry->path + " does not exist");
       }
     }
-    frame.odometry = ToPose2(*odom);
-    if (const auto gt = PoseAtTime(sequence.groundtruth_, frame.timestamp,
-                                   options.association_tolerance_s, options.interpolation_max_gap_s)) {
-      frame.groundtruth_base = ToPose2(sequence.sensor_.groundtruth_frame == SensorSetup::Frame::kBase
-                                           ? *gt
-                                           : *gt * base_in_camera);
-    }
-    sequence.frames_.push_back(std::move(frame));
   }
   sequence.dropped_frames_ = static_cast<int>(rgb.size() - sequence.frames_.size());
   if (sequence.frames_.empty()) {
@@ -187,18 +207,20 @@ Sequence Sequence::Open(const fs::path& folder, const SequenceOptions& options) 
                                        std::to_string(options.association_tolerance_s) + " s");
   }
 
-  const fs::path detections_path = folder / "detections.txt";
-  if (fs::exists(detections_path)) {
-    sequence.has_detections_ = true;
-    AttachDetections(detections_path, options.association_tolerance_s, &sequence.frames_);
+  if (!options.detections_file.empty()) {
+    sequence.AttachDetections(options.detections_file, options.association_tolerance_s);
+  } else if (fs::exists(folder / "detections.txt")) {
+    sequence.AttachDetections(folder / "detections.txt", options.association_tolerance_s);
   }
   return sequence;
 }
 
 DepthImage Sequence::ReadDepth(const SequenceFrame& frame) const {
-  DepthImage depth = ReadDepthPng(frame.depth_path);
+  DepthImage depth = bag_ ? bag_->ReadDepth(frame.index) : ReadDepthPng(frame.depth_path);
   if (depth.width != sensor_.camera.width || depth.height != sensor_.camera.height) {
-    throw InputError(frame.depth_path.string(), 0,
+    throw InputError(bag_ ? folder_.string() + ": the depth image at " + std::to_string(frame.depth_timestamp)
+                          : frame.depth_path.string(),
+                     0,
                      "is " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
                          " but the camera (" + sensor_.description + ") is " +
                          std::to_string(sensor_.camera.width) + "x" +
@@ -208,6 +230,7 @@ DepthImage Sequence::ReadDepth(const SequenceFrame& frame) const {
 }
 
 ColorImage Sequence::ReadColor(const SequenceFrame& frame) const {
+  if (bag_) return bag_->ReadColor(frame.index);
   return ReadColorImage(frame.rgb_path);
 }
 

@@ -1,12 +1,14 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/common/pose2.h"
 #include "core/types/detection.h"
+#include "core/io/bag_topics.h"
 #include "core/io/image.h"
 #include "core/io/sensor.h"
 #include "core/io/tum_trajectory.h"
@@ -17,12 +19,15 @@ namespace roomslam {
 struct SequenceOptions {
   std::string camera_preset;                  // used when there is no sequence.json
   std::filesystem::path odometry_file;        // replaces odometry.txt when set
+  std::filesystem::path detections_file;      // replaces detections.txt when set
+  BagTopics topics;                           // a bag's topics, where not found by layout
+  std::optional<Eigen::Isometry3d> extrinsics;  // the camera's mounting, over sequence.json or tf
   double association_tolerance_s = 0.02;      // rgb/depth and pose look-ups, as TUM's tools
   double interpolation_max_gap_s = 0.2;       // poses are interpolated across shorter gaps
 };
 
-// One frame: a colour image and the depth image nearest in time, with the robot's odometry and
-// (when the sequence has it) ground truth at the colour image's timestamp.
+// One frame: a colour image and the depth image nearest in time, with the robot's odometry at
+// the depth image's time and (when the sequence has it) ground truth at the colour image's.
 struct SequenceFrame {
   int index = 0;
   double timestamp = 0.0;       // of the colour image
@@ -33,14 +38,20 @@ struct SequenceFrame {
   std::vector<Detection> detections;      // from detections.txt, when present
 };
 
-// A sequence folder in the TUM RGB-D layout (docs: formats.md). Open() reads and checks every
-// index file up front, so that bad input fails before any output is written; images are read
-// one frame at a time by the caller.
+class BagFrames;
+
+// A sequence: a folder in the TUM RGB-D layout (docs: formats.md), or a ROS1 bag. Open() reads
+// and checks every index file (a bag's every message header) up front, so that bad input fails
+// before any output is written; images are read one frame at a time by the caller.
 class Sequence {
  public:
-  static Sequence Open(const std::filesystem::path& folder, const SequenceOptions& options);
+  // A folder, or a file that is a bag.
+  static Sequence Open(const std::filesystem::path& folder_or_bag, const SequenceOptions& options);
+  static Sequence OpenBag(const std::filesystem::path& bag, const SequenceOptions& options);
 
+  // The folder, or the bag file.
   const std::filesystem::path& folder() const { return folder_; }
+  bool is_bag() const { return bag_ != nullptr; }
   const SensorSetup& sensor() const { return sensor_; }
   const std::vector<SequenceFrame>& frames() const { return frames_; }
   // groundtruth.txt as read (empty when absent), in the frame sensor().groundtruth_frame says.
@@ -54,7 +65,15 @@ class Sequence {
   ColorImage ReadColor(const SequenceFrame& frame) const;
 
  private:
+  // Gives each detection in the file to the frame nearest in time, within the tolerance.
+  void AttachDetections(const std::filesystem::path& path, double tolerance_s);
+  std::vector<std::pair<std::size_t, std::size_t>> AddFrames(const std::vector<double>& rgb_times,
+                                                             const std::vector<double>& depth_times,
+                                                             const std::vector<StampedPose>& odometry,
+                                                             const SequenceOptions& options);
+
   std::filesystem::path folder_;
+  std::shared_ptr<const BagFrames> bag_;  // a bag's images, by frame
   SensorSetup sensor_;
   std::vector<SequenceFrame> frames_;
   std::vector<StampedPose> groundtruth_;

@@ -134,37 +134,6 @@ std::string SimulatorSettingsJson(const World& world, const SimulatorOptions& op
   return settings.dump();
 }
 
-// A hidden folder beside the output that the sequence is written into, moved into place when
-// complete and removed otherwise: a failed run leaves no half-written sequence.
-class StagingFolder {
- public:
-  explicit StagingFolder(const fs::path& output) {
-    const fs::path parent = output.has_parent_path() ? output.parent_path() : fs::path(".");
-    fs::create_directories(parent);
-    path_ = parent / ("." + output.filename().string() + ".tmp-" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_ / "rgb");
-    fs::create_directories(path_ / "depth");
-  }
-  ~StagingFolder() {
-    std::error_code ignored;
-    if (!moved_) fs::remove_all(path_, ignored);
-  }
-  StagingFolder(const StagingFolder&) = delete;
-  StagingFolder& operator=(const StagingFolder&) = delete;
-
-  const fs::path& path() const { return path_; }
-  void MoveTo(const fs::path& output) {
-    fs::remove_all(output);
-    fs::rename(path_, output);
-    moved_ = true;
-  }
-
- private:
-  fs::path path_;
-  bool moved_ = false;
-};
-
 }  // namespace
 
 bool SimulatorOptions::IsValid(std::string* error) const {
@@ -218,6 +187,8 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
       world.path, {options.speed_m_per_s, options.turn_rate_rad_per_s, options.rate_hz});
 
   StagingFolder staging(output);
+  fs::create_directories(staging.path() / "rgb");
+  fs::create_directories(staging.path() / "depth");
   Random odometry_random(options.seed ^ kOdometryStream);
   Random depth_random(options.seed ^ kDepthStream);
   Random detection_random(options.seed ^ kDetectionStream);

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
@@ -78,6 +79,96 @@ class CliSequence : public ::testing::Test {
   fs::path seq_ = dir_ / "seq";
   fs::path out_ = dir_ / "out";
 };
+
+TEST(CliBag, ABagIsListedRunImportedAndBadOnesExitWithStatusTwo) {
+  TempDir dir;
+  WriteText(dir / "box.json", testing::kBoxWorldJson);
+  const fs::path bag = dir / "box.bag";
+  const Outcome sim = RunRoomslam("simulate " + (dir / "box.json").string() + " -o " + (dir / "seq").string() +
+                                  " --width 96 --height 72 --rate 10 --bag " + bag.string());
+  ASSERT_EQ(sim.status, 0) << sim.output;
+  EXPECT_TRUE(fs::is_regular_file(dir / "box.detections.txt"));
+
+  const Outcome info = RunRoomslam("info " + bag.string());
+  ASSERT_EQ(info.status, 0) << info.output;
+  for (const char* text : {"/camera/rgb/image_color", "sensor_msgs/Image", "/pose", "nav_msgs/Odometry",
+                           "tf/tfMessage", "layout: TUM RGB-D fr2 pioneer", "odom: /pose"}) {
+    EXPECT_TRUE(Contains(info, text)) << text << "\n" << info.output;
+  }
+
+  const Outcome run = RunRoomslam("run " + bag.string() + " -o " + (dir / "out").string() + " --detections " +
+                                  (dir / "box.detections.txt").string());
+  ASSERT_EQ(run.status, 0) << run.output;
+  const auto trajectory = ReadTumTrajectory(dir / "out" / "trajectory.txt");
+  ASSERT_FALSE(trajectory.empty());
+  EXPECT_GT(trajectory.front().timestamp, 1.3e9);  // the bag's Unix times, kept to the microsecond
+  EXPECT_NE(testing::ReadText(dir / "out" / "map.json").find("chair"), std::string::npos);
+
+  const Outcome import = RunRoomslam("import " + bag.string() + " -o " + (dir / "imported").string());
+  ASSERT_EQ(import.status, 0) << import.output;
+  for (const char* name : {"rgb.txt", "depth.txt", "odometry.txt", "sequence.json"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir / "imported" / name)) << name;
+  }
+  EXPECT_EQ(RunRoomslam("run " + (dir / "imported").string() + " -o " + (dir / "out2").string()).status, 0);
+
+  WriteText(dir / "fake.bag", "#ROSBAG V2.0\nnot really\n");
+  for (const std::string& command : {"info " + (dir / "fake.bag").string(),
+                                     "run " + (dir / "fake.bag").string() + " -o " + (dir / "o3").string(),
+                                     "import " + (dir / "fake.bag").string() + " -o " + (dir / "o4").string(),
+                                     "info " + bag.string() + " --topics rgb=/nope",
+                                     "info " + bag.string() + " --topics colour=/a"}) {
+    const Outcome bad = RunRoomslam(command);
+    EXPECT_EQ(bad.status, 2) << command << "\n" << bad.output;
+    EXPECT_FALSE(fs::exists(dir / "o3") || fs::exists(dir / "o4")) << command;
+  }
+}
+
+// A bag that roomslam did not write: tests/tools/foreign_bag.py writes it from the bag format's
+// specification with Python's standard library (bz2 chunks, Unix times, bgr8 colour, 32FC1 depth
+// with NaN, 10 Hz odometry under a 30 Hz camera, tf/tfMessage with leading slashes).
+TEST(CliBag, ABagWrittenByAnotherToolMapsAsItsFolder) {
+  TempDir dir;
+  WriteText(dir / "box.json", testing::kBoxWorldJson);
+  const fs::path seq = dir / "seq";
+  ASSERT_EQ(RunRoomslam("simulate " + (dir / "box.json").string() + " -o " + seq.string() +
+                        " --width 96 --height 72 --rate 30").status, 0);
+  const std::string script = std::string(ROOMSLAM_SOURCE_DIR) + "/tests/tools/foreign_bag.py";
+  const std::string write = "python3 " + script + " " + seq.string() + " " + (dir / "foreign.bag").string() + " " +
+                            (dir / "foreign.detections.txt").string();
+  ASSERT_EQ(std::system(write.c_str()), 0) << write;
+
+  const Outcome info = RunRoomslam("info " + (dir / "foreign.bag").string());
+  ASSERT_EQ(info.status, 0) << info.output;
+  EXPECT_TRUE(Contains(info, "layout: TUM RGB-D fr2 pioneer")) << info.output;
+  const Outcome from_bag = RunRoomslam("run " + (dir / "foreign.bag").string() + " -o " + (dir / "bag").string() +
+                                       " --detections " + (dir / "foreign.detections.txt").string());
+  ASSERT_EQ(from_bag.status, 0) << from_bag.output;
+  const Outcome from_folder = RunRoomslam("run " + seq.string() + " -o " + (dir / "folder").string());
+  ASSERT_EQ(from_folder.status, 0) << from_folder.output;
+  const auto a = ReadTumTrajectory(dir / "bag" / "trajectory.txt");
+  const auto b = ReadTumTrajectory(dir / "folder" / "trajectory.txt");
+  // The frames after the last 10 Hz odometry message are dropped.
+  ASSERT_GE(a.size() + 2, b.size());
+  ASSERT_LE(a.size(), b.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_NEAR(a[i].timestamp - 1311868164.0, b[i].timestamp, 2e-6);
+    worst = std::max(worst, (a[i].pose.translation() - b[i].pose.translation()).norm());
+  }
+  RecordProperty("worst_pose_difference_m", std::to_string(worst));
+  EXPECT_LT(worst, 0.02);
+  EXPECT_EQ(ReadMapJson(dir / "bag" / "map.json").objects.size(), ReadMapJson(dir / "folder" / "map.json").objects.size());
+
+  // Imported, it runs the same as the bag.
+  ASSERT_EQ(RunRoomslam("import " + (dir / "foreign.bag").string() + " -o " + (dir / "imported").string() +
+                        " --detections " + (dir / "foreign.detections.txt").string()).status, 0);
+  ASSERT_EQ(RunRoomslam("run " + (dir / "imported").string() + " -o " + (dir / "imported_out").string()).status, 0);
+  const auto c = ReadTumTrajectory(dir / "imported_out" / "trajectory.txt");
+  ASSERT_EQ(c.size(), a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_LT((a[i].pose.translation() - c[i].pose.translation()).norm(), 1e-3) << i;
+  }
+}
 
 TEST_F(CliSequence, RunWritesEveryOutputWithoutADisplay) {
   const Outcome run = RunRoomslam("run " + seq_.string() + " -o " + out_.string());
