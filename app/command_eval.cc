@@ -21,7 +21,7 @@ Command AddEvalCommand(CLI::App& parent) {
     double max_difference = 0.02, delta = 1.0;
   };
   auto s = std::make_shared<Settings>();
-  command->add_option("--gt", s->groundtruth, "ground truth, TUM format")->required();
+  command->add_option("--gt", s->groundtruth, "ground truth: TUM format, or MIT Stata's t_us,x,y,theta (*.gt.laser.poses)")->required();
   command->add_option("--est", s->estimate, "estimate, TUM format")->required();
   command->add_option("--odom", s->odometry, "odometry, TUM format: evaluated and drawn beside the estimate");
   command->add_option("--plot", s->plot, "PNG to write: the aligned trajectories and the error over time");
@@ -31,7 +31,7 @@ Command AddEvalCommand(CLI::App& parent) {
   command->add_option("--delta", s->delta, "RPE: distance travelled between compared poses, m")->capture_default_str();
   return {command, [s] {
             if (!(s->delta > 0.0)) throw InputError("--delta", 0, "must be positive");
-            const auto gt = ReadTumTrajectory(s->groundtruth);
+            const auto gt = ReadGroundTruthFile(s->groundtruth);
             const auto est = ReadTumTrajectory(s->estimate);
             const AteResult ate = ComputeAte(gt, est, s->max_difference);
             if (ate.matched < 3) {

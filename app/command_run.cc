@@ -27,6 +27,20 @@ void AddSequenceOptions(CLI::App* command, RunJob* job) {
           },
           "roomslam, or odometry (dead reckoning)")
       ->default_str(std::string(kEstimatorKinds.Name(job->estimator)));
+  command
+      ->add_option_function<std::string>(
+          "--trajectory-frame",
+          [job](const std::string& name) {
+            const auto frame = kTrajectoryFrames.Parse(name);
+            if (!frame) {
+              throw CLI::ValidationError("--trajectory-frame", "unknown frame '" + name + "' (known: " +
+                                                                   kTrajectoryFrames.List() + ")");
+            }
+            job->trajectory_frame = *frame;
+          },
+          "what trajectory.txt describes: base (the robot), or camera (its optical frame, as TUM's "
+          "groundtruth.txt)")
+      ->default_str("base");
   command->add_option("--snapshot-every", job->snapshot_every,
                       "write a rendered 3D view every N frames into OUT/snapshots/");
 }
@@ -73,6 +87,9 @@ void AddInputFlags(CLI::App* command, SequenceOptions* sequence, std::filesystem
   command->add_option("--odometry", sequence->odometry_file,
                       "odometry file (TUM format) to use instead of SEQ/odometry.txt");
   command->add_option("--config", *config, "configuration file (roomslam-config/1 JSON)");
+  command->add_option("--groundtruth", sequence->groundtruth_file,
+                      "ground truth to evaluate against instead of SEQ/groundtruth.txt: TUM format (the camera) "
+                      "or MIT Stata's t_us,x,y,theta (*.gt.laser.poses, the robot base)");
   AddBagFlags(command, sequence);
 }
 

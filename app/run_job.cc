@@ -80,7 +80,7 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
     };
   }
   const RunResult result = RunEstimator(sequence, estimator.get(), observer);
-  WriteRunOutputs(job.output, result, sequence);
+  WriteRunOutputs(job.output, result, sequence, job.trajectory_frame);
   if (!job.g2o.empty()) WriteG2o(job.g2o, static_cast<const RoomSlam&>(*estimator).map(), options.graph());
 
   FloorPlanInput plan;

@@ -6,6 +6,7 @@
 
 #include "core/eval/map_evaluation.h"
 #include "core/io/sequence.h"
+#include "core/pipeline/run.h"
 #include "core/slam/estimator.h"
 
 namespace roomslam::app {
@@ -18,6 +19,7 @@ struct RunJob {
   std::filesystem::path config;  // empty: the defaults (assets/config/default.json)
   int snapshot_every = 0;
   std::filesystem::path g2o;     // with a path, the whole graph in g2o's format
+  TrajectoryFrame trajectory_frame = TrajectoryFrame::kBase;
   std::string title;
 };
 

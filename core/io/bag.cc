@@ -328,7 +328,8 @@ Sequence Sequence::OpenBag(const fs::path& path, const SequenceOptions& options)
                            (camera_frame.empty() ? std::string("the camera") : camera_frame) +
                            ", a level camera at " + std::to_string(kPresetCameraHeight).substr(0, 3) + " m assumed";
     }
-    sensor.groundtruth_frame = SensorSetup::Frame::kBase;  // a bag holds no ground truth; the trajectory is the base
+    sensor.groundtruth_frame = SensorSetup::Frame::kBase;
+    if (!options.groundtruth_file.empty()) sequence.LoadGroundTruthFile(options);
 
     std::vector<double> rgb_times, depth_times;
     for (const auto& r : rgb) rgb_times.push_back(r.stamp.Seconds());

@@ -107,6 +107,12 @@ std::optional<Eigen::Isometry3d> PoseAtTime(const std::vector<StampedPose>& traj
   return std::nullopt;
 }
 
+void Sequence::LoadGroundTruthFile(const SequenceOptions& options) {
+  bool describes_base = false;
+  groundtruth_ = ReadGroundTruthFile(options.groundtruth_file, &describes_base);
+  sensor_.groundtruth_frame = describes_base ? SensorSetup::Frame::kBase : SensorSetup::Frame::kCamera;
+}
+
 void Sequence::AttachDetections(const fs::path& path, double tolerance_s) {
   has_detections_ = true;
   std::vector<double> frame_times;
@@ -178,7 +184,9 @@ Sequence Sequence::Open(const fs::path& folder, const SequenceOptions& options) 
                      "for a sequence that keeps it elsewhere)");
   }
   const std::vector<StampedPose> odometry = ReadTumTrajectory(odometry_path);
-  if (fs::exists(folder / "groundtruth.txt")) {
+  if (!options.groundtruth_file.empty()) {
+    sequence.LoadGroundTruthFile(options);
+  } else if (fs::exists(folder / "groundtruth.txt")) {
     sequence.groundtruth_ = ReadTumTrajectory(folder / "groundtruth.txt");
   }
 

@@ -20,6 +20,9 @@ struct SequenceOptions {
   std::string camera_preset;                  // used when there is no sequence.json
   std::filesystem::path odometry_file;        // replaces odometry.txt when set
   std::filesystem::path detections_file;      // replaces detections.txt when set
+  // Replaces groundtruth.txt when set: TUM format (the camera, as TUM's files describe it) or MIT
+  // Stata's `t_us,x,y,theta` (the robot base).
+  std::filesystem::path groundtruth_file;
   BagTopics topics;                           // a bag's topics, where not found by layout
   std::optional<Eigen::Isometry3d> extrinsics;  // the camera's mounting, over sequence.json or tf
   double association_tolerance_s = 0.02;      // rgb/depth and pose look-ups, as TUM's tools
@@ -65,6 +68,8 @@ class Sequence {
   ColorImage ReadColor(const SequenceFrame& frame) const;
 
  private:
+  // Reads options.groundtruth_file, setting the sensor's groundtruth_frame to what it describes.
+  void LoadGroundTruthFile(const SequenceOptions& options);
   // Gives each detection in the file to the frame nearest in time, within the tolerance.
   void AttachDetections(const std::filesystem::path& path, double tolerance_s);
   std::vector<std::pair<std::size_t, std::size_t>> AddFrames(const std::vector<double>& rgb_times,

@@ -32,6 +32,49 @@ std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path) {
   return poses;
 }
 
+std::vector<StampedPose> ReadStataPoses(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  std::vector<StampedPose> poses;
+  const std::vector<TextRow> rows = ReadTextTable(path);
+  for (const TextRow& row : rows) {
+    std::string line;
+    for (const std::string& field : row.fields) line += field;
+    TextRow values{row.line, {}};
+    for (std::size_t from = 0; from <= line.size();) {
+      const std::size_t comma = std::min(line.find(',', from), line.size());
+      values.fields.push_back(line.substr(from, comma - from));
+      from = comma + 1;
+    }
+    const bool first = &row == &rows.front();
+    if (first && values.fields[0].find_first_of("0123456789") == std::string::npos) {
+      continue;  // a header line
+    }
+    ExpectFieldCount(file, values, 4, "t_us,x,y,theta");
+    double v[4];
+    static constexpr const char* kNames[4] = {"t_us", "x", "y", "theta"};
+    for (int i = 0; i < 4; ++i) v[i] = ParseFiniteDouble(file, values, i, kNames[i]);
+    StampedPose pose;
+    pose.timestamp = v[0] * 1e-6;
+    if (!poses.empty() && pose.timestamp <= poses.back().timestamp) {
+      throw InputError(file, row.line, "timestamps must increase (this line is not after the one before)");
+    }
+    pose.pose = ToIsometry(Pose2(v[1], v[2], v[3]));
+    poses.push_back(pose);
+  }
+  return poses;
+}
+
+std::vector<StampedPose> ReadGroundTruthFile(const std::filesystem::path& path, bool* describes_base) {
+  const std::vector<TextRow> rows = ReadTextTable(path);
+  bool stata = false;
+  for (const TextRow& row : rows) {
+    for (const std::string& field : row.fields) stata = stata || field.find(',') != std::string::npos;
+    break;
+  }
+  if (describes_base) *describes_base = stata;
+  return stata ? ReadStataPoses(path) : ReadTumTrajectory(path);
+}
+
 std::string FormatTumLine(const StampedPose& pose) {
   const Eigen::Vector3d t = pose.pose.translation();
   Eigen::Quaterniond q(pose.pose.rotation());

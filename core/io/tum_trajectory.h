@@ -19,6 +19,13 @@ struct StampedPose {
 // increase; quaternions are normalised (a zero quaternion is an error). Errors name the line.
 std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path);
 
+// MIT Stata Center's ground truth (`*.gt.laser.poses`): lines `t_us,x,y,theta`, the robot base in
+// the plane, times in microseconds; a first line that is not numbers is a header.
+std::vector<StampedPose> ReadStataPoses(const std::filesystem::path& path);
+// Ground truth in either format: Stata's when the first data line has commas, else TUM's.
+// `describes_base` (when given) is set for Stata's, which holds the robot base, not the camera.
+std::vector<StampedPose> ReadGroundTruthFile(const std::filesystem::path& path, bool* describes_base = nullptr);
+
 // Formats the file atomically; `header` lines are written as # comments.
 void WriteTumTrajectory(const std::filesystem::path& path, const std::vector<StampedPose>& poses,
                         const std::vector<std::string>& header);

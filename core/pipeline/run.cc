@@ -75,14 +75,19 @@ std::vector<StampedPose> TrajectoryInGroundTruthFrame(const Sequence& sequence,
   return trajectory;
 }
 
-void WriteRunOutputs(const std::filesystem::path& folder, const RunResult& result,
-                     const Sequence& sequence) {
-  const char* frame_name =
-      sequence.sensor().groundtruth_frame == SensorSetup::Frame::kBase ? "robot base" : "camera";
-  WriteTumTrajectory(folder / "trajectory.txt", TrajectoryInGroundTruthFrame(result, sequence.sensor()),
+void WriteRunOutputs(const std::filesystem::path& folder, const RunResult& result, const Sequence& sequence,
+                     TrajectoryFrame frame) {
+  std::vector<StampedPose> trajectory;
+  for (const FrameRecord& f : result.frames) {
+    Eigen::Isometry3d pose = ToIsometry(f.pose);
+    if (frame == TrajectoryFrame::kCamera) pose = pose * sequence.sensor().camera_in_base;
+    trajectory.push_back({f.timestamp, pose});
+  }
+  WriteTumTrajectory(folder / "trajectory.txt", trajectory,
                      {"roomslam trajectory, estimator: " + result.method,
-                      std::string("pose of the ") + frame_name +
-                          " (the frame groundtruth.txt describes); the first pose is the origin",
+                      frame == TrajectoryFrame::kBase
+                          ? "pose of the robot base; the first pose is the origin"
+                          : "pose of the camera's optical frame (as TUM's groundtruth.txt); the base starts at the origin",
                       "timestamp tx ty tz qx qy qz qw"});
   WriteMapJson(folder / "map.json", result.map);
   std::string csv = "frame,timestamp,room,nodes,edges,frontend_ms,backend_ms\n";

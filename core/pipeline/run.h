@@ -4,6 +4,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/common/enum_table.h"
 #include "core/io/sequence.h"
 #include "core/io/tum_trajectory.h"
 #include "core/slam/estimator.h"
@@ -39,15 +40,21 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
 // RoomSLAM improves on.
 std::vector<Pose2> DeadReckoning(const Sequence& sequence);
 
-// The trajectory in the frame that the sequence's groundtruth.txt describes (robot base, or
-// camera for real TUM sequences), as trajectory.txt holds it.
+// The trajectory in the frame that the sequence's ground truth describes (robot base, or camera
+// for real TUM sequences), as the trajectory error is computed.
 std::vector<StampedPose> TrajectoryInGroundTruthFrame(const RunResult& result,
                                                       const SensorSetup& sensor);
 std::vector<StampedPose> TrajectoryInGroundTruthFrame(const Sequence& sequence,
                                                       const std::vector<Pose2>& poses);
 
-// Writes trajectory.txt, map.json and stats.csv into `folder` (each atomically).
-void WriteRunOutputs(const std::filesystem::path& folder, const RunResult& result,
-                     const Sequence& sequence);
+// What trajectory.txt describes: the robot base, or the camera's optical frame (what TUM's
+// groundtruth.txt describes, for TUM's evaluate_ate.py).
+enum class TrajectoryFrame { kBase, kCamera };
+inline constexpr EnumTable<TrajectoryFrame, 2> kTrajectoryFrames{
+    {{{TrajectoryFrame::kBase, "base"}, {TrajectoryFrame::kCamera, "camera"}}}};
+
+// Writes trajectory.txt (in `frame`), map.json and stats.csv into `folder` (each atomically).
+void WriteRunOutputs(const std::filesystem::path& folder, const RunResult& result, const Sequence& sequence,
+                     TrajectoryFrame frame = TrajectoryFrame::kBase);
 
 }  // namespace roomslam

@@ -104,6 +104,32 @@ TEST(CliBag, ABagIsListedRunImportedAndBadOnesExitWithStatusTwo) {
   EXPECT_GT(trajectory.front().timestamp, 1.3e9);  // the bag's Unix times, kept to the microsecond
   EXPECT_NE(testing::ReadText(dir / "out" / "map.json").find("chair"), std::string::npos);
 
+  // Evaluated against ground truth in MIT Stata's format (the robot base, microseconds), and the
+  // trajectory written in the camera's frame, as TUM's tools want it.
+  std::string stata = "t_us,x,y,theta\n";
+  for (const StampedPose& p : ReadTumTrajectory(dir / "seq" / "groundtruth.txt")) {
+    const Pose2 pose = ToPose2(p.pose);
+    char line[128];
+    std::snprintf(line, sizeof(line), "%.0f,%.6f,%.6f,%.6f\n", (p.timestamp + 1311868164.0) * 1e6, pose.x(),
+                  pose.y(), pose.theta());
+    stata += line;
+  }
+  WriteText(dir / "box.gt.laser.poses", stata);
+  const Outcome evaluated = RunRoomslam("run " + bag.string() + " -o " + (dir / "out_gt").string() + " --detections " +
+                                        (dir / "box.detections.txt").string() + " --groundtruth " +
+                                        (dir / "box.gt.laser.poses").string() + " --trajectory-frame camera");
+  ASSERT_EQ(evaluated.status, 0) << evaluated.output;
+  EXPECT_TRUE(Contains(evaluated, "ate_rmse_m=")) << evaluated.output;
+  const auto camera = ReadTumTrajectory(dir / "out_gt" / "trajectory.txt");
+  ASSERT_EQ(camera.size(), trajectory.size());
+  EXPECT_NEAR(camera.front().pose.translation().z(), 1.0, 1e-6);  // the simulated camera is 1 m up
+  EXPECT_NEAR(trajectory.front().pose.translation().z(), 0.0, 1e-9);
+  const Outcome eval = RunRoomslam("eval --gt " + (dir / "box.gt.laser.poses").string() + " --est " +
+                                   (dir / "out" / "trajectory.txt").string());
+  ASSERT_EQ(eval.status, 0) << eval.output;
+  EXPECT_TRUE(Contains(eval, "ate_rmse_m=")) << eval.output;
+  EXPECT_EQ(RunRoomslam("run " + bag.string() + " -o " + (dir / "o5").string() + " --trajectory-frame robot").status, 2);
+
   const Outcome import = RunRoomslam("import " + bag.string() + " -o " + (dir / "imported").string());
   ASSERT_EQ(import.status, 0) << import.output;
   for (const char* name : {"rgb.txt", "depth.txt", "odometry.txt", "sequence.json"}) {

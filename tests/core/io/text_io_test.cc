@@ -49,6 +49,31 @@ TEST(TumTrajectory, ReportsTheLineOfBadInput) {
             std::string::npos);
 }
 
+TEST(StataGroundTruth, ReadsMicrosecondsAndPlanarPosesAndIsFoundByItsCommas) {
+  TempDir dir;
+  WriteText(dir / "run.gt.laser.poses", "t_us,x,y,theta\n1311868164500000,1.5,-2.0,0.5\n1311868164600000, 1.6,-2.0,0.75\n");
+  bool base = false;
+  const auto poses = ReadGroundTruthFile(dir / "run.gt.laser.poses", &base);
+  EXPECT_TRUE(base);
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_DOUBLE_EQ(poses[0].timestamp, 1311868164.5);
+  EXPECT_NEAR(poses[1].timestamp - poses[0].timestamp, 0.1, 1e-6);
+  EXPECT_DOUBLE_EQ(poses[1].pose.translation().x(), 1.6);
+  EXPECT_NEAR(ToPose2(poses[1].pose).theta(), 0.75, 1e-12);
+
+  WriteText(dir / "tum.txt", "# ground truth\n1.0 1 2 3 0 0 0 1\n");
+  EXPECT_EQ(ReadGroundTruthFile(dir / "tum.txt", &base).size(), 1u);
+  EXPECT_FALSE(base);
+
+  WriteText(dir / "bad.poses", "1311868164500000,1.5,-2.0\n");
+  try {
+    ReadGroundTruthFile(dir / "bad.poses");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.poses:1"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Detections, ParsesUnderscoresAsSpacesAndChecksBoxes) {
   TempDir dir;
   WriteText(dir / "d.txt", "# t c s x y x y\n1.0 dining_table 0.9 10 20 110 80\n");
