@@ -12,35 +12,31 @@
 namespace roomslam::app {
 namespace {
 
+// A flag whose value is one of an EnumTable's names; `what` names the kind in the error.
+template <typename Enum, std::size_t N>
+void AddEnumFlag(CLI::App* command, const std::string& flag, const EnumTable<Enum, N>& table, Enum* target,
+                 const std::string& what, const std::string& description) {
+  command
+      ->add_option_function<std::string>(
+          flag,
+          [flag, &table, target, what](const std::string& name) {
+            const auto value = table.Parse(name);
+            if (!value) {
+              throw CLI::ValidationError(flag, "unknown " + what + " '" + name + "' (known: " + table.List() + ")");
+            }
+            *target = *value;
+          },
+          description)
+      ->default_str(std::string(table.Name(*target)));
+}
+
 void AddSequenceOptions(CLI::App* command, RunJob* job) {
   AddInputFlags(command, &job->sequence_options, &job->config);
-  command
-      ->add_option_function<std::string>(
-          "--estimator",
-          [job](const std::string& name) {
-            const auto kind = kEstimatorKinds.Parse(name);
-            if (!kind) {
-              throw CLI::ValidationError("--estimator", "unknown estimator '" + name + "' (known: " +
-                                                            kEstimatorKinds.List() + ")");
-            }
-            job->estimator = *kind;
-          },
-          "roomslam, or odometry (dead reckoning)")
-      ->default_str(std::string(kEstimatorKinds.Name(job->estimator)));
-  command
-      ->add_option_function<std::string>(
-          "--trajectory-frame",
-          [job](const std::string& name) {
-            const auto frame = kTrajectoryFrames.Parse(name);
-            if (!frame) {
-              throw CLI::ValidationError("--trajectory-frame", "unknown frame '" + name + "' (known: " +
-                                                                   kTrajectoryFrames.List() + ")");
-            }
-            job->trajectory_frame = *frame;
-          },
-          "what trajectory.txt describes: base (the robot), or camera (its optical frame, as TUM's "
-          "groundtruth.txt)")
-      ->default_str("base");
+  AddEnumFlag(command, "--estimator", kEstimatorKinds, &job->estimator, "estimator",
+              "roomslam, or odometry (dead reckoning)");
+  AddEnumFlag(command, "--trajectory-frame", kTrajectoryFrames, &job->trajectory_frame, "frame",
+              "what trajectory.txt describes: base (the robot), or camera (its optical frame, as TUM's "
+              "groundtruth.txt)");
   command->add_option("--snapshot-every", job->snapshot_every,
                       "write a rendered 3D view every N frames into OUT/snapshots/");
 }
