@@ -291,13 +291,12 @@ Sequence Sequence::OpenBag(const fs::path& path, const SequenceOptions& options)
       }
     }
     const std::string& depth_encoding = depth.front().encoding;
-    if (depth_encoding != "32FC1" && depth_encoding != "16UC1") {
+    if (!IsReadableDepthEncoding(depth_encoding)) {
       throw InputError(file, 0, "topic " + topics.depth + ": depth encoding '" + depth_encoding + "' is not one roomslam reads (32FC1, 16UC1)");
     }
     sensor.camera.depth_factor = depth_encoding == "32FC1" ? 5000.0 : 1000.0;
     const std::string& rgb_encoding = rgb.front().encoding;
-    if (rgb_encoding != "rgb8" && rgb_encoding != "bgr8" && rgb_encoding != "rgba8" && rgb_encoding != "bgra8" &&
-        rgb_encoding != "mono8") {
+    if (!IsReadableColorEncoding(rgb_encoding)) {
       throw InputError(file, 0, "topic " + topics.rgb + ": colour encoding '" + rgb_encoding +
                                           "' is not one roomslam reads (rgb8, bgr8, rgba8, bgra8, mono8)");
     }
@@ -308,7 +307,9 @@ Sequence Sequence::OpenBag(const fs::path& path, const SequenceOptions& options)
     // camera that maps the floor plan looks roughly level, so one steeper than 45 degrees is
     // not taken for the mounting.
     const double elevation_deg =
-        mounting ? std::asin(std::clamp(mounting->linear()(2, 2), -1.0, 1.0)) * 180.0 / 3.14159265358979323846 : 0.0;
+        mounting ? std::asin(std::clamp(mounting->linear()(2, 2), -1.0, 1.0)) / kDegree : 0.0;
+    char level_camera[64];
+    std::snprintf(level_camera, sizeof(level_camera), "a level camera at %.1f m assumed", kPresetCameraHeight);
     if (options.extrinsics) {
       sensor.camera_in_base = *options.extrinsics;
       sensor.description = "bag " + path.filename().string() + ": mounting from --extrinsics";
@@ -320,13 +321,12 @@ Sequence Sequence::OpenBag(const fs::path& path, const SequenceOptions& options)
       char text[64];
       std::snprintf(text, sizeof(text), "%.0f", elevation_deg);
       sensor.description = "bag " + path.filename().string() + ": tf from " + base_frame + " to " + camera_frame +
-                           " points the optical axis " + text + " degrees from level (a placeholder), a level camera at " +
-                           std::to_string(kPresetCameraHeight).substr(0, 3) + " m assumed";
+                           " points the optical axis " + text + " degrees from level (a placeholder), " + level_camera;
     } else {
       sensor.camera_in_base = LevelForwardCamera(0.0, kPresetCameraHeight);
       sensor.description = "bag " + path.filename().string() + ": no tf from " + base_frame + " to " +
                            (camera_frame.empty() ? std::string("the camera") : camera_frame) +
-                           ", a level camera at " + std::to_string(kPresetCameraHeight).substr(0, 3) + " m assumed";
+                           ", " + level_camera;
     }
     sensor.groundtruth_frame = SensorSetup::Frame::kBase;
     if (!options.groundtruth_file.empty()) sequence.LoadGroundTruthFile(options);

@@ -19,12 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string StampText(double t) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.6f", t);
-  return text;
-}
-
 rosbag_io::Transform ToTransform(const Eigen::Isometry3d& pose, rosbag_io::Stamp stamp, std::string parent,
                                  std::string child) {
   const Eigen::Quaterniond q(pose.rotation());
@@ -91,14 +85,14 @@ void WriteSequenceFolder(const Sequence& sequence, const fs::path& output) {
   std::vector<StampedPose> odometry;
   Progress progress("import " + sequence.folder().filename().string(), static_cast<long>(sequence.frames().size()));
   for (const SequenceFrame& frame : sequence.frames()) {
-    const std::string rgb_name = "rgb/" + StampText(frame.timestamp) + ".png";
-    const std::string depth_name = "depth/" + StampText(frame.depth_timestamp) + ".png";
+    const std::string rgb_name = "rgb/" + FormatTimestamp(frame.timestamp) + ".png";
+    const std::string depth_name = "depth/" + FormatTimestamp(frame.depth_timestamp) + ".png";
     WriteColorPng(staging.path() / rgb_name, sequence.ReadColor(frame));
     WriteDepthPng(staging.path() / depth_name, sequence.ReadDepth(frame));
-    rgb_txt += StampText(frame.timestamp) + " " + rgb_name + "\n";
-    depth_txt += StampText(frame.depth_timestamp) + " " + depth_name + "\n";
+    rgb_txt += FormatTimestamp(frame.timestamp) + " " + rgb_name + "\n";
+    depth_txt += FormatTimestamp(frame.depth_timestamp) + " " + depth_name + "\n";
     // The odometry where the frame reads it, so that the folder gives every frame the same.
-    odometry.push_back({std::stod(StampText(frame.depth_timestamp)), ToIsometry(frame.odometry)});
+    odometry.push_back({std::stod(FormatTimestamp(frame.depth_timestamp)), ToIsometry(frame.odometry)});
     for (const Detection& d : frame.detections) detections_txt += FormatDetectionLine({frame.timestamp, d});
     progress.Update(frame.index + 1);
   }

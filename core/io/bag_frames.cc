@@ -30,7 +30,26 @@ void CheckSize(const rosbag_io::Image& image, std::uint32_t bytes_per_pixel, con
   }
 }
 
+struct ColorLayout {
+  const char* name;
+  std::uint32_t channels;
+  int r, g, b;
+};
+constexpr ColorLayout kColorLayouts[] = {{"rgb8", 3, 0, 1, 2}, {"bgr8", 3, 2, 1, 0}, {"rgba8", 4, 0, 1, 2},
+                                         {"bgra8", 4, 2, 1, 0}, {"mono8", 1, 0, 0, 0}};
+
+const ColorLayout* FindColorLayout(const std::string& encoding) {
+  for (const ColorLayout& l : kColorLayouts) {
+    if (encoding == l.name) return &l;
+  }
+  return nullptr;
+}
+
 }  // namespace
+
+bool IsReadableDepthEncoding(const std::string& encoding) { return encoding == "32FC1" || encoding == "16UC1"; }
+
+bool IsReadableColorEncoding(const std::string& encoding) { return FindColorLayout(encoding) != nullptr; }
 
 DepthImage DecodeDepth(const rosbag_io::Image& image, double depth_factor, const std::string& where) {
   DepthImage depth;
@@ -66,17 +85,7 @@ DepthImage DecodeDepth(const rosbag_io::Image& image, double depth_factor, const
 }
 
 ColorImage DecodeColor(const rosbag_io::Image& image, const std::string& where) {
-  struct Layout {
-    const char* name;
-    std::uint32_t channels;
-    int r, g, b;
-  };
-  static constexpr Layout kLayouts[] = {{"rgb8", 3, 0, 1, 2}, {"bgr8", 3, 2, 1, 0}, {"rgba8", 4, 0, 1, 2},
-                                        {"bgra8", 4, 2, 1, 0}, {"mono8", 1, 0, 0, 0}};
-  const Layout* layout = nullptr;
-  for (const Layout& l : kLayouts) {
-    if (image.encoding == l.name) layout = &l;
-  }
+  const ColorLayout* layout = FindColorLayout(image.encoding);
   if (layout == nullptr) {
     throw InputError(where, 0, "colour encoding '" + image.encoding +
                                    "' is not one roomslam reads (rgb8, bgr8, rgba8, bgra8, mono8)");

@@ -6,6 +6,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/pose2.h"
 #include "core/io/json_util.h"
 
 namespace roomslam {
@@ -42,8 +43,7 @@ Eigen::Isometry3d LevelForwardCamera(double forward, double height) {
 
 Eigen::Isometry3d CameraFromBodyPose(double x, double y, double z, double roll_deg, double pitch_deg,
                                      double yaw_deg) {
-  constexpr double kDeg = std::numbers::pi / 180.0;
-  const Eigen::Isometry3d body = PoseFromXyzRpy(x, y, z, roll_deg * kDeg, pitch_deg * kDeg, yaw_deg * kDeg);
+  const Eigen::Isometry3d body = PoseFromXyzRpy(x, y, z, roll_deg * kDegree, pitch_deg * kDegree, yaw_deg * kDegree);
   return body * LevelForwardCamera(0.0, 0.0);  // the optical frame in the body frame
 }
 

@@ -75,6 +75,12 @@ std::vector<StampedPose> ReadGroundTruthFile(const std::filesystem::path& path, 
   return stata ? ReadStataPoses(path) : ReadTumTrajectory(path);
 }
 
+std::string FormatTimestamp(double t) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6f", t);
+  return text;
+}
+
 std::string FormatTumLine(const StampedPose& pose) {
   const Eigen::Vector3d t = pose.pose.translation();
   Eigen::Quaterniond q(pose.pose.rotation());

@@ -30,6 +30,8 @@ std::vector<StampedPose> ReadGroundTruthFile(const std::filesystem::path& path, 
 void WriteTumTrajectory(const std::filesystem::path& path, const std::vector<StampedPose>& poses,
                         const std::vector<std::string>& header);
 std::string FormatTumLine(const StampedPose& pose);
+// A timestamp as the TUM files write it (6 decimals), also for image file names.
+std::string FormatTimestamp(double t);
 
 // Planar poses and full 3D poses: z = 0 and rotation about z only, as simulated sequences use.
 Eigen::Isometry3d ToIsometry(const Pose2& pose);

@@ -27,12 +27,6 @@ constexpr std::uint64_t kOdometryStream = 0x6f646f6dULL;
 constexpr std::uint64_t kDepthStream = 0x64657074ULL;
 constexpr std::uint64_t kDetectionStream = 0x64657465ULL;
 
-std::string Stamp(double t) {
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.6f", t);
-  return text;
-}
-
 bool LooksLikeSequence(const fs::path& folder) {
   return fs::exists(folder / "sequence.json") || fs::exists(folder / "rgb.txt") ||
          fs::is_empty(folder);
@@ -207,7 +201,7 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   Progress progress("simulate " + world.name, static_cast<long>(truth.size()));
   for (std::size_t i = 0; i < truth.size(); ++i) {
     const double t = static_cast<double>(i) / options.rate_hz;
-    const std::string stamp = Stamp(t);
+    const std::string stamp = FormatTimestamp(t);
     if (i > 0) {
       const Pose2 step = truth[i - 1].inverse() * truth[i];
       odometry_pose = odometry_pose * NoisyOdometryStep(step, options.odometry_noise, &odometry_random);

@@ -32,6 +32,8 @@ class BagFrames {
 // Image decoding, for the bag's and the tests' use. Encodings: depth 32FC1 (metres, NaN or 0 = no
 // reading) and 16UC1 (millimetres); colour rgb8, bgr8, rgba8, bgra8, mono8. Others, and images
 // with too few bytes, throw InputError labelled `where` (the bag and topic).
+bool IsReadableDepthEncoding(const std::string& encoding);
+bool IsReadableColorEncoding(const std::string& encoding);
 DepthImage DecodeDepth(const rosbag_io::Image& image, double depth_factor, const std::string& where);
 ColorImage DecodeColor(const rosbag_io::Image& image, const std::string& where);
 
