@@ -1,6 +1,7 @@
 # The roomslam executable: a thin main over core, render and ui.
 add_executable(roomslam
   command_bag.cc
+  command_calibrate.cc
   command_bench.cc
   command_config.cc
   command_eval.cc

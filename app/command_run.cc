@@ -37,6 +37,9 @@ void AddSequenceOptions(CLI::App* command, RunJob* job) {
   AddEnumFlag(command, "--trajectory-frame", kTrajectoryFrames, &job->trajectory_frame, "frame",
               "what trajectory.txt describes: base (the robot), or camera (its optical frame, as TUM's "
               "groundtruth.txt)");
+  command->add_flag("--calibrate-floor", job->calibrate_floor,
+                   "find the camera's height, pitch and roll from the floor before mapping (see calibrate); x, y "
+                   "and yaw stay as sequence.json, the bag's tf or --extrinsics give them");
   command->add_option("--snapshot-every", job->snapshot_every,
                       "write a rendered 3D view every N frames into OUT/snapshots/");
 }
@@ -48,6 +51,7 @@ void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
     std::printf("dropped %d colour images: no depth image within the tolerance, or outside the odometry\n",
                 summary.dropped_frames);
   }
+  if (summary.calibration) std::printf("camera calibrated from the floor: %s\n", summary.calibration->Describe().c_str());
   if (summary.ate_rmse_m) {
     std::printf("ate_rmse_m=%.4f (odometry alone: %.4f)\n", *summary.ate_rmse_m,
                 summary.odometry_ate_rmse_m.value_or(0.0));

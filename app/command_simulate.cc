@@ -31,6 +31,13 @@ Command AddSimulateCommand(CLI::App& parent) {
                       "scale of the box jitter and miss rate (0 = perfect boxes)")->capture_default_str();
   command->add_option("--width", s->options.width, "image width, pixels")->capture_default_str();
   command->add_option("--height", s->options.height, "image height, pixels")->capture_default_str();
+  command->add_option("--camera-height", s->options.camera_height_m, "camera height above the floor, m")
+      ->capture_default_str();
+  command->add_option("--camera-pitch", s->options.camera_pitch_deg, "camera pitch, degrees (positive = looking down)")
+      ->capture_default_str();
+  command->add_option("--camera-roll", s->options.camera_roll_deg,
+                      "camera roll about its optical axis, degrees (positive = right side down)")
+      ->capture_default_str();
   command->add_option("--bag", s->bag,
                       "also write the sequence as a ROS1 bag in the TUM fr2 pioneer layout (bz2 chunks, 32FC1 "
                       "depth, odometry on /pose at 10 Hz) and its detections, in the bag's times, beside it as "

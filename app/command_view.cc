@@ -16,6 +16,8 @@ Command AddViewCommand(CLI::App& parent) {
   command->add_option("--keys", options->keys,
                       "keys to press, comma separated, one per tick (wait:S pauses), e.g. "
                       "\"space,wait:3,s,q\"");
+  command->add_flag("--calibrate-floor", options->calibrate_floor,
+                   "find the camera's height, pitch and roll from the floor before mapping (see calibrate)");
   command->add_option("--width", options->width, "window width, pixels")->capture_default_str();
   command->add_option("--height", options->height, "window height, pixels")->capture_default_str();
   return {command, [options] { RunViewer(*options); }};

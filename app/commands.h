@@ -33,5 +33,6 @@ Command AddPlotStatsCommand(CLI::App& parent);
 Command AddBenchCommand(CLI::App& parent);
 Command AddInfoCommand(CLI::App& parent);
 Command AddImportCommand(CLI::App& parent);
+Command AddCalibrateCommand(CLI::App& parent);
 
 }  // namespace roomslam::app

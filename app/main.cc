@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
                                          AddEvalCommand(app), AddConfigCommand(app),
                                          AddFloorPlanCommand(app), AddPlotStatsCommand(app),
                                          AddBenchCommand(app), AddInfoCommand(app),
-                                         AddImportCommand(app)};
+                                         AddImportCommand(app), AddCalibrateCommand(app)};
 
   try {
     app.parse(argc, argv);

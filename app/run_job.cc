@@ -53,7 +53,9 @@ std::optional<Alignment> AlignToGroundTruth(const Sequence& sequence, const RunR
 
 RunJobSummary ExecuteRunJob(const RunJob& job) {
   if (job.snapshot_every < 0) throw InputError("--snapshot-every", 0, "must be >= 0");
-  const Sequence sequence = Sequence::Open(job.sequence, job.sequence_options);
+  Sequence sequence = Sequence::Open(job.sequence, job.sequence_options);
+  std::optional<FloorCalibration> calibration;
+  if (job.calibrate_floor) calibration = ApplyFloorCalibration(&sequence);
   const SlamOptions options = SlamOptions::Load(job.config);
   std::unique_ptr<Estimator> estimator = MakeEstimator(job, sequence, options);
   if (!job.g2o.empty() && job.estimator != EstimatorKind::kRoomSlam) {
@@ -101,6 +103,7 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   RunJobSummary summary;
   summary.frames = static_cast<int>(result.frames.size());
   summary.dropped_frames = sequence.dropped_frames();
+  summary.calibration = calibration;
   summary.rooms = static_cast<int>(result.map.rooms.size());
   summary.objects = static_cast<int>(result.map.objects.size());
   if (!sequence.groundtruth().empty()) {

@@ -88,7 +88,8 @@ roomslam_layer(eval
   LAYERS roomslam::io roomslam::types roomslam::common)
 roomslam_layer(frontend
   SOURCES frontend/cloud_accumulator.cc frontend/cloud_builder.cc frontend/depth_cloud.cc frontend/front_end.cc
-          frontend/object_measurement.cc frontend/wall_detector.cc frontend/yolo_detector.cc
+          frontend/floor_calibration.cc frontend/object_measurement.cc frontend/wall_detector.cc
+          frontend/yolo_detector.cc
   LAYERS roomslam::io roomslam::types roomslam::common
   PRIVATE ${OpenCV_LIBS} pcl_common pcl_sample_consensus)
 target_include_directories(roomslam_frontend SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})

@@ -16,6 +16,7 @@ struct ViewerOptions {
   // "wait:S" waits S seconds. The viewer quits after the last one when the list ends with "q".
   std::string keys;
   int width = 1280, height = 800;
+  bool calibrate_floor = false;  // find the camera's height, pitch and roll from the floor first
 };
 
 // Opens the interactive viewer on a sequence and returns when its window is closed. Needs an

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 
+#include <cstdio>
+
 #include "core/frontend/depth_cloud.h"
+#include "core/frontend/floor_calibration.h"
 #include "core/frontend/object_detector.h"
 #include "render/scene_recorder.h"
 
@@ -23,6 +26,9 @@ SlamOptions ViewerSlamOptions(const ViewerOptions& options) {
 ViewerSession::ViewerSession(const ViewerOptions& options)
     : sequence_(Sequence::Open(options.sequence, options.sequence_options)),
       dead_reckoning_(DeadReckoning(sequence_)) {
+  if (options.calibrate_floor) {
+    std::fprintf(stderr, "camera %s\n", ApplyFloorCalibration(&sequence_).Describe().c_str());
+  }
   const SlamOptions slam = ViewerSlamOptions(options);
   slam_ = std::make_unique<RoomSlam>(slam, sequence_.sensor(), MakeObjectDetector(slam.detector, sequence_));
   StepForward();  // the first frame

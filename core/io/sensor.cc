@@ -121,17 +121,39 @@ SensorSetup ReadSensorSetup(const std::filesystem::path& path) {
   return setup;
 }
 
+namespace {
+
+Json CameraPoseJson(const Eigen::Isometry3d& camera_in_base) {
+  const auto xyzrpy = XyzRpyFromPose(camera_in_base);
+  return {{"x", xyzrpy[0]},    {"y", xyzrpy[1]},     {"z", xyzrpy[2]},
+          {"roll", xyzrpy[3]}, {"pitch", xyzrpy[4]}, {"yaw", xyzrpy[5]}};
+}
+
+}  // namespace
+
+void WriteCameraPose(const std::filesystem::path& path, const SensorSetup& setup,
+                     const Eigen::Isometry3d& camera_in_base) {
+  if (!std::filesystem::exists(path)) {
+    SensorSetup updated = setup;
+    updated.camera_in_base = camera_in_base;
+    WriteSensorSetup(path, updated, "");
+    return;
+  }
+  ReadSensorSetup(path);  // the file is checked as a run would read it
+  Json root = JsonNode::ParseFile(path).raw();
+  root["camera_pose"] = CameraPoseJson(camera_in_base);
+  WriteFileAtomically(path, root.dump(2) + "\n");
+}
+
 void WriteSensorSetup(const std::filesystem::path& path, const SensorSetup& setup,
                       const std::string& extra_json_object) {
   const CameraIntrinsics& c = setup.camera;
-  const auto xyzrpy = XyzRpyFromPose(setup.camera_in_base);
   Json root = extra_json_object.empty() ? Json::object() : Json::parse(extra_json_object);
   root["format"] = "roomslam-sequence/1";
   root["camera"] = {{"fx", c.fx},         {"fy", c.fy},         {"cx", c.cx},
                     {"cy", c.cy},         {"width", c.width},   {"height", c.height},
                     {"depth_factor", c.depth_factor}};
-  root["camera_pose"] = {{"x", xyzrpy[0]},    {"y", xyzrpy[1]},     {"z", xyzrpy[2]},
-                         {"roll", xyzrpy[3]}, {"pitch", xyzrpy[4]}, {"yaw", xyzrpy[5]}};
+  root["camera_pose"] = CameraPoseJson(setup.camera_in_base);
   root["groundtruth_frame"] =
       setup.groundtruth_frame == SensorSetup::Frame::kBase ? "base" : "camera";
   WriteFileAtomically(path, root.dump(2) + "\n");

@@ -55,5 +55,9 @@ inline constexpr double kPresetCameraHeight = 1.0;
 SensorSetup ReadSensorSetup(const std::filesystem::path& path);
 void WriteSensorSetup(const std::filesystem::path& path, const SensorSetup& setup,
                       const std::string& extra_json_object);
+// Replaces camera_pose in an existing sequence.json, every other key kept; writes `setup` with
+// that pose where there is none yet.
+void WriteCameraPose(const std::filesystem::path& path, const SensorSetup& setup,
+                     const Eigen::Isometry3d& camera_in_base);
 
 }  // namespace roomslam

@@ -223,6 +223,11 @@ Sequence Sequence::Open(const fs::path& folder, const SequenceOptions& options) 
   return sequence;
 }
 
+void Sequence::SetMounting(const Eigen::Isometry3d& camera_in_base, const std::string& source) {
+  sensor_.camera_in_base = camera_in_base;
+  sensor_.description += "; mounting " + source;
+}
+
 DepthImage Sequence::ReadDepth(const SequenceFrame& frame) const {
   DepthImage depth = bag_ ? bag_->ReadDepth(frame.index) : ReadDepthPng(frame.depth_path);
   if (depth.width != sensor_.camera.width || depth.height != sensor_.camera.height) {

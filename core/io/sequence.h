@@ -63,6 +63,10 @@ class Sequence {
   // Number of colour images dropped: no depth within the tolerance, or outside the odometry.
   int dropped_frames() const { return dropped_frames_; }
 
+  // Replaces the camera's mounting on the base (calibrated from the floor, say); `source` says
+  // where it came from, for messages and file headers.
+  void SetMounting(const Eigen::Isometry3d& camera_in_base, const std::string& source);
+
   // Reads and checks the frame's images (bit depth, size against the intrinsics).
   DepthImage ReadDepth(const SequenceFrame& frame) const;
   ColorImage ReadColor(const SequenceFrame& frame) const;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
-#include "core/common/error.h"
 #include "core/common/object_class.h"
 #include "core/io/tum_trajectory.h"
 
@@ -12,6 +12,8 @@ namespace roomslam {
 namespace {
 
 constexpr double kEpsilon = 1e-9;
+constexpr int kBearingBins = 2048;
+constexpr double kBinWidth = 4.0 / kBearingBins;  // of pseudo-bearing (PseudoBearing below)
 
 double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
@@ -43,12 +45,6 @@ constexpr std::uint8_t kCeilingColor[3] = {238, 238, 232};
 
 }  // namespace
 
-struct Raycaster::ColumnHit {
-  double t_in, t_out;
-  int prism;
-  int entry_axis;  // box axis of the face entered (0 or 1); walls: 0
-};
-
 struct Raycaster::SurfaceHit {
   double t;
   const Prism* surface = nullptr;
@@ -58,11 +54,6 @@ struct Raycaster::SurfaceHit {
 
 Raycaster::Raycaster(const World& world, const SensorSetup& sensor)
     : sensor_(sensor), ceiling_(world.CeilingHeight()) {
-  const Eigen::Matrix3d r = sensor.camera_in_base.rotation();
-  if (std::fabs(r(2, 2)) > 1e-6 || r(2, 1) > -1.0 + 1e-6) {
-    throw InputError("camera_pose", 0,
-                     "the simulator renders a level, upright camera (optical axis horizontal)");
-  }
   for (const WorldWall& wall : world.walls) {
     Prism p;
     p.from = wall.from;
@@ -91,67 +82,138 @@ Raycaster::Raycaster(const World& world, const SensorSetup& sensor)
   }
 }
 
-void Raycaster::CastColumn(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                           std::vector<ColumnHit>* hits) const {
-  hits->clear();
-  for (std::size_t p = 0; p < prisms_.size(); ++p) {
-    const Prism& prism = prisms_[p];
-    if (prism.object < 0) {
-      const Eigen::Vector2d edge = prism.to - prism.from;
-      const double denominator = Cross(direction, edge);
-      if (std::fabs(denominator) < kEpsilon) continue;
-      const Eigen::Vector2d offset = prism.from - origin;
-      const double t = Cross(offset, edge) / denominator;
-      const double along = Cross(offset, direction) / denominator;
-      if (t > 1e-6 && along >= 0.0 && along <= 1.0) hits->push_back({t, t, static_cast<int>(p), 0});
-      continue;
-    }
-    // Slab test in the box frame.
-    const Eigen::Vector2d o = prism.world_to_box * (origin - prism.center);
-    const Eigen::Vector2d d = prism.world_to_box * direction;
-    double t_in = -std::numeric_limits<double>::infinity();
-    double t_out = std::numeric_limits<double>::infinity();
-    int axis_in = 0;
-    bool missed = false;
-    for (int axis = 0; axis < 2 && !missed; ++axis) {
-      if (std::fabs(d[axis]) < kEpsilon) {
-        missed = std::fabs(o[axis]) > prism.half_extent[axis];
-        continue;
-      }
-      double t0 = (-prism.half_extent[axis] - o[axis]) / d[axis];
-      double t1 = (prism.half_extent[axis] - o[axis]) / d[axis];
-      if (t0 > t1) std::swap(t0, t1);
-      if (t0 > t_in) t_in = t0, axis_in = axis;
-      t_out = std::min(t_out, t1);
-    }
-    if (!missed && t_in <= t_out && t_in > 1e-6) {
-      hits->push_back({t_in, t_out, static_cast<int>(p), axis_in});
-    }
-  }
-  std::sort(hits->begin(), hits->end(),
-            [](const ColumnHit& a, const ColumnHit& b) { return a.t_in < b.t_in; });
+namespace {
+
+// A stand-in for the bearing of (x, y) in [0, 4), increasing with it counter-clockwise from +x,
+// without trigonometry: p(a + pi) = p(a) + 2, so a span under half a turn stays under 2.
+double PseudoBearing(double x, double y) {
+  const double sum = std::fabs(x) + std::fabs(y);
+  if (sum == 0.0) return 0.0;
+  if (y >= 0.0) return x >= 0.0 ? y / sum : 1.0 - x / sum;
+  return x < 0.0 ? 2.0 - y / sum : 3.0 + x / sum;
 }
 
-Raycaster::SurfaceHit Raycaster::FirstSurface(const std::vector<ColumnHit>& hits, double camera_z,
-                                              double slope, double t_plane) const {
-  SurfaceHit first{t_plane};
-  for (const ColumnHit& hit : hits) {
-    if (hit.t_in >= first.t) break;
-    const Prism& prism = prisms_[hit.prism];
-    const double z_in = camera_z + slope * hit.t_in;
-    if (z_in >= 0.0 && z_in <= prism.height) {
-      first.t = hit.t_in, first.surface = &prism, first.entry_axis = hit.entry_axis;
-      break;
-    }
-    if (prism.object >= 0 && z_in > prism.height && slope < 0.0) {
-      const double t_top = (prism.height - camera_z) / slope;
-      if (t_top <= hit.t_out && t_top < first.t) {
-        first.t = t_top, first.surface = &prism, first.top_face = true;
-        break;
+}  // namespace
+
+// A prism as seen from the camera position: what every ray of a frame shares.
+struct Raycaster::Seen {
+  const Prism* prism = nullptr;
+  double near = 0.0;                                 // horizontal distance to its nearest point
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // walls: from - origin; boxes: origin in the box frame
+  double offset_cross_edge = 0.0;                    // walls
+};
+
+struct Raycaster::View {
+  std::vector<Seen> seen;              // nearest first
+  std::vector<std::vector<int>> bins;  // indices into `seen`, nearest first
+};
+
+void Raycaster::Prepare(const Eigen::Vector2d& origin, View* view) const {
+  view->seen.clear();
+  std::vector<std::pair<double, double>> spans;  // of pseudo-bearing, by entry of `seen`
+  std::vector<Eigen::Vector2d> corners;
+  for (const Prism& prism : prisms_) {
+    Seen seen;
+    seen.prism = &prism;
+    corners.clear();
+    bool surrounds = false;  // the origin is on the wall's line or inside the box: every bearing
+    if (prism.object < 0) {
+      const Eigen::Vector2d edge = prism.to - prism.from;
+      seen.offset = prism.from - origin;
+      seen.offset_cross_edge = Cross(seen.offset, edge);
+      const double along = std::clamp(-seen.offset.dot(edge) / edge.squaredNorm(), 0.0, 1.0);
+      seen.near = (seen.offset + along * edge).norm();
+      corners = {prism.from, prism.to};
+      surrounds = std::fabs(seen.offset_cross_edge) < 1e-9;
+    } else {
+      seen.offset = prism.world_to_box * (origin - prism.center);
+      seen.near = (seen.offset.cwiseAbs() - prism.half_extent).cwiseMax(0.0).norm();
+      surrounds = seen.near == 0.0;
+      const Eigen::Matrix2d box_to_world = prism.world_to_box.transpose();
+      for (const double sx : {-1.0, 1.0}) {
+        for (const double sy : {-1.0, 1.0}) {
+          corners.push_back(prism.center + box_to_world * Eigen::Vector2d(sx * prism.half_extent.x(),
+                                                                          sy * prism.half_extent.y()));
+        }
       }
     }
+    std::pair<double, double> span{0.0, 4.0};
+    if (!surrounds) {
+      // Seen from outside, a segment or a convex box spans less than half a turn: its bearings
+      // lie within 2 of the first corner's.
+      const double reference = PseudoBearing(corners[0].x() - origin.x(), corners[0].y() - origin.y());
+      span = {reference, reference};
+      for (const Eigen::Vector2d& corner : corners) {
+        const double bearing = reference + std::remainder(PseudoBearing(corner.x() - origin.x(),
+                                                                        corner.y() - origin.y()) - reference, 4.0);
+        span = {std::min(span.first, bearing), std::max(span.second, bearing)};
+      }
+    }
+    view->seen.push_back(seen);
+    spans.push_back(span);
   }
-  return first;
+  std::vector<int> order(view->seen.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return view->seen[a].near < view->seen[b].near; });
+  std::vector<Seen> sorted;
+  view->bins.assign(kBearingBins, {});
+  for (const int i : order) {
+    const auto [low, high] = spans[static_cast<std::size_t>(i)];
+    // One bin of margin each side keeps the rounding of the bearings on the safe side.
+    const bool all = high - low >= 4.0;
+    const int first = all ? 0 : static_cast<int>(std::floor(low / kBinWidth)) - 1;
+    const int last = all ? kBearingBins - 1 : static_cast<int>(std::floor(high / kBinWidth)) + 1;
+    for (int b = first; b <= last; ++b) {
+      view->bins[static_cast<std::size_t>((b % kBearingBins + kBearingBins) % kBearingBins)].push_back(
+          static_cast<int>(sorted.size()));
+    }
+    sorted.push_back(view->seen[static_cast<std::size_t>(i)]);
+  }
+  view->seen = std::move(sorted);
+}
+
+void Raycaster::Intersect(const Seen& seen, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                          SurfaceHit* first) const {
+  const Prism& prism = *seen.prism;
+  const Eigen::Vector2d d = direction.head<2>();
+  if (prism.object < 0) {
+    const Eigen::Vector2d edge = prism.to - prism.from;
+    const double denominator = Cross(d, edge);
+    if (std::fabs(denominator) < kEpsilon) return;
+    // along = Cross(offset, d) / denominator must lie in [0, 1]: checked before dividing.
+    const double along_scaled = denominator > 0.0 ? Cross(seen.offset, d) : -Cross(seen.offset, d);
+    if (along_scaled < 0.0 || along_scaled > std::fabs(denominator)) return;
+    const double t = seen.offset_cross_edge / denominator;
+    if (!(t > 1e-6 && t < first->t)) return;
+    const double z = origin.z() + direction.z() * t;
+    if (z >= 0.0 && z <= prism.height) *first = {t, &prism, false, 0};
+    return;
+  }
+  // Slab test in the box frame.
+  const Eigen::Vector2d& ob = seen.offset;
+  const Eigen::Vector2d db = prism.world_to_box * d;
+  double t_in = -std::numeric_limits<double>::infinity();
+  double t_out = std::numeric_limits<double>::infinity();
+  int axis_in = 0;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (std::fabs(db[axis]) < kEpsilon) {
+      if (std::fabs(ob[axis]) > prism.half_extent[axis]) return;
+      continue;
+    }
+    double t0 = (-prism.half_extent[axis] - ob[axis]) / db[axis];
+    double t1 = (prism.half_extent[axis] - ob[axis]) / db[axis];
+    if (t0 > t1) std::swap(t0, t1);
+    if (t0 > t_in) t_in = t0, axis_in = axis;
+    t_out = std::min(t_out, t1);
+  }
+  if (!(t_in <= t_out && t_in > 1e-6 && t_in < first->t)) return;
+  const double z_in = origin.z() + direction.z() * t_in;
+  if (z_in >= 0.0 && z_in <= prism.height) {
+    *first = {t_in, &prism, false, axis_in};
+  } else if (z_in > prism.height && direction.z() < 0.0) {
+    const double t_top = (prism.height - origin.z()) / direction.z();
+    if (t_top <= t_out + 1e-9 && t_top < first->t) *first = {t_top, &prism, true, 0};  // grazing the far edge: on it
+  }
 }
 
 void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
@@ -164,22 +226,31 @@ void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
   image->object.assign(static_cast<std::size_t>(width) * height, -1);
 
   const Eigen::Isometry3d camera = ToIsometry(base) * sensor_.camera_in_base;
-  const Eigen::Vector2d origin = camera.translation().head<2>();
-  const double camera_z = camera.translation().z();
-  const Eigen::Vector2d forward = camera.rotation().col(2).head<2>();
-  const Eigen::Vector2d right = camera.rotation().col(0).head<2>();
+  const Eigen::Vector3d origin = camera.translation();
+  const Eigen::Vector3d right = camera.rotation().col(0), down = camera.rotation().col(1),
+                        forward = camera.rotation().col(2);
+  View view;
+  Prepare(origin.head<2>(), &view);
 
-  std::vector<ColumnHit> hits;
-  for (int u = 0; u < width; ++u) {
-    // Parametrised by t = depth along the optical axis: the ray reaches forward distance t.
-    const Eigen::Vector2d direction = forward + ((u - k.cx) / k.fx) * right;
-    CastColumn(origin, direction, &hits);
-    for (int v = 0; v < height; ++v) {
-      const double slope = -(v - k.cy) / k.fy;  // height gained per metre of depth
+  for (int v = 0; v < height; ++v) {
+    const Eigen::Vector3d row = forward + ((v - k.cy) / k.fy) * down;
+    for (int u = 0; u < width; ++u) {
+      // Parametrised by t = depth along the optical axis: the ray reaches optical depth t.
+      const Eigen::Vector3d direction = row + ((u - k.cx) / k.fx) * right;
+      const double slope = direction.z();  // height gained per unit of t
       double t_plane = std::numeric_limits<double>::infinity();
-      if (slope < -kEpsilon) t_plane = -camera_z / slope;
-      if (slope > kEpsilon) t_plane = (ceiling_ - camera_z) / slope;
-      const SurfaceHit hit = FirstSurface(hits, camera_z, slope, t_plane);
+      if (slope < -kEpsilon) t_plane = -origin.z() / slope;
+      if (slope > kEpsilon) t_plane = (ceiling_ - origin.z()) / slope;
+      SurfaceHit hit{t_plane};
+      // Candidates come nearest first: none beyond the first hit can come before it.
+      const double run = direction.head<2>().norm();  // horizontal distance per unit of t
+      const int bin = std::min(static_cast<int>(PseudoBearing(direction.x(), direction.y()) / kBinWidth),
+                               kBearingBins - 1);
+      for (const int i : view.bins[static_cast<std::size_t>(bin)]) {
+        const Seen& seen = view.seen[static_cast<std::size_t>(i)];
+        if (seen.near > hit.t * run + 1e-9) break;
+        Intersect(seen, origin, direction, &hit);
+      }
       const double t_hit = hit.t;
       const Prism* surface = hit.surface;
 
@@ -190,7 +261,7 @@ void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
         if (!std::isfinite(t_hit)) continue;  // the exact horizon with nothing in the way
         image->depth[pixel] = static_cast<float>(t_hit);
         if (slope < 0.0) {
-          const Eigen::Vector2d floor = origin + t_hit * direction;
+          const Eigen::Vector2d floor = origin.head<2>() + t_hit * direction.head<2>();
           const bool dark = (static_cast<long>(std::floor(floor.x() / 0.5)) +
                              static_cast<long>(std::floor(floor.y() / 0.5))) % 2 == 0;
           color = Scale(dark ? kFloorDark : kFloorLight, 1.0);
@@ -198,7 +269,7 @@ void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
           color = Scale(kCeilingColor, 1.0);
         }
       } else if (surface->object < 0) {
-        const double z = camera_z + slope * t_hit;
+        const double z = origin.z() + slope * t_hit;
         image->depth[pixel] = surface->glass ? 0.0f : static_cast<float>(t_hit);
         color = (z < 0.08 && !surface->glass) ? Scale(kSkirtingColor, 1.0) : Scale(surface->color, 1.0);
       } else {

@@ -18,13 +18,13 @@ struct RaycastImage {
 };
 
 // Casts one ray per pixel against the world's walls (vertical rectangles), the object boxes, the
-// floor (z = 0) and a ceiling at the tallest wall's height. Walls are vertical and the optical
-// axis is level, so every pixel of an image column shares one horizontal ray: the intersections
-// are found once per column and each pixel only picks the first surface at its height. This keeps
-// a 640x480 frame to a few milliseconds.
+// floor (z = 0) and a ceiling at the tallest wall's height, for a camera mounted in any
+// orientation (pitched, rolled). Every surface but the floor and ceiling is a vertical prism, so
+// which prisms a ray can meet depends only on its bearing in the floor plane: each frame sorts the
+// prisms into bins of bearing first, and each pixel tests only its bin's few. A 640x480 frame
+// takes a few milliseconds.
 class Raycaster {
  public:
-  // Throws InputError when the camera is not level and upright (the simulator's mounting).
   Raycaster(const World& world, const SensorSetup& sensor);
 
   void Render(const Pose2& base, RaycastImage* image) const;
@@ -40,16 +40,17 @@ class Raycaster {
     std::uint8_t color[3] = {0, 0, 0};
   };
 
-  struct ColumnHit;   // a ray's passage through one prism along an image column
   struct SurfaceHit;  // the first surface a pixel's ray meets
+  struct Seen;        // a prism as seen from one camera position
+  struct View;        // all of them, binned by bearing
 
-  // The prisms the horizontal ray of one image column passes, nearest entry first.
-  void CastColumn(const Eigen::Vector2d& origin, const Eigen::Vector2d& direction,
-                  std::vector<ColumnHit>* hits) const;
-  // The first surface at a pixel's height along the column, or the floor or ceiling (surface
-  // nullptr) at t_plane.
-  SurfaceHit FirstSurface(const std::vector<ColumnHit>& hits, double camera_z, double slope,
-                          double t_plane) const;
+  // The prisms' per-frame constants, and for each bin of bearing from `origin` the prisms a ray
+  // of that bearing can meet, nearest first.
+  void Prepare(const Eigen::Vector2d& origin, View* view) const;
+  // Where the ray origin + t direction (t = depth along the optical axis) first meets the prism
+  // between the floor and its top, if before `first->t`: updates `first`.
+  void Intersect(const Seen& seen, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                 SurfaceHit* first) const;
 
   SensorSetup sensor_;
   double ceiling_ = 2.5;

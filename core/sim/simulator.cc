@@ -51,7 +51,8 @@ SensorSetup SimulatedSensor(const SimulatorOptions& options) {
   c.cx = (options.width - 1) / 2.0;
   c.cy = (options.height - 1) / 2.0;
   c.depth_factor = 5000.0;
-  sensor.camera_in_base = LevelForwardCamera(options.camera_forward_m, options.camera_height_m);
+  sensor.camera_in_base = CameraFromBodyPose(options.camera_forward_m, 0.0, options.camera_height_m,
+                                             options.camera_roll_deg, options.camera_pitch_deg, 0.0);
   sensor.groundtruth_frame = SensorSetup::Frame::kBase;
   sensor.description = "simulated camera";
   return sensor;
@@ -145,6 +146,9 @@ bool SimulatorOptions::IsValid(std::string* error) const {
         std::pair{"--detection-noise", detection_noise}}) {
     if (!(value >= 0.0 && value <= 100.0)) return fail(std::string(name) + " must be in [0, 100]");
   }
+  if (!(camera_height_m >= 0.1 && camera_height_m <= 3.0)) return fail("--camera-height must be in [0.1, 3] m");
+  if (!(std::fabs(camera_pitch_deg) <= 60.0)) return fail("--camera-pitch must be in [-60, 60] degrees");
+  if (!(std::fabs(camera_roll_deg) <= 45.0)) return fail("--camera-roll must be in [-45, 45] degrees");
   if (width < 16 || width > 4096 || height < 16 || height > 4096) {
     return fail("--width and --height must be 16 to 4096 pixels");
   }

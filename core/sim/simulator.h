@@ -21,8 +21,10 @@ struct SimulatorOptions {
   double depth_noise = 1.0;
   double detection_noise = 1.0;
   int width = 640, height = 480;
-  // Where the camera sits on the robot: level, looking forward.
+  // Where the camera sits on the robot, looking forward: pitch positive = looking down, roll
+  // positive = its right side down (about the forward axis, as ROS's camera_link).
   double camera_forward_m = 0.1, camera_height_m = 1.0;
+  double camera_pitch_deg = 0.0, camera_roll_deg = 0.0;
 
   // Names the first bad option in `error`, as Ceres' option structs do.
   bool IsValid(std::string* error) const;

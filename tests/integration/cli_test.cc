@@ -4,11 +4,14 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cmath>
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
+#include "core/common/pose2.h"
 #include "core/io/map_json.h"
+#include "core/io/sensor.h"
 #include "core/io/tum_trajectory.h"
 #include "tests/test_util.h"
 
@@ -194,6 +197,84 @@ TEST(CliBag, ABagWrittenByAnotherToolMapsAsItsFolder) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_LT((a[i].pose.translation() - c[i].pose.translation()).norm(), 1e-3) << i;
   }
+}
+
+// The number after `key=` in the output; NaN when there is none.
+double Value(const Outcome& outcome, const std::string& key) {
+  const std::size_t at = outcome.output.find(key + "=");
+  return at == std::string::npos ? std::nan("") : std::atof(outcome.output.c_str() + at + key.size() + 1);
+}
+
+// A simulated sequence's ground truth of the base in MIT Stata's format (t_us,x,y,theta, the
+// robot base), its times shifted by `offset_s`.
+void WriteStataGroundTruth(const fs::path& sequence, double offset_s, const fs::path& path) {
+  std::string text = "t_us,x,y,theta\n";
+  for (const StampedPose& p : ReadTumTrajectory(sequence / "groundtruth.txt")) {
+    const Pose2 pose = ToPose2(p.pose);
+    char line[128];
+    std::snprintf(line, sizeof(line), "%.0f,%.6f,%.6f,%.6f\n", (p.timestamp + offset_s) * 1e6, pose.x(), pose.y(),
+                  pose.theta());
+    text += line;
+  }
+  WriteText(path, text);
+}
+
+// The pioneer's case: a camera 0.6 m up looking 6 degrees down, in a bag whose tf says nothing
+// of the mounting (/world -> /kinect, an identity, as the TUM bags). The floor gives the height,
+// pitch and roll; the forward offset, which the floor does not show, is measured by the user
+// and given with --extrinsics (its height, pitch and roll replaced by the calibration).
+TEST(CliBag, APitchedCameraBehindAPlaceholderTfIsCalibratedFromTheFloor) {
+  TempDir dir;
+  WriteText(dir / "box.json", testing::kBoxWorldJson);
+  const fs::path seq = dir / "seq", bag = dir / "pioneer.bag";
+  ASSERT_EQ(RunRoomslam("simulate " + (dir / "box.json").string() + " -o " + seq.string() +
+                        " --width 128 --height 96 --rate 10 --camera-height 0.6 --camera-pitch 6").status, 0);
+  const std::string write = "python3 " + std::string(ROOMSLAM_SOURCE_DIR) + "/tests/tools/foreign_bag.py " +
+                            seq.string() + " " + bag.string() + " " + (dir / "pioneer.detections.txt").string() +
+                            " --placeholder-tf";
+  ASSERT_EQ(std::system(write.c_str()), 0) << write;
+
+  const Outcome calibrated = RunRoomslam("calibrate " + bag.string());
+  ASSERT_EQ(calibrated.status, 0) << calibrated.output;
+  EXPECT_NEAR(Value(calibrated, "camera_height_m"), 0.6, 0.02) << calibrated.output;
+  EXPECT_NEAR(Value(calibrated, "camera_pitch_deg"), 6.0, 0.5) << calibrated.output;
+  EXPECT_NEAR(Value(calibrated, "camera_roll_deg"), 0.0, 0.5) << calibrated.output;
+  EXPECT_EQ(RunRoomslam("calibrate " + bag.string() + " --write").status, 2);  // a bag is not rewritten
+
+  constexpr double kEpoch = 1311868164.0;  // what foreign_bag.py adds to the folder's times
+  WriteStataGroundTruth(seq, kEpoch, dir / "pioneer.gt.laser.poses");
+  const std::string common = " --detections " + (dir / "pioneer.detections.txt").string() + " --groundtruth " +
+                             (dir / "pioneer.gt.laser.poses").string();
+  const Outcome from_bag = RunRoomslam("run " + bag.string() + " -o " + (dir / "bag").string() + common +
+                                       " --extrinsics \"0.1 0 1 0 0 0\" --calibrate-floor");
+  ASSERT_EQ(from_bag.status, 0) << from_bag.output;
+  EXPECT_TRUE(Contains(from_bag, "camera calibrated from the floor")) << from_bag.output;
+  const Outcome uncalibrated = RunRoomslam("run " + bag.string() + " -o " + (dir / "level").string() + common +
+                                           " --extrinsics \"0.1 0 1 0 0 0\"");
+  const Outcome from_folder = RunRoomslam("run " + seq.string() + " -o " + (dir / "folder").string());
+  ASSERT_EQ(from_folder.status, 0) << from_folder.output;
+  const double ate = Value(from_bag, "ate_rmse_m"), folder_ate = Value(from_folder, "ate_rmse_m");
+  RecordProperty("ate_calibrated_bag_m", std::to_string(ate));
+  RecordProperty("ate_folder_true_mounting_m", std::to_string(folder_ate));
+  RecordProperty("ate_bag_level_camera_assumed_m", std::to_string(Value(uncalibrated, "ate_rmse_m")));
+  EXPECT_LT(ate, 0.10) << from_bag.output;
+  EXPECT_LT(ate, folder_ate + 0.02) << from_bag.output << from_folder.output;
+
+  // A folder's sequence.json takes the result; its other keys stay.
+  fs::copy(seq, dir / "written", fs::copy_options::recursive);
+  const SensorSetup original = ReadSensorSetup(dir / "written" / "sequence.json");
+  Eigen::Isometry3d wrong = original.camera_in_base;
+  wrong.translation().z() = 1.2;
+  WriteCameraPose(dir / "written" / "sequence.json", original, wrong);
+  ASSERT_NEAR(ReadSensorSetup(dir / "written" / "sequence.json").camera_in_base.translation().z(), 1.2, 1e-9);
+  const Outcome written = RunRoomslam("calibrate " + (dir / "written").string() + " --write --frames 10");
+  ASSERT_EQ(written.status, 0) << written.output;
+  const SensorSetup setup = ReadSensorSetup(dir / "written" / "sequence.json");
+  EXPECT_NEAR(setup.camera_in_base.translation().z(), 0.6, 0.02);
+  EXPECT_NEAR(setup.camera_in_base.translation().x(), 0.1, 1e-9);  // the forward offset kept
+  const Eigen::Vector3d optical_axis = setup.camera_in_base.linear().col(2);
+  EXPECT_NEAR(std::asin(-optical_axis.z()) / kDegree, 6.0, 0.5);
+  EXPECT_NE(testing::ReadText(dir / "written" / "sequence.json").find("\"simulator\""), std::string::npos);
 }
 
 TEST_F(CliSequence, RunWritesEveryOutputWithoutADisplay) {

@@ -8,7 +8,7 @@ The bag: bz2 chunks, Unix timestamps (the folder's times plus 1311868164 s), /ca
 (nav_msgs/Odometry) at 10 Hz, /tf (tf/tfMessage, leading slashes). Detections go beside it in the
 bag's times.
 
-Usage: foreign_bag.py SEQUENCE_FOLDER OUT.bag OUT.detections.txt
+Usage: foreign_bag.py SEQUENCE_FOLDER OUT.bag OUT.detections.txt [--placeholder-tf]
 """
 
 import bz2
@@ -225,6 +225,9 @@ def read_tum(path):
 
 def main():
     folder, bag_path, detections_path = sys.argv[1:4]
+    # --placeholder-tf: as the TUM pioneer bags, no transform reaches the camera from base_link;
+    # /world -> /kinect is an identity that says nothing of the mounting.
+    placeholder = "--placeholder-tf" in sys.argv[4:]
     sequence = json.load(open(folder + "/sequence.json"))
     camera, pose = sequence["camera"], sequence["camera_pose"]
     rgb, depth = read_index(folder + "/rgb.txt"), read_index(folder + "/depth.txt")
@@ -258,6 +261,7 @@ def main():
             writer.write("/pose", "nav_msgs/Odometry", stamp, odometry_message(seq, stamp, x, y, yaw))
             writer.write("/tf", "tf/tfMessage", stamp, tf_message([
                 (stamp, "/odom", "/base_link", [x, y, 0.0], [0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2)]),
+                (stamp, "/world", "/kinect", [0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]) if placeholder else
                 (stamp, "/base_link", frame, [pose["x"], pose["y"], pose["z"]], mounting)]))
             next_odometry = t_depth + 0.1
     writer.close()

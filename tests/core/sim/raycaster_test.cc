@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/common/error.h"
+#include "core/common/pose2.h"
 
 namespace roomslam {
 namespace {
@@ -71,11 +71,54 @@ TEST(Raycaster, GlassGivesNoReadingAndObjectsAreLabelled) {
   EXPECT_NEAR(image.depth[top], 0.1 / 0.105, 1e-5);
 }
 
-TEST(Raycaster, RejectsATiltedCamera) {
+TEST(Raycaster, APitchedCameraSeesTheWallAndTheFloorAlongItsTiltedRays) {
   SensorSetup sensor = TestSensor();
-  sensor.camera_in_base = PoseFromXyzRpy(0, 0, 1, -M_PI / 2 - 0.2, 0, -M_PI / 2);
+  const double pitch = 10.0 * kDegree;  // looking down
+  sensor.camera_in_base = CameraFromBodyPose(0.1, 0.0, 1.0, 0.0, 10.0, 0.0);
   const World world = TestWorld();
-  EXPECT_THROW(Raycaster(world, sensor), InputError);
+  RaycastImage image;
+  Raycaster(world, sensor).Render(Pose2(0, 0, 0), &image);
+  // The optical axis runs 2.0 m forward to the wall, dropping 2.0 tan(10 deg) = 0.35 m: it meets
+  // the wall at optical depth 2.0 / cos(10 deg). (Pixel (79.5, 59.5) is the axis; columns 79
+  // and 80 straddle it.)
+  EXPECT_NEAR(0.5 * (image.depth[59 * image.width + 79] + image.depth[60 * image.width + 80]),
+              2.0 / std::cos(pitch), 0.01);
+  // Row 119, centre column: the ray is the axis plus 0.595 of the camera's down axis,
+  // (cos p - 0.595 sin p, 0, -sin p - 0.595 cos p) per unit of depth: the floor 1.0 m below is
+  // reached at depth 1 / (sin p + 0.595 cos p), 0.47 m ahead of the camera, before the wall.
+  const double y = (119 - 59.5) / 100.0;
+  EXPECT_NEAR(image.depth[119 * image.width + 79], 1.0 / (std::sin(pitch) + y * std::cos(pitch)), 1e-4);
+}
+
+TEST(Raycaster, ARolledCameraSeesAVerticalWallAtOneDepth) {
+  // Rolled 20 degrees (right side down), the optical axis stays level: every pixel that sees the
+  // wall across the axis sees it at the same depth, 2.0 m, while the floor comes up higher in
+  // the image on the right than on the left.
+  SensorSetup sensor = TestSensor();
+  sensor.camera_in_base = CameraFromBodyPose(0.1, 0.0, 1.0, 20.0, 0.0, 0.0);
+  const World world = TestWorld();
+  RaycastImage image;
+  Raycaster(world, sensor).Render(Pose2(0, 0, 0), &image);
+  int wall = 0;
+  for (int v = 0; v < image.height; ++v) {
+    for (int u = 0; u < image.width; ++u) {
+      const float depth = image.depth[static_cast<std::size_t>(v) * image.width + u];
+      if (std::fabs(depth - 2.0f) < 1e-4f) ++wall;
+    }
+  }
+  EXPECT_GT(wall, image.width * image.height / 3);
+  auto wall_foot_row = [&](int u) {  // the lowest row that sees the wall in column u
+    for (int v = image.height - 1; v >= 0; --v) {
+      if (std::fabs(image.depth[static_cast<std::size_t>(v) * image.width + u] - 2.0f) < 1e-4f) return v;
+    }
+    return -1;
+  };
+  // The wall's foot is 1.0 m below the camera at 2.0 m: the line v - 59.5 = 50 - (u - 79.5) tan(20)
+  // in the rolled image (columns right of the chair, which stands to the left).
+  for (const int u : {79, 110, 150}) {
+    EXPECT_NEAR(wall_foot_row(u), 59.5 + 50.0 / std::cos(20.0 * kDegree) - (u - 79.5) * std::tan(20.0 * kDegree), 1.5)
+        << "column " << u;
+  }
 }
 
 }  // namespace

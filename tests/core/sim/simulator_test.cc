@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
+#include <vector>
 #include <cmath>
 
 #include "core/common/error.h"
@@ -101,6 +103,15 @@ TEST(Simulator, RejectsBadOptions) {
   options.depth_noise = -1;
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("--depth-noise"), std::string::npos);
+  for (const auto& [flag, set] : std::vector<std::pair<std::string, std::function<void(SimulatorOptions*)>>>{
+           {"--camera-height", [](SimulatorOptions* o) { o->camera_height_m = 0.0; }},
+           {"--camera-pitch", [](SimulatorOptions* o) { o->camera_pitch_deg = 75.0; }},
+           {"--camera-roll", [](SimulatorOptions* o) { o->camera_roll_deg = std::nan(""); }}}) {
+    options = Small();
+    set(&options);
+    EXPECT_FALSE(options.IsValid(&error)) << flag;
+    EXPECT_NE(error.find(flag), std::string::npos) << error;
+  }
 }
 
 TEST(NoiseModel, OdometryMatchesTheFormatsModel) {
