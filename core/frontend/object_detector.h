@@ -36,8 +36,10 @@ class NoDetector final : public ObjectDetector {
 };
 
 // YOLO (v3/v4 Darknet cfg + weights, or a YOLOv5/YOLOv8 ONNX export) through cv::dnn: the
-// image is letterboxed to input_size, outputs are decoded, boxes below score_threshold dropped,
-// and non-maximum suppression runs per class. Loading errors throw InputError naming the file.
+// image is fitted to input_size as the model was trained (stretched for Darknet's, letterboxed on
+// grey for the ONNX exports), outputs are decoded (Darknet's [N, 5 + C], YOLOv5's [1, N, 5 + C],
+// YOLOv8's [1, 4 + C, N]), boxes below score_threshold dropped, and non-maximum suppression runs
+// per class. Loading errors throw InputError naming the file.
 class YoloDetector final : public ObjectDetector {
  public:
   explicit YoloDetector(const DetectorOptions& options);

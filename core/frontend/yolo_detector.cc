@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -40,11 +42,41 @@ struct Candidate {
   int class_id;
 };
 
+// How the image was fitted into the network's square input: input pixel = image pixel * scale +
+// pad. Darknet's models (AlexeyAB's, letter_box=0) take the image stretched; YOLOv5 and YOLOv8
+// take it letterboxed: scaled to fit, its aspect kept, centred on grey (114) bars.
+struct InputFit {
+  double scale_x = 1.0, scale_y = 1.0, pad_x = 0.0, pad_y = 0.0;
+  double ImageX(double x) const { return (x - pad_x) / scale_x; }
+  double ImageY(double y) const { return (y - pad_y) / scale_y; }
+};
+
+cv::Mat FitToInput(const cv::Mat& rgb, int input, bool letterbox, InputFit* fit) {
+  if (!letterbox) {
+    fit->scale_x = static_cast<double>(input) / rgb.cols;
+    fit->scale_y = static_cast<double>(input) / rgb.rows;
+    return cv::dnn::blobFromImage(rgb, 1.0 / 255.0, cv::Size(input, input), cv::Scalar(), false, false, CV_32F);
+  }
+  const double scale = std::min(static_cast<double>(input) / rgb.cols, static_cast<double>(input) / rgb.rows);
+  const int width = std::clamp(static_cast<int>(std::lround(rgb.cols * scale)), 1, input);
+  const int height = std::clamp(static_cast<int>(std::lround(rgb.rows * scale)), 1, input);
+  cv::Mat resized;
+  cv::resize(rgb, resized, cv::Size(width, height), 0, 0, cv::INTER_LINEAR);
+  const int left = (input - width) / 2, top = (input - height) / 2;
+  cv::Mat boxed;
+  cv::copyMakeBorder(resized, boxed, top, input - height - top, left, input - width - left, cv::BORDER_CONSTANT,
+                     cv::Scalar(114, 114, 114));
+  fit->scale_x = static_cast<double>(width) / rgb.cols;
+  fit->scale_y = static_cast<double>(height) / rgb.rows;
+  fit->pad_x = left, fit->pad_y = top;
+  return cv::dnn::blobFromImage(boxed, 1.0 / 255.0, cv::Size(), cv::Scalar(), false, false, CV_32F);
+}
+
 // Reads the rows of one output blob. Darknet's region layers give a 2D [N, 5 + C] blob with
 // normalised centre/size, objectness and objectness-weighted class scores; YOLOv5 ONNX gives
 // [1, N, 5 + C] in input pixels; YOLOv8 ONNX gives [1, 4 + C, N] in input pixels, no objectness.
-void Decode(const cv::Mat& blob, int classes, double sx, double sy, int input,
-            double threshold, std::vector<Candidate>* out) {
+void Decode(const cv::Mat& blob, int classes, const InputFit& fit, int input, double threshold,
+            std::vector<Candidate>* out) {
   cv::Mat rows;
   bool normalised = false, objectness = true;
   if (blob.dims == 2) {
@@ -78,7 +110,8 @@ void Decode(const cv::Mat& blob, int classes, double sx, double sy, int input,
     if (best_score < threshold) continue;
     double cx = row[0], cy = row[1], w = row[2], h = row[3];
     if (normalised) cx *= input, cy *= input, w *= input, h *= input;
-    out->push_back({cv::Rect2d((cx - w / 2) * sx, (cy - h / 2) * sy, w * sx, h * sy),
+    const double x0 = fit.ImageX(cx - w / 2), y0 = fit.ImageY(cy - h / 2);
+    out->push_back({cv::Rect2d(x0, y0, fit.ImageX(cx + w / 2) - x0, fit.ImageY(cy + h / 2) - y0),
                     static_cast<float>(best_score), best.x});
   }
 }
@@ -90,6 +123,7 @@ struct YoloDetector::Impl {
   cv::dnn::Net net;
   std::vector<std::string> names;
   std::vector<std::string> outputs;
+  bool letterbox = false;  // YOLOv5/YOLOv8 ONNX exports; Darknet's take the image stretched
 };
 
 YoloDetector::YoloDetector(const DetectorOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -101,6 +135,7 @@ YoloDetector::YoloDetector(const DetectorOptions& options) : impl_(std::make_uni
   try {
     if (model.size() > 5 && model.substr(model.size() - 5) == ".onnx") {
       impl_->net = cv::dnn::readNetFromONNX(model);
+      impl_->letterbox = true;
     } else {
       if (options.model_config.empty()) {
         throw InputError(model, 0, "a Darknet .weights model needs its .cfg (detector.model_config)");
@@ -132,20 +167,17 @@ std::vector<Detection> YoloDetector::Detect(const ColorImage& image) {
   const int input = s.options.input_size;
   const cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
   // Our images are RGB already, which is what YOLO expects: no channel swap.
-  const cv::Mat blob = cv::dnn::blobFromImage(rgb, 1.0 / 255.0, cv::Size(input, input),
-                                              cv::Scalar(), false, false, CV_32F);
-  s.net.setInput(blob);
+  InputFit fit;
+  s.net.setInput(FitToInput(rgb, input, s.letterbox, &fit));
   std::vector<cv::Mat> outputs;
   try {
     s.net.forward(outputs, s.outputs);
   } catch (const cv::Exception& error) {
     throw std::runtime_error(std::string("YOLO inference failed: ") + error.err);
   }
-  const double sx = static_cast<double>(image.width) / input;
-  const double sy = static_cast<double>(image.height) / input;
   std::vector<Candidate> candidates;
   for (const cv::Mat& out : outputs) {
-    Decode(out, static_cast<int>(s.names.size()), sx, sy, input, s.options.score_threshold, &candidates);
+    Decode(out, static_cast<int>(s.names.size()), fit, input, s.options.score_threshold, &candidates);
   }
   // Non-maximum suppression per class.
   std::map<int, std::vector<int>> by_class;

@@ -1,10 +1,14 @@
-// The YOLO path on a network this test writes itself: a Darknet cfg and weights small enough to
-// reason about, so that loading, decoding and non-maximum suppression run for real.
+// The YOLO path on networks this test writes itself: a Darknet cfg and weights, and ONNX graphs
+// with YOLOv5's and YOLOv8's output layouts, small enough to reason about, so that loading,
+// letterboxing, decoding and non-maximum suppression run for real.
 
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstring>
 #include <fstream>
+#include <set>
+#include <utility>
 
 #include "core/common/error.h"
 #include "core/frontend/object_detector.h"
@@ -149,6 +153,173 @@ TEST_F(YoloTest, LoadingErrorsNameTheFile) {
   DetectorOptions no_cfg = options_;
   no_cfg.model_config.clear();
   EXPECT_THROW(YoloDetector{no_cfg}, InputError);
+}
+
+// Protocol buffers' wire format, enough of it to write an ONNX model (onnx.proto's field
+// numbers below): varints (wire type 0) and length-delimited fields (wire type 2).
+class Proto {
+ public:
+  Proto& Varint(int field, std::uint64_t value) {
+    Key(field, 0);
+    Raw(value);
+    return *this;
+  }
+  Proto& Bytes(int field, const std::string& bytes) {
+    Key(field, 2);
+    Raw(bytes.size());
+    data_ += bytes;
+    return *this;
+  }
+  Proto& Message(int field, const Proto& message) { return Bytes(field, message.data_); }
+  const std::string& bytes() const { return data_; }
+
+ private:
+  void Key(int field, int wire_type) { Raw((static_cast<std::uint64_t>(field) << 3) | static_cast<std::uint64_t>(wire_type)); }
+  void Raw(std::uint64_t value) {
+    for (; value >= 0x80; value >>= 7) data_ += static_cast<char>((value & 0x7f) | 0x80);
+    data_ += static_cast<char>(value);
+  }
+  std::string data_;
+};
+
+template <typename T>
+std::string RawBytes(const std::vector<T>& values) {  // little-endian, as the machine
+  std::string bytes(values.size() * sizeof(T), '\0');
+  std::memcpy(bytes.data(), values.data(), bytes.size());
+  return bytes;
+}
+
+// TensorProto: dims 1, data_type 2 (1 float, 7 int64), name 8, raw_data 9.
+Proto Tensor(const std::string& name, const std::vector<std::int64_t>& dims, int type, const std::string& raw) {
+  Proto tensor;
+  for (const std::int64_t d : dims) tensor.Varint(1, static_cast<std::uint64_t>(d));
+  tensor.Varint(2, static_cast<std::uint64_t>(type)).Bytes(8, name).Bytes(9, raw);
+  return tensor;
+}
+
+// ValueInfoProto: name 1, type 2 (TypeProto: tensor_type 1 (elem_type 1, shape 2 (dim 1 (dim_value 1)))).
+Proto Value(const std::string& name, const std::vector<std::int64_t>& dims) {
+  Proto shape;
+  for (const std::int64_t d : dims) shape.Message(1, Proto().Varint(1, static_cast<std::uint64_t>(d)));
+  Proto value;
+  value.Bytes(1, name).Message(2, Proto().Message(1, Proto().Varint(1, 1).Message(2, shape)));
+  return value;
+}
+
+// NodeProto: input 1, output 2, op_type 4, attribute 5 (AttributeProto: name 1, ints 8, type 20 = INTS).
+Proto Node(const std::string& op, const std::vector<std::string>& inputs, const std::string& output,
+           const std::vector<std::pair<std::string, std::vector<std::int64_t>>>& attributes = {}) {
+  Proto node;
+  for (const auto& input : inputs) node.Bytes(1, input);
+  node.Bytes(2, output).Bytes(4, op);
+  for (const auto& [name, values] : attributes) {
+    Proto attribute;
+    attribute.Bytes(1, name);
+    for (const std::int64_t v : values) attribute.Varint(8, static_cast<std::uint64_t>(v));
+    attribute.Varint(20, 7);
+    node.Message(5, attribute);
+  }
+  return node;
+}
+
+enum class OnnxLayout { kYolov5, kYolov8 };
+
+// A 64x64 input cut into an 8x8 grid by an 8x8 max-pool; a 1x1 convolution and a constant grid
+// make, per cell, the cell's own box (8x8 input pixels), a score R - G (1 where the
+// cell is all red; white and the letterbox's grey give 0) and, for YOLOv5, a class score of 1.
+// YOLOv8's output is [1, 4 + C, 64]; YOLOv5's is transposed to [1, 64, 5 + C].
+void WriteOnnx(const std::filesystem::path& path, OnnxLayout layout) {
+  const bool v5 = layout == OnnxLayout::kYolov5;
+  const int channels = v5 ? 5 + kClasses : 4 + kClasses, score = 4, first_class = v5 ? 5 : 4;
+  std::vector<float> weights(static_cast<std::size_t>(channels) * 3, 0.0f), biases(channels, 0.0f);
+  weights[score * 3 + 0] = 1.0f, weights[score * 3 + 1] = -1.0f;  // R - G
+  biases[2] = biases[3] = 8.0f;                                    // box width and height
+  if (v5) biases[first_class] = 1.0f;                              // class 0, given objectness
+  std::vector<float> grid(static_cast<std::size_t>(channels) * 64, 0.0f);
+  for (int row = 0; row < 8; ++row) {
+    for (int col = 0; col < 8; ++col) {
+      grid[0 * 64 + row * 8 + col] = 8.0f * col + 4.0f;  // centre x, input pixels
+      grid[1 * 64 + row * 8 + col] = 8.0f * row + 4.0f;  // centre y
+    }
+  }
+  Proto graph;
+  graph.Message(1, Node("MaxPool", {"images"}, "pooled", {{"kernel_shape", {8, 8}}, {"strides", {8, 8}}}))
+      .Message(1, Node("Conv", {"pooled", "W", "B"}, "conv", {{"kernel_shape", {1, 1}}}))
+      .Message(1, Node("Add", {"conv", "grid"}, "cells"))
+      .Message(1, Node("Reshape", {"cells", "shape"}, v5 ? "flat" : "output0"));
+  if (v5) graph.Message(1, Node("Transpose", {"flat"}, "output0", {{"perm", {0, 2, 1}}}));
+  graph.Bytes(2, "tiny_yolo")
+      .Message(5, Tensor("W", {channels, 3, 1, 1}, 1, RawBytes(weights)))
+      .Message(5, Tensor("B", {channels}, 1, RawBytes(biases)))
+      .Message(5, Tensor("grid", {1, channels, 8, 8}, 1, RawBytes(grid)))
+      .Message(5, Tensor("shape", {3}, 7, RawBytes(std::vector<std::int64_t>{1, channels, 64})))
+      .Message(11, Value("images", {1, 3, 64, 64}))
+      .Message(12, Value("output0", v5 ? std::vector<std::int64_t>{1, 64, channels}
+                                       : std::vector<std::int64_t>{1, channels, 64}));
+  // ModelProto: ir_version 1, producer_name 2, graph 7, opset_import 8 (domain 1, version 2).
+  Proto model;
+  model.Varint(1, 6).Bytes(2, "roomslam-test").Message(7, graph).Message(8, Proto().Bytes(1, "").Varint(2, 11));
+  std::ofstream(path, std::ios::binary) << model.bytes();
+}
+
+// A white 128x64 image with a red rectangle at u 32..95, v 16..47. Letterboxed into the 64x64
+// input it is scaled by 0.5 and centred between grey bars 16 pixels high: the rectangle covers
+// input x 16..47 and y 24..39, so the cells of columns 2 to 5 and rows 3 and 4 are all red.
+ColorImage WideImage() {
+  ColorImage image;
+  image.width = 128;
+  image.height = 64;
+  image.rgb.assign(128 * 64 * 3, 255);
+  for (int v = 16; v < 48; ++v) {
+    for (int u = 32; u < 96; ++u) {
+      std::uint8_t* p = &image.rgb[(v * 128 + u) * 3];
+      p[1] = 0, p[2] = 0;
+    }
+  }
+  return image;
+}
+
+TEST_F(YoloTest, OnnxExportsOfYolov5AndYolov8AreLetterboxedAndDecoded) {
+  for (const OnnxLayout layout : {OnnxLayout::kYolov5, OnnxLayout::kYolov8}) {
+    const bool v5 = layout == OnnxLayout::kYolov5;
+    SCOPED_TRACE(v5 ? "YOLOv5 layout" : "YOLOv8 layout");
+    const auto model = dir_ / (v5 ? "tiny_v5.onnx" : "tiny_v8.onnx");
+    WriteOnnx(model, layout);
+    DetectorOptions options = options_;
+    options.model = model.string();
+    options.model_config.clear();
+    YoloDetector detector(options);
+    const std::vector<Detection> detections = detector.Detect(WideImage());
+    // Eight cells, each its own box: they touch without overlapping, nothing is suppressed.
+    // Mapped back through the letterbox (x / 0.5, (y - 16) / 0.5), the cells at input x 20, 28,
+    // 36, 44 and y 28, 36 are centred at image x 40, 56, 72, 88 and y 24, 40, 16 x 16 image
+    // pixels. Stretched instead, the rectangle would fill rows 2 to 5.
+    ASSERT_EQ(detections.size(), 8u);
+    std::set<std::pair<int, int>> centres;
+    for (const Detection& d : detections) {
+      EXPECT_EQ(d.class_name, "chair");
+      EXPECT_NEAR(d.score, 1.0, 1e-4);
+      EXPECT_NEAR(d.x_max - d.x_min, 16.0, 1e-3);
+      EXPECT_NEAR(d.y_max - d.y_min, 16.0, 1e-3);
+      centres.insert({static_cast<int>(std::lround(0.5 * (d.x_min + d.x_max))),
+                      static_cast<int>(std::lround(0.5 * (d.y_min + d.y_max)))});
+    }
+    const std::set<std::pair<int, int>> expected = {{40, 24}, {56, 24}, {72, 24}, {88, 24},
+                                                    {40, 40}, {56, 40}, {72, 40}, {88, 40}};
+    EXPECT_EQ(centres, expected);
+  }
+}
+
+TEST_F(YoloTest, ABrokenOnnxFileNamesTheFile) {
+  testing::WriteText(dir_ / "broken.onnx", "not a protobuf");
+  DetectorOptions options = options_;
+  options.model = (dir_ / "broken.onnx").string();
+  try {
+    YoloDetector detector(options);
+    FAIL();
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("broken.onnx"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace
