@@ -43,6 +43,7 @@ struct ObjectMeasurementOptions {       // paper, Section III-C
   double min_cuboid_depth_m = 0.4;      // the cuboid behind the box's front face is twice as deep
   double max_cuboid_depth_m = 1.5;      // as the box is wide, within these bounds
   double max_guessed_depth_m = 0.8;     // an object showing one face is taken this deep at most
+  double max_top_resolution_m = 0.15;   // a top is read where one sample row spans at most this
   // Angles at the camera, turned into pixels with the intrinsics, so that they mean the same at
   // any image size (a detector's boxes are only known to some fraction of the image).
   double border_margin_deg = 0.9;       // boxes this close to the left or right border: skipped

@@ -157,6 +157,7 @@ struct PlacedCentre {
   Eigen::Vector2d centre;
   Eigen::Vector2d view;  // unit direction from the camera to the points' centroid
   double object_depth = 0.0;
+  double top_resolution = 0.0;  // along the view, of a top that was read
 };
 
 // The points lie on the surfaces facing the camera, so their centroid sits in front of the
@@ -185,11 +186,24 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
     if (visible.heights[k] > top - 0.04) top_along.push_back(along[k]);
   }
   double centre_along = 0.0;
-  // The top is only read where the camera looks down on it steeply enough for it to span rows.
-  const double top_depth = !candidate.top_cut && (camera_position.z() - top) / near > 0.05 &&
-                                   top_along.size() >= 15
-                               ? Percentile(top_along, 0.97) - Percentile(top_along, 0.03)
-                               : 0.0;
+  // The top is read on sample rows a fixed angle apart: where the camera looks down on it from
+  // `drop` above, one row spans about along^2 angle / drop of it, and the far edge is known to
+  // about a row. At a shallow view (a low top seen from afar, a camera close to the top's height)
+  // a row spans so much that the top says little: it is read only where a row spans at most
+  // max_top_resolution_m, and the row's span adds to the uncertainty along the view. Not in the
+  // paper.
+  const double drop = camera_position.z() - top;
+  double top_depth = 0.0;
+  if (!candidate.top_cut && drop > 0.0 && top_along.size() >= 15) {
+    const double far_top = Percentile(top_along, 0.97);
+    const double row_angle = std::max(1.0, std::round(sensor.camera.PixelsForAngle(options.sample_spacing_deg * kDegree))) /
+                             sensor.camera.fy;
+    const double resolution = far_top * far_top * row_angle / drop;
+    if (resolution <= options.max_top_resolution_m) {
+      top_depth = far_top - Percentile(top_along, 0.03);
+      placed.top_resolution = resolution;
+    }
+  }
   if (top_depth >= 0.15) {
     placed.object_depth = top_depth;
     centre_along = near + 0.5 * top_depth;
@@ -242,7 +256,8 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   // the guess of the depth behind the front adds its own uncertainty along the view.
   const double floor = options.min_sigma_m * options.min_sigma_m;
   Eigen::Matrix2d covariance = 0.5 * (spread + spread.transpose());
-  covariance += std::pow(0.25 * placed.object_depth, 2) * placed.view * placed.view.transpose();
+  covariance += (std::pow(0.25 * placed.object_depth, 2) + std::pow(0.5 * placed.top_resolution, 2)) * placed.view *
+                placed.view.transpose();
   covariance.diagonal() = covariance.diagonal().cwiseMax(floor);
   if (covariance.determinant() < floor * floor) covariance += floor * Eigen::Matrix2d::Identity();
   m.point_covariance = covariance;

@@ -47,14 +47,16 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
   Room& room = map->rooms[current_room];
   for (int k = 0; k < 4; ++k) {
     Wall& wall = map->walls[room.walls[k]];
-    if (!SegmentCrosses(wall.line, a, b)) continue;
+    const double inward_b = map->InwardDistance(room, k, b);  // negative: b is outside
+    // A correction from the back-end can carry the robot past a virtual wall between two frames
+    // without the step between them crossing it: beyond a virtual wall is outside all the same.
+    if (!SegmentCrosses(wall.line, a, b) && (wall.real || inward_b >= 0.0)) continue;
     change.crossed_wall = wall.id;
     if (!wall.real) {
       // Push the virtual wall outward, far enough that the robot is inside again.
-      const double inward_b = map->InwardDistance(room, k, b);  // negative: b is outside
       const double shift = std::max(options.virtual_push_m, -inward_b + options.virtual_push_m);
-      const double outward = wall.line.SignedDistance(a) < 0.0 ? 1.0 : -1.0;
-      wall.line.rho += outward * shift;
+      const double side = inward_b / wall.line.SignedDistance(b);  // +1 or -1: which side is in
+      wall.line.rho -= side * shift;
       change.kind = RoomChange::Kind::kPushedVirtualWall;
       return change;
     }

@@ -79,6 +79,7 @@ std::vector<Section> Describe(SlamOptions& o) {
         {"min_cuboid_depth_m", &o.objects.min_cuboid_depth_m, 0.01, 10.0},
         {"max_cuboid_depth_m", &o.objects.max_cuboid_depth_m, 0.01, 10.0},
         {"max_guessed_depth_m", &o.objects.max_guessed_depth_m, 0.01, 10.0},
+        {"max_top_resolution_m", &o.objects.max_top_resolution_m, 0.01, 10.0},
         {"border_margin_deg", &o.objects.border_margin_deg, -1.0, 45.0},
         {"cut_box_sigma_scale", &o.objects.cut_box_sigma_scale, 1.0, 1000.0},
         {"min_box_deg", &o.objects.min_box_deg, 0.0, 90.0},

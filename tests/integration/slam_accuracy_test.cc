@@ -10,6 +10,7 @@
 #include "core/common/assets.h"
 #include "core/eval/map_evaluation.h"
 #include "core/eval/trajectory_error.h"
+#include "core/frontend/floor_calibration.h"
 #include "core/frontend/object_detector.h"
 #include "core/pipeline/run.h"
 #include "core/sim/simulator.h"
@@ -65,15 +66,32 @@ struct ImageSize {
   int width = 320, height = 240;
 };
 
+struct Camera {  // the simulator's mounting, and whether the run finds it from the floor
+  double height_m = 1.0, pitch_deg = 0.0, roll_deg = 0.0;
+  bool calibrate = false;  // sequence.json then says "level, 1 m up", as a placeholder would
+};
+
 // The default noise models at 10 Hz; 320x240 unless told.
 Outcome RunScenario(const World& world, const std::filesystem::path& folder, SlamOptions options = {},
-                    ImageSize size = {}) {
+                    ImageSize size = {}, Camera camera = {}) {
   SimulatorOptions simulator;
   simulator.width = size.width;
   simulator.height = size.height;
   simulator.rate_hz = 10.0;
+  simulator.camera_height_m = camera.height_m;
+  simulator.camera_pitch_deg = camera.pitch_deg;
+  simulator.camera_roll_deg = camera.roll_deg;
   if (!std::filesystem::exists(folder)) Simulate(world, folder, simulator);
-  const Sequence sequence = Sequence::Open(folder, {});
+  Sequence sequence = Sequence::Open(folder, {});
+  if (camera.calibrate) {
+    const Eigen::Isometry3d truth = sequence.sensor().camera_in_base;
+    sequence.SetMounting(LevelForwardCamera(0.1, 1.0), "a placeholder");
+    const FloorCalibration found = ApplyFloorCalibration(&sequence);
+    EXPECT_NEAR(found.height_m, camera.height_m, 0.02);
+    EXPECT_NEAR(found.pitch_deg, camera.pitch_deg, 0.5);
+    EXPECT_NEAR(found.roll_deg, camera.roll_deg, 0.5);
+    EXPECT_LT((sequence.sensor().camera_in_base.translation() - truth.translation()).norm(), 0.02);
+  }
   RoomSlam slam(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
   Outcome outcome;
   outcome.run = RunEstimator(sequence, &slam);
@@ -132,14 +150,33 @@ TEST_P(SlamAccuracy, MeetsTheAccuracyTargetsAtBothImageSizes) {
   ExpectAccuracyTargets(small, s.name + " at 320x240");
   ExpectAccuracyTargets(full, s.name + " at 640x480");
   EXPECT_DOUBLE_EQ(small.odometry_ate, full.odometry_ate) << "the same odometry at both sizes";
-  // Within 1.5 times of each other; below 1 cm the difference is noise, not a dependence.
-  const double a = std::max(small.ate, 0.01), b = std::max(full.ate, 0.01);
-  EXPECT_LE(std::max(a, b) / std::min(a, b), 1.5)
+  // The finer image must not map worse: at most 1.5 times the 320x240 ATE (below 1 cm the
+  // difference is noise). Issue 16's defect was 0.08 m at 640x480 against 0.02 m at 320x240.
+  // Mapping better with four times the pixels is allowed: on the demo world, 0.015 and 0.023 m
+  // at 640x480 against 0.026 and 0.031 m at 320x240 (seeds 1 and 2).
+  EXPECT_LE(full.ate, 1.5 * std::max(small.ate, 0.01))
       << s.name << ": ATE " << small.ate << " m at 320x240, " << full.ate << " m at 640x480";
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, SlamAccuracy, ::testing::ValuesIn(Scenarios()),
                          [](const auto& test) { return test.param.name; });
+
+// The TUM pioneer's camera, 0.6 m up and 6 degrees down (rolled 2 degrees too, as a mounting
+// may be), behind a placeholder mounting: the floor gives it back, and the maps meet the
+// targets. The level camera's figures beside it, from the same odometry, for the record.
+TEST(SlamAccuracyPioneerCamera, CalibratedFromTheFloorItMeetsTheTargets) {
+  testing::TempDir dir;
+  for (const char* name : {"demo", "suite"}) {
+    const std::string asset = std::string("worlds/") + name + ".json";
+    const World world = ParseWorld(std::string(BundledAsset(asset)), asset);
+    const Outcome pioneer = RunScenario(world, dir / (std::string(name) + "_pioneer"), {}, {}, {0.6, 6.0, 2.0, true});
+    const Outcome level = RunScenario(world, dir / name);
+    RecordProperty(std::string(name) + "_ate_pioneer_camera_m", std::to_string(pioneer.ate));
+    RecordProperty(std::string(name) + "_ate_level_camera_m", std::to_string(level.ate));
+    RecordProperty(std::string(name) + "_odometry_ate_m", std::to_string(pioneer.odometry_ate));
+    ExpectAccuracyTargets(pioneer, std::string(name) + " with the pioneer's camera");
+  }
+}
 
 TEST(SlamDeterminism, TheSynchronousModeGivesTheSameOutputsEveryRun) {
   testing::TempDir dir;

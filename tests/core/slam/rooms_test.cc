@@ -49,6 +49,19 @@ TEST(DetectRoom, CrossingAVirtualWallPushesItAndTheRobotStays) {
   EXPECT_NEAR(map.walls[change.crossed_wall].line.SignedDistance({2.05, 0}), -0.5, 1e-9);
 }
 
+TEST(DetectRoom, APoseCarriedPastAVirtualWallPushesItToo) {
+  // An optimisation moved the previous frame's pose and the robot with it past the wall: the
+  // step from the one to the other does not cross it, but the robot is outside the room.
+  SlamMap map;
+  const int room = CreateVirtualRoom(&map, Pose2(), RoomOptions{});  // walls at 2 m
+  const RoomChange change = DetectRoom(&map, room, Pose2(2.05, 0, 0), Pose2(2.10, 0, 0), RoomOptions{});
+  EXPECT_EQ(change.kind, RoomChange::Kind::kPushedVirtualWall);
+  EXPECT_TRUE(map.Contains(map.rooms[room], {2.10, 0}));
+  EXPECT_NEAR(map.walls[change.crossed_wall].line.SignedDistance({2.10, 0}), -0.5, 1e-9);
+  // Inside, nothing moves.
+  EXPECT_EQ(DetectRoom(&map, room, Pose2(0, 0, 0), Pose2(0.1, 0, 0), RoomOptions{}).kind, RoomChange::Kind::kStayed);
+}
+
 TEST(DetectRoom, CrossingARealWallCreatesARoomAndComingBackReentersTheFirst) {
   SlamMap map;
   RoomOptions options;
