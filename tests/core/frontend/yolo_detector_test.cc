@@ -68,22 +68,25 @@ void WriteWeights(const std::filesystem::path& path) {
   out.write(reinterpret_cast<const char*>(weights.data()), static_cast<std::streamsize>(weights.size() * 4));
 }
 
-// A white 128x96 image with a red rectangle in the middle. Resized to the 64x64 input it spans
-// pixels 16 to 47; Darknet's max-pool windows (padded by size - 1, as OpenCV follows Darknet)
-// cover pixels 8c - 3 to 8c + 4, so the cells 3, 4 and 5 of both axes see only red: 9 cells fire.
-ColorImage RedSquareImage() {
+// A white image with a red rectangle over columns u0..u1-1 and rows v0..v1-1.
+ColorImage RedRectangle(int width, int height, int u0, int u1, int v0, int v1) {
   ColorImage image;
-  image.width = 128;
-  image.height = 96;
-  image.rgb.assign(128 * 96 * 3, 255);
-  for (int v = 24; v < 72; ++v) {
-    for (int u = 32; u < 96; ++u) {
-      std::uint8_t* p = &image.rgb[(v * 128 + u) * 3];
-      p[0] = 255, p[1] = 0, p[2] = 0;
+  image.width = width;
+  image.height = height;
+  image.rgb.assign(static_cast<std::size_t>(width) * height * 3, 255);
+  for (int v = v0; v < v1; ++v) {
+    for (int u = u0; u < u1; ++u) {
+      std::uint8_t* p = &image.rgb[(static_cast<std::size_t>(v) * width + u) * 3];
+      p[1] = 0, p[2] = 0;
     }
   }
   return image;
 }
+
+// A white 128x96 image with a red rectangle in the middle. Resized to the 64x64 input it spans
+// pixels 16 to 47; Darknet's max-pool windows (padded by size - 1, as OpenCV follows Darknet)
+// cover pixels 8c - 3 to 8c + 4, so the cells 3, 4 and 5 of both axes see only red: 9 cells fire.
+ColorImage RedSquareImage() { return RedRectangle(128, 96, 32, 96, 24, 72); }
 
 class YoloTest : public ::testing::Test {
  protected:
@@ -265,19 +268,7 @@ void WriteOnnx(const std::filesystem::path& path, OnnxLayout layout) {
 // A white 128x64 image with a red rectangle at u 32..95, v 16..47. Letterboxed into the 64x64
 // input it is scaled by 0.5 and centred between grey bars 16 pixels high: the rectangle covers
 // input x 16..47 and y 24..39, so the cells of columns 2 to 5 and rows 3 and 4 are all red.
-ColorImage WideImage() {
-  ColorImage image;
-  image.width = 128;
-  image.height = 64;
-  image.rgb.assign(128 * 64 * 3, 255);
-  for (int v = 16; v < 48; ++v) {
-    for (int u = 32; u < 96; ++u) {
-      std::uint8_t* p = &image.rgb[(v * 128 + u) * 3];
-      p[1] = 0, p[2] = 0;
-    }
-  }
-  return image;
-}
+ColorImage WideImage() { return RedRectangle(128, 64, 32, 96, 16, 48); }
 
 TEST_F(YoloTest, OnnxExportsOfYolov5AndYolov8AreLetterboxedAndDecoded) {
   for (const OnnxLayout layout : {OnnxLayout::kYolov5, OnnxLayout::kYolov8}) {
