@@ -40,8 +40,7 @@ Command AddCalibrateCommand(CLI::App& parent) {
     std::printf("camera_height_m=%.4f spread_m=%.4f\n", c.height_m, c.height_spread_m);
     std::printf("camera_pitch_deg=%.3f spread_deg=%.3f\n", c.pitch_deg, c.pitch_spread_deg);
     std::printf("camera_roll_deg=%.3f spread_deg=%.3f\n", c.roll_deg, c.roll_spread_deg);
-    const Eigen::Isometry3d body = c.camera_in_base * LevelForwardCamera(0.0, 0.0).inverse();
-    const auto xyzrpy = XyzRpyFromPose(body);
+    const auto xyzrpy = XyzRpyFromPose(CameraBodyPose(c.camera_in_base));
     std::printf("--extrinsics \"%.4f %.4f %.4f %.3f %.3f %.3f\" (x, y and yaw as the sequence gave them: %s)\n",
                 xyzrpy[0], xyzrpy[1], xyzrpy[2], xyzrpy[3] / kDegree, xyzrpy[4] / kDegree, xyzrpy[5] / kDegree,
                 sequence.sensor().description.c_str());

@@ -165,8 +165,7 @@ FloorCalibration CalibrateFromFloor(const Sequence& sequence, const FloorFitOpti
   calibration.pitch_spread_deg = Spread(pitches, calibration.pitch_deg);
   calibration.roll_spread_deg = Spread(rolls, calibration.roll_deg);
   // The camera body's pose on the base: x, y and yaw from the mounting the sequence gave.
-  const Eigen::Isometry3d body = sequence.sensor().camera_in_base * LevelForwardCamera(0.0, 0.0).inverse();
-  const auto xyzrpy = XyzRpyFromPose(body);
+  const auto xyzrpy = XyzRpyFromPose(CameraBodyPose(sequence.sensor().camera_in_base));
   calibration.camera_in_base = CameraFromBodyPose(xyzrpy[0], xyzrpy[1], calibration.height_m, calibration.roll_deg,
                                                   calibration.pitch_deg, xyzrpy[5] / kDegree);
   return calibration;

@@ -13,6 +13,12 @@ double Percentile(std::vector<double> values, double q) {
   return values[k];
 }
 
+// The pixel spacing of the grid a box is read on: a fixed angle (sample_spacing_deg), so that
+// the count of points, and so min_points, means the same at any image size.
+int SampleStep(const CameraIntrinsics& camera, const ObjectMeasurementOptions& options) {
+  return std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(options.sample_spacing_deg * kDegree))));
+}
+
 bool InBox(const Detection& box, int u, int v) {
   return u >= box.x_min && u <= box.x_max && v >= box.y_min && v <= box.y_max;
 }
@@ -50,9 +56,7 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
   c.v1 = std::clamp(static_cast<int>(std::floor(box.y_max - margin_v)), 0, height - 1);
   if (c.u1 < c.u0 || c.v1 < c.v0) return std::nullopt;
   std::vector<double> own_depths;
-  // A grid of a fixed angular spacing: the count of points, and so min_points, means the same
-  // at any image size.
-  const int step = std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(options.sample_spacing_deg * kDegree))));
+  const int step = SampleStep(camera, options);
   for (int v = c.v0; v <= c.v1; v += step) {
     for (int u = c.u0; u <= c.u1; u += step) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
@@ -196,8 +200,7 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
   double top_depth = 0.0;
   if (!candidate.top_cut && drop > 0.0 && top_along.size() >= 15) {
     const double far_top = Percentile(top_along, 0.97);
-    const double row_angle = std::max(1.0, std::round(sensor.camera.PixelsForAngle(options.sample_spacing_deg * kDegree))) /
-                             sensor.camera.fy;
+    const double row_angle = SampleStep(sensor.camera, options) / sensor.camera.fy;
     const double resolution = far_top * far_top * row_angle / drop;
     if (resolution <= options.max_top_resolution_m) {
       top_depth = far_top - Percentile(top_along, 0.03);

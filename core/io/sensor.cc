@@ -47,6 +47,10 @@ Eigen::Isometry3d CameraFromBodyPose(double x, double y, double z, double roll_d
   return body * LevelForwardCamera(0.0, 0.0);  // the optical frame in the body frame
 }
 
+Eigen::Isometry3d CameraBodyPose(const Eigen::Isometry3d& camera_in_base) {
+  return camera_in_base * LevelForwardCamera(0.0, 0.0).inverse();
+}
+
 Eigen::Isometry3d ParseExtrinsics(const std::string& text) {
   std::istringstream in(text);
   double v[6];

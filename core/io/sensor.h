@@ -41,6 +41,9 @@ Eigen::Isometry3d LevelForwardCamera(double forward, double height);
 // camera_link) at (x, y, z) m turned by roll, pitch, yaw in degrees, R = Rz(yaw) Ry(pitch) Rx(roll):
 // pitch positive = looking down. All zero but z is a level camera z m up.
 Eigen::Isometry3d CameraFromBodyPose(double x, double y, double z, double roll_deg, double pitch_deg, double yaw_deg);
+// The camera body's pose on the base for an optical frame there: CameraFromBodyPose's inverse
+// (angles in radians, as XyzRpyFromPose gives them).
+Eigen::Isometry3d CameraBodyPose(const Eigen::Isometry3d& camera_in_base);
 // `--extrinsics "x y z roll pitch yaw"` as above; throws InputError naming `--extrinsics`.
 Eigen::Isometry3d ParseExtrinsics(const std::string& text);
 

@@ -110,7 +110,7 @@ struct Raycaster::View {
 
 void Raycaster::Prepare(const Eigen::Vector2d& origin, View* view) const {
   view->seen.clear();
-  std::vector<std::pair<double, double>> spans;  // of pseudo-bearing, by entry of `seen`
+  std::vector<std::pair<Seen, std::pair<double, double>>> seen_spans;  // spans of pseudo-bearing
   std::vector<Eigen::Vector2d> corners;
   for (const Prism& prism : prisms_) {
     Seen seen;
@@ -149,27 +149,23 @@ void Raycaster::Prepare(const Eigen::Vector2d& origin, View* view) const {
         span = {std::min(span.first, bearing), std::max(span.second, bearing)};
       }
     }
-    view->seen.push_back(seen);
-    spans.push_back(span);
+    seen_spans.emplace_back(seen, span);
   }
-  std::vector<int> order(view->seen.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return view->seen[a].near < view->seen[b].near; });
-  std::vector<Seen> sorted;
+  std::sort(seen_spans.begin(), seen_spans.end(),
+            [](const auto& a, const auto& b) { return a.first.near < b.first.near; });
   view->bins.assign(kBearingBins, {});
-  for (const int i : order) {
-    const auto [low, high] = spans[static_cast<std::size_t>(i)];
+  for (const auto& [seen, span] : seen_spans) {
+    const auto [low, high] = span;
     // One bin of margin each side keeps the rounding of the bearings on the safe side.
     const bool all = high - low >= 4.0;
     const int first = all ? 0 : static_cast<int>(std::floor(low / kBinWidth)) - 1;
     const int last = all ? kBearingBins - 1 : static_cast<int>(std::floor(high / kBinWidth)) + 1;
     for (int b = first; b <= last; ++b) {
       view->bins[static_cast<std::size_t>((b % kBearingBins + kBearingBins) % kBearingBins)].push_back(
-          static_cast<int>(sorted.size()));
+          static_cast<int>(view->seen.size()));
     }
-    sorted.push_back(view->seen[static_cast<std::size_t>(i)]);
+    view->seen.push_back(seen);
   }
-  view->seen = std::move(sorted);
 }
 
 void Raycaster::Intersect(const Seen& seen, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,

@@ -83,6 +83,20 @@ class CliSequence : public ::testing::Test {
   fs::path out_ = dir_ / "out";
 };
 
+// A simulated sequence's ground truth of the base in MIT Stata's format (t_us,x,y,theta, the
+// robot base), its times shifted by `offset_s`.
+void WriteStataGroundTruth(const fs::path& sequence, double offset_s, const fs::path& path) {
+  std::string text = "t_us,x,y,theta\n";
+  for (const StampedPose& p : ReadTumTrajectory(sequence / "groundtruth.txt")) {
+    const Pose2 pose = ToPose2(p.pose);
+    char line[128];
+    std::snprintf(line, sizeof(line), "%.0f,%.6f,%.6f,%.6f\n", (p.timestamp + offset_s) * 1e6, pose.x(), pose.y(),
+                  pose.theta());
+    text += line;
+  }
+  WriteText(path, text);
+}
+
 TEST(CliBag, ABagIsListedRunImportedAndBadOnesExitWithStatusTwo) {
   TempDir dir;
   WriteText(dir / "box.json", testing::kBoxWorldJson);
@@ -109,15 +123,7 @@ TEST(CliBag, ABagIsListedRunImportedAndBadOnesExitWithStatusTwo) {
 
   // Evaluated against ground truth in MIT Stata's format (the robot base, microseconds), and the
   // trajectory written in the camera's frame, as TUM's tools want it.
-  std::string stata = "t_us,x,y,theta\n";
-  for (const StampedPose& p : ReadTumTrajectory(dir / "seq" / "groundtruth.txt")) {
-    const Pose2 pose = ToPose2(p.pose);
-    char line[128];
-    std::snprintf(line, sizeof(line), "%.0f,%.6f,%.6f,%.6f\n", (p.timestamp + 1311868164.0) * 1e6, pose.x(),
-                  pose.y(), pose.theta());
-    stata += line;
-  }
-  WriteText(dir / "box.gt.laser.poses", stata);
+  WriteStataGroundTruth(dir / "seq", 1311868164.0, dir / "box.gt.laser.poses");
   const Outcome evaluated = RunRoomslam("run " + bag.string() + " -o " + (dir / "out_gt").string() + " --detections " +
                                         (dir / "box.detections.txt").string() + " --groundtruth " +
                                         (dir / "box.gt.laser.poses").string() + " --trajectory-frame camera");
@@ -203,20 +209,6 @@ TEST(CliBag, ABagWrittenByAnotherToolMapsAsItsFolder) {
 double Value(const Outcome& outcome, const std::string& key) {
   const std::size_t at = outcome.output.find(key + "=");
   return at == std::string::npos ? std::nan("") : std::atof(outcome.output.c_str() + at + key.size() + 1);
-}
-
-// A simulated sequence's ground truth of the base in MIT Stata's format (t_us,x,y,theta, the
-// robot base), its times shifted by `offset_s`.
-void WriteStataGroundTruth(const fs::path& sequence, double offset_s, const fs::path& path) {
-  std::string text = "t_us,x,y,theta\n";
-  for (const StampedPose& p : ReadTumTrajectory(sequence / "groundtruth.txt")) {
-    const Pose2 pose = ToPose2(p.pose);
-    char line[128];
-    std::snprintf(line, sizeof(line), "%.0f,%.6f,%.6f,%.6f\n", (p.timestamp + offset_s) * 1e6, pose.x(), pose.y(),
-                  pose.theta());
-    text += line;
-  }
-  WriteText(path, text);
 }
 
 // The pioneer's case: a camera 0.6 m up looking 6 degrees down, in a bag whose tf says nothing
