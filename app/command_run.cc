@@ -57,10 +57,11 @@ void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
                 summary.odometry_ate_rmse_m.value_or(0.0));
   }
   if (const auto& e = summary.map_evaluation) {
-    std::printf("map vs world: %d rooms mapped for %d true; worst room overlap %.1f %%; %d objects, "
-                "median error %.3f m, %d duplicates\n",
+    std::printf("map vs world: %d rooms mapped for %d true; worst room overlap %.1f %%; %d objects of the world's "
+                "classes, median error %.3f m, %d duplicates; %d of all %d objects with no true one of their class "
+                "within 0.6 m\n",
                 e->mapped_rooms, e->true_rooms, 100.0 * e->worst_overlap, e->mapped_objects,
-                e->median_object_error_m, e->duplicate_objects);
+                e->median_object_error_m, e->duplicate_objects, e->unmatched_objects, e->all_mapped_objects);
   }
   const std::string out = job.output.string();
   std::printf("floor plan: %s/floorplan.png and %s/floorplan.svg\n", out.c_str(), out.c_str());

@@ -81,7 +81,8 @@ roomslam_layer(io
   PRIVATE ${OpenCV_LIBS} roomslam_rosbag)
 target_include_directories(roomslam_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 roomslam_layer(sim
-  SOURCES sim/raycaster.cc sim/robot_path.cc sim/simulator.cc sim/world_generator.cc
+  SOURCES sim/profile.cc sim/raycaster.cc sim/robot_path.cc sim/sensor_models.cc sim/simulator.cc
+          sim/world_generator.cc
   LAYERS roomslam::io roomslam::types roomslam::common)
 roomslam_layer(eval
   SOURCES eval/map_evaluation.cc eval/trajectory_error.cc

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Simulates each bundled world (10 Hz, default noise, seed 1) at an image size (320x240 unless
-# told), runs RoomSLAM on it and prints the README's accuracy table.
-# Usage: scripts/accuracy_table.sh [WIDTHxHEIGHT] [work folder]
+# Simulates each bundled world (10 Hz, seed 1) at an image size (320x240 unless told) and a
+# simulator profile (default unless told), runs RoomSLAM on it and prints the README's accuracy
+# table.
+# Usage: scripts/accuracy_table.sh [WIDTHxHEIGHT] [work folder] [default|realistic]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bin="$root/build/bin/roomslam"
@@ -9,10 +10,12 @@ size="${1:-320x240}"
 width="${size%x*}"
 height="${size#*x}"
 work="${2:-$(mktemp -d)}"
-echo "| world | frames | path | odometry ATE | RoomSLAM ATE | rooms (true) | worst overlap | objects | median object error | duplicates |"
-echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+profile="${3:-default}"
+echo "| world | frames | path | odometry ATE | RoomSLAM ATE | rooms (true) | worst overlap | objects | median object error | duplicates | no true object within 0.6 m |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for world in demo l_shape ring suite t_junction hall small_rooms; do
-  sim=$("$bin" simulate "$root/assets/worlds/$world.json" -o "$work/$world" --width "$width" --height "$height" --rate 10)
+  sim=$("$bin" simulate "$root/assets/worlds/$world.json" -o "$work/$world" --width "$width" --height "$height" --rate 10 \
+        --profile "$profile")
   out=$("$bin" run "$work/$world" -o "$work/$world-out")
   frames=$(sed -E 's/simulated ([0-9]+) frames \(([0-9.]+) m.*/\1/' <<<"$sim")
   length=$(sed -E 's/simulated ([0-9]+) frames \(([0-9.]+) m.*/\2/' <<<"$sim")
@@ -21,8 +24,10 @@ for world in demo l_shape ring suite t_junction hall small_rooms; do
   map=$(grep 'map vs world' <<<"$out")
   rooms=$(sed -E 's/.*: ([0-9]+) rooms mapped for ([0-9]+) true.*/\1 (\2)/' <<<"$map")
   overlap=$(sed -E 's/.*worst room overlap ([0-9.]+ %).*/\1/' <<<"$map")
-  objects=$(sed -E 's/.*; ([0-9]+) objects, median error ([0-9.]+ m), ([0-9]+) duplicates/\1/' <<<"$map")
-  median=$(sed -E 's/.*; ([0-9]+) objects, median error ([0-9.]+ m), ([0-9]+) duplicates/\2/' <<<"$map")
-  dups=$(sed -E 's/.*; ([0-9]+) objects, median error ([0-9.]+ m), ([0-9]+) duplicates/\3/' <<<"$map")
-  echo "| $world | $frames | $length m | $odo m | $ate m | $rooms | $overlap | $objects | $median | $dups |"
+  pattern='.*; ([0-9]+) objects of the world.s classes, median error ([0-9.]+ m), ([0-9]+) duplicates; ([0-9]+) of all ([0-9]+) objects.*'
+  objects=$(sed -E "s/$pattern/\1/" <<<"$map")
+  median=$(sed -E "s/$pattern/\2/" <<<"$map")
+  dups=$(sed -E "s/$pattern/\3/" <<<"$map")
+  unmatched=$(sed -E "s/$pattern/\4 of \5/" <<<"$map")
+  echo "| $world | $frames | $length m | $odo m | $ate m | $rooms | $overlap | $objects | $median | $dups | $unmatched |"
 done

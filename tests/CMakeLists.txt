@@ -41,7 +41,7 @@ roomslam_add_test(slam_accuracy_test LABEL integration
   SOURCES integration/slam_accuracy_test.cc
   LIBS roomslam::core)
 roomslam_add_test(core_sim_test LABEL core
-  SOURCES core/sim/raycaster_test.cc core/sim/simulator_test.cc
+  SOURCES core/sim/raycaster_test.cc core/sim/sensor_models_test.cc core/sim/simulator_test.cc
   LIBS roomslam::sim)
 roomslam_add_test(core_eval_test LABEL core
   SOURCES core/eval/trajectory_error_test.cc core/eval/map_evaluation_test.cc

@@ -83,15 +83,18 @@ MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eige
   // one true instance within one mapped room.
   std::map<std::pair<int, std::size_t>, int> instances;  // (room, true index) -> count
   std::vector<bool> seen(world.objects.size(), false);
+  e.all_mapped_objects = static_cast<int>(map.objects.size());
   for (const ObjectSnapshot& object : map.objects) {
     const Eigen::Vector2d p = to_world(object.position);
     double best = std::numeric_limits<double>::infinity();
     std::size_t best_index = 0;
     for (std::size_t t = 0; t < world.objects.size(); ++t) {
+      if (world.objects[t].clutter) continue;
       if (ObjectClassKey(world.objects[t].class_name) != ObjectClassKey(object.class_name)) continue;
       const double d = (world.objects[t].position - p).norm();
       if (d < best) best = d, best_index = t;
     }
+    e.unmatched_objects += !(best <= 0.6);
     if (!std::isfinite(best)) continue;  // a class the world does not have
     ++e.mapped_objects;
     e.object_errors_m.push_back(best);
@@ -99,6 +102,8 @@ MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eige
     if (++instances[{object.room, best_index}] > 1) ++e.duplicate_objects;
   }
   e.true_objects_seen = static_cast<int>(std::count(seen.begin(), seen.end(), true));
+  e.true_objects = static_cast<int>(
+      std::count_if(world.objects.begin(), world.objects.end(), [](const WorldObject& o) { return !o.clutter; }));
   if (!e.object_errors_m.empty()) {
     std::vector<double> sorted = e.object_errors_m;
     std::sort(sorted.begin(), sorted.end());

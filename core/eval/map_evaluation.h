@@ -15,10 +15,14 @@ struct MapEvaluation {
   int true_rooms = 0, mapped_rooms = 0;
   double worst_overlap = 0.0;          // largest intersection / smaller area over room pairs
   int overlapping_pairs = 0;           // pairs above 10 %
-  int mapped_objects = 0, true_objects_seen = 0;
+  int mapped_objects = 0, true_objects_seen = 0, true_objects = 0;
   double median_object_error_m = 0.0;  // each mapped object to the nearest true one of its class
   double max_object_error_m = 0.0;
   int duplicate_objects = 0;           // extra mapped objects of one true instance in one room
+  // Mapped objects (of any class, the world's or not) with no true object of their class within
+  // 0.6 m: false detections and people that became objects, or objects placed far off.
+  int unmatched_objects = 0;
+  int all_mapped_objects = 0;
   std::vector<double> object_errors_m;
 };
 
@@ -27,6 +31,7 @@ struct MapEvaluation {
 Eigen::Matrix3d FitMapToWorld(const std::vector<Eigen::Vector2d>& estimate,
                               const std::vector<Eigen::Vector2d>& truth);
 
+// True objects marked clutter are left out: no detector class, nothing to map.
 MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eigen::Matrix3d& map_to_world);
 
 // The area shared by two convex polygons (Sutherland-Hodgman clipping).

@@ -29,8 +29,10 @@ WorldObject ParseObject(const JsonNode& node) {
   WorldObject object;
   const JsonNode class_node = node["class"];
   object.class_name = class_node.String();
-  if (!IsKnownObjectClass(object.class_name)) {
-    class_node.Fail("'" + object.class_name + "' is not a COCO class name (see coco.names)");
+  object.clutter = node.BoolOr("clutter", false);
+  if (!object.clutter && !IsKnownObjectClass(object.class_name)) {
+    class_node.Fail("'" + object.class_name + "' is not a COCO class name (see coco.names; furniture of no "
+                    "detector class is marked \"clutter\": true)");
   }
   object.position = node["position"].Vector2();
   const JsonNode size = node["size"];
@@ -104,10 +106,12 @@ std::string WorldToJson(const World& world) {
   }
   Json objects = Json::array();
   for (const WorldObject& o : world.objects) {
-    objects.push_back({{"class", o.class_name},
-                       {"position", Point(o.position)},
-                       {"size", {o.size.x(), o.size.y(), o.size.z()}},
-                       {"yaw", o.yaw}});
+    Json object = {{"class", o.class_name},
+                   {"position", Point(o.position)},
+                   {"size", {o.size.x(), o.size.y(), o.size.z()}},
+                   {"yaw", o.yaw}};
+    if (o.clutter) object["clutter"] = true;
+    objects.push_back(object);
   }
   Json rooms = Json::array();
   for (const WorldRoom& r : world.rooms) {

@@ -20,6 +20,9 @@ struct WorldObject {
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  // centre of the footprint
   Eigen::Vector3d size = Eigen::Vector3d::Ones();      // width (x), depth (y), height
   double yaw = 0.0;
+  // Furniture of no detector class (a cupboard, stacked cartons): it occludes and returns depth
+  // but is never detected, and the evaluation does not count it. Its class may be any name.
+  bool clutter = false;
 };
 
 struct WorldRoom {

@@ -62,24 +62,30 @@ Raycaster::Raycaster(const World& world, const SensorSetup& sensor)
     p.glass = wall.glass;
     const Eigen::Vector2d along = wall.to - wall.from;
     const Eigen::Vector2d normal(-along.y(), along.x());
+    p.normal = normal.normalized();
     const double light = FaceLight(normal);
     const Shade s = Scale(wall.glass ? kGlassColor : kWallColor, wall.glass ? 1.0 : light);
     p.color[0] = s.r, p.color[1] = s.g, p.color[2] = s.b;
     prisms_.push_back(p);
   }
   for (std::size_t i = 0; i < world.objects.size(); ++i) {
-    const WorldObject& object = world.objects[i];
-    Prism p;
-    p.center = object.position;
-    p.half_extent = 0.5 * object.size.head<2>();
-    const double c = std::cos(object.yaw), s = std::sin(object.yaw);
-    p.world_to_box << c, s, -s, c;
-    p.height = object.size.z();
-    p.object = static_cast<int>(i);
-    const Rgb color = ObjectClassColor(object.class_name);
-    p.color[0] = color.r, p.color[1] = color.g, p.color[2] = color.b;
-    prisms_.push_back(p);
+    prisms_.push_back(BoxPrism(world.objects[i], static_cast<int>(i)));
   }
+  movers_from_ = static_cast<int>(world.objects.size());
+}
+
+Raycaster::Prism Raycaster::BoxPrism(const WorldObject& object, int index) {
+  Prism p;
+  p.center = object.position;
+  p.half_extent = 0.5 * object.size.head<2>();
+  const double c = std::cos(object.yaw), s = std::sin(object.yaw);
+  p.world_to_box << c, s, -s, c;
+  p.height = object.size.z();
+  p.object = index;
+  // Clutter in a muted tone of its own: no class colour to mistake it for.
+  const Rgb color = object.clutter ? Rgb{150, 140, 128} : ObjectClassColor(object.class_name);
+  p.color[0] = color.r, p.color[1] = color.g, p.color[2] = color.b;
+  return p;
 }
 
 namespace {
@@ -108,11 +114,15 @@ struct Raycaster::View {
   std::vector<std::vector<int>> bins;  // indices into `seen`, nearest first
 };
 
-void Raycaster::Prepare(const Eigen::Vector2d& origin, View* view) const {
+void Raycaster::Prepare(const Eigen::Vector2d& origin, const std::vector<Prism>& extra, View* view) const {
   view->seen.clear();
   std::vector<std::pair<Seen, std::pair<double, double>>> seen_spans;  // spans of pseudo-bearing
   std::vector<Eigen::Vector2d> corners;
-  for (const Prism& prism : prisms_) {
+  std::vector<const Prism*> prisms;
+  for (const Prism& prism : prisms_) prisms.push_back(&prism);
+  for (const Prism& prism : extra) prisms.push_back(&prism);
+  for (const Prism* each : prisms) {
+    const Prism& prism = *each;
     Seen seen;
     seen.prism = &prism;
     corners.clear();
@@ -212,7 +222,7 @@ void Raycaster::Intersect(const Seen& seen, const Eigen::Vector3d& origin, const
   }
 }
 
-void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
+void Raycaster::Render(const Pose2& base, RaycastImage* image, const std::vector<WorldObject>& movers) const {
   const CameraIntrinsics& k = sensor_.camera;
   const int width = k.width, height = k.height;
   image->width = width;
@@ -220,13 +230,17 @@ void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
   image->depth.assign(static_cast<std::size_t>(width) * height, 0.0f);
   image->rgb.assign(static_cast<std::size_t>(width) * height * 3, 0);
   image->object.assign(static_cast<std::size_t>(width) * height, -1);
+  image->surface.assign(static_cast<std::size_t>(width) * height, RaycastImage::kNothing);
+  image->incidence.assign(static_cast<std::size_t>(width) * height, 0.0f);
 
   const Eigen::Isometry3d camera = ToIsometry(base) * sensor_.camera_in_base;
   const Eigen::Vector3d origin = camera.translation();
   const Eigen::Vector3d right = camera.rotation().col(0), down = camera.rotation().col(1),
                         forward = camera.rotation().col(2);
+  std::vector<Prism> extra;
+  for (std::size_t i = 0; i < movers.size(); ++i) extra.push_back(BoxPrism(movers[i], movers_from_ + static_cast<int>(i)));
   View view;
-  Prepare(origin.head<2>(), &view);
+  Prepare(origin.head<2>(), extra, &view);
 
   for (int v = 0; v < height; ++v) {
     const Eigen::Vector3d row = forward + ((v - k.cy) / k.fy) * down;
@@ -253,9 +267,12 @@ void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
       const std::size_t pixel = static_cast<std::size_t>(v) * width + u;
       std::uint8_t* rgb = &image->rgb[pixel * 3];
       Shade color{0, 0, 0};
+      const double length = direction.norm();
       if (surface == nullptr) {
         if (!std::isfinite(t_hit)) continue;  // the exact horizon with nothing in the way
         image->depth[pixel] = static_cast<float>(t_hit);
+        image->surface[pixel] = slope < 0.0 ? RaycastImage::kFloor : RaycastImage::kCeiling;
+        image->incidence[pixel] = static_cast<float>(std::fabs(slope) / length);
         if (slope < 0.0) {
           const Eigen::Vector2d floor = origin.head<2>() + t_hit * direction.head<2>();
           const bool dark = (static_cast<long>(std::floor(floor.x() / 0.5)) +
@@ -267,13 +284,19 @@ void Raycaster::Render(const Pose2& base, RaycastImage* image) const {
       } else if (surface->object < 0) {
         const double z = origin.z() + slope * t_hit;
         image->depth[pixel] = surface->glass ? 0.0f : static_cast<float>(t_hit);
+        image->surface[pixel] = RaycastImage::kWall;
+        image->incidence[pixel] = static_cast<float>(std::fabs(surface->normal.dot(direction.head<2>())) / length);
         color = (z < 0.08 && !surface->glass) ? Scale(kSkirtingColor, 1.0) : Scale(surface->color, 1.0);
       } else {
         image->depth[pixel] = static_cast<float>(t_hit);
         image->object[pixel] = surface->object;
+        image->surface[pixel] = RaycastImage::kObject;
         if (hit.top_face) {
+          image->incidence[pixel] = static_cast<float>(std::fabs(slope) / length);
           color = Scale(surface->color, 1.12);
         } else {
+          const Eigen::Vector2d in_box = surface->world_to_box * direction.head<2>();
+          image->incidence[pixel] = static_cast<float>(std::fabs(in_box[hit.entry_axis]) / length);
           Eigen::Vector2d normal = Eigen::Vector2d::Zero();
           normal[hit.entry_axis] = 1.0;
           color = Scale(surface->color, FaceLight(surface->world_to_box.transpose() * normal));

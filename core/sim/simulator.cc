@@ -16,16 +16,15 @@
 #include "core/io/tum_trajectory.h"
 #include "core/sim/raycaster.h"
 #include "core/sim/robot_path.h"
+#include "core/sim/sensor_models.h"
 
 namespace roomslam {
 namespace {
 
 namespace fs = std::filesystem;
 
-// Independent random streams, so that changing one noise scale leaves the others' draws alone.
-constexpr std::uint64_t kOdometryStream = 0x6f646f6dULL;
+// The depth noise's random stream; the other models keep theirs in sensor_models.cc.
 constexpr std::uint64_t kDepthStream = 0x64657074ULL;
-constexpr std::uint64_t kDetectionStream = 0x64657465ULL;
 
 bool LooksLikeSequence(const fs::path& folder) {
   return fs::exists(folder / "sequence.json") || fs::exists(folder / "rgb.txt") ||
@@ -58,65 +57,12 @@ SensorSetup SimulatedSensor(const SimulatorOptions& options) {
   return sensor;
 }
 
-void AddDepthNoise(const RaycastImage& truth, double scale, double depth_factor, Random* random,
-                   DepthImage* depth) {
-  depth->width = truth.width;
-  depth->height = truth.height;
-  depth->pixels.resize(truth.depth.size());
-  for (std::size_t i = 0; i < truth.depth.size(); ++i) {
-    const double z = truth.depth[i];
-    if (z <= 0.0f) {
-      depth->pixels[i] = 0;
-      continue;
-    }
-    const double noisy = scale > 0.0 ? z + random->Gaussian(scale * DepthNoiseSigma(z)) : z;
-    depth->pixels[i] = QuantizeDepth(noisy, depth_factor);
-  }
-}
-
-// The boxes of the objects visible in the frame: the extent of each object's visible pixels,
-// corners jittered, about 5 % missed.
-std::vector<Detection> DetectObjects(const World& world, const RaycastImage& image,
-                                     const SimulatorOptions& options, Random* random) {
-  struct Extent {
-    int count = 0, u0 = 1 << 30, v0 = 1 << 30, u1 = -1, v1 = -1;
-  };
-  std::vector<Extent> extents(world.objects.size());
-  for (int v = 0; v < image.height; ++v) {
-    for (int u = 0; u < image.width; ++u) {
-      const int object = image.object[static_cast<std::size_t>(v) * image.width + u];
-      if (object < 0) continue;
-      Extent& e = extents[object];
-      ++e.count;
-      e.u0 = std::min(e.u0, u), e.v0 = std::min(e.v0, v);
-      e.u1 = std::max(e.u1, u), e.v1 = std::max(e.v1, v);
-    }
-  }
-  const int min_pixels = std::max(40, static_cast<int>(0.0015 * image.width * image.height));
-  const double jitter = 4.0 * image.width / 640.0 * options.detection_noise;
-  std::vector<Detection> detections;
-  for (std::size_t i = 0; i < extents.size(); ++i) {
-    const Extent& e = extents[i];
-    if (e.count < min_pixels) continue;
-    const bool missed = random->Uniform() < 0.05 * std::min(1.0, options.detection_noise);
-    const double score = random->Uniform(0.55, 0.99);
-    double box[4] = {e.u0 - 0.5, e.v0 - 0.5, e.u1 + 0.5, e.v1 + 0.5};
-    for (double& corner : box) corner += random->Gaussian(jitter);
-    if (missed) continue;
-    Detection d;
-    d.class_name = world.objects[i].class_name;
-    d.score = score;
-    d.x_min = std::clamp(std::min(box[0], box[2]), 0.0, image.width - 1.0);
-    d.x_max = std::clamp(std::max(box[0], box[2]), 0.0, image.width - 1.0);
-    d.y_min = std::clamp(std::min(box[1], box[3]), 0.0, image.height - 1.0);
-    d.y_max = std::clamp(std::max(box[1], box[3]), 0.0, image.height - 1.0);
-    detections.push_back(d);
-  }
-  return detections;
-}
-
-std::string SimulatorSettingsJson(const World& world, const SimulatorOptions& options) {
-  const nlohmann::json settings = {
+std::string SimulatorSettingsJson(const World& world, const SimulatorOptions& options,
+                                  const SimulatedOdometry& odometry, int clutter) {
+  nlohmann::json profile = {{"name", options.profile.name}};
+  SimulatorProfile copy = options.profile;
+  for (const ProfileParameter& parameter : ProfileParameters()) profile[parameter.name] = *parameter.field(&copy);
+  nlohmann::json settings = {
       {"simulator",
        {{"world", world.name},
         {"seed", options.seed},
@@ -125,17 +71,32 @@ std::string SimulatorSettingsJson(const World& world, const SimulatorOptions& op
         {"turn_rate_rad_per_s", options.turn_rate_rad_per_s},
         {"odometry_noise", options.odometry_noise},
         {"depth_noise", options.depth_noise},
-        {"detection_noise", options.detection_noise}}}};
+        {"detection_noise", options.detection_noise},
+        {"profile", profile},
+        {"drawn",
+         {{"odometry.wheel_radius_error", odometry.wheel_radius_error},
+          {"odometry.wheelbase_error", odometry.wheelbase_error},
+          {"odometry.time_offset_s", odometry.time_offset_s},
+          {"odometry.slip_bursts", odometry.slip_bursts},
+          {"scene.clutter_boxes", clutter}}}}}};
   return settings.dump();
 }
 
 }  // namespace
+
+void SimulatorOptions::UseProfile(const SimulatorProfile& p) {
+  profile = p;
+  camera_height_m = p.camera.height_m;
+  camera_pitch_deg = p.camera.pitch_deg;
+  camera_roll_deg = p.camera.roll_deg;
+}
 
 bool SimulatorOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& message) {
     if (error) *error = message;
     return false;
   };
+  if (!profile.IsValid(error)) return false;
   if (!(rate_hz > 0.0 && rate_hz <= 1000.0)) return fail("--rate must be in (0, 1000] Hz");
   if (!(speed_m_per_s > 0.0 && speed_m_per_s <= 10.0)) return fail("--speed must be in (0, 10] m/s");
   if (!(turn_rate_rad_per_s > 0.0 && turn_rate_rad_per_s <= 10.0)) {
@@ -165,7 +126,7 @@ Pose2 NoisyOdometryStep(const Pose2& true_step, double scale, Random* random) {
                true_step.theta() + random->Gaussian(sigma_r) + bias);
 }
 
-double DepthNoiseSigma(double z) { return 0.0012 + 0.0019 * (z - 0.4) * (z - 0.4); }
+double DepthNoiseSigma(double z) { return DepthNoiseSigma(z, DepthModel{}); }
 
 std::uint16_t QuantizeDepth(double z, double depth_factor) {
   if (!(z >= kMinDepthM && z <= kMaxDepthM)) return 0;
@@ -180,39 +141,45 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   const auto start = std::chrono::steady_clock::now();
 
   const SensorSetup sensor = SimulatedSensor(options);
-  const Raycaster raycaster(world, sensor);
-  const std::vector<Pose2> truth = SampleRobotPath(
-      world.path, {options.speed_m_per_s, options.turn_rate_rad_per_s, options.rate_hz});
+  const SimulatorProfile& profile = options.profile;
+  World scene = world;  // with the profile's clutter
+  SimulationSummary summary;
+  summary.clutter = AddClutter(profile.scene, options.seed, &scene);
+  const Raycaster raycaster(scene, sensor);
+  const RobotMotion motion{options.speed_m_per_s, options.turn_rate_rad_per_s, options.rate_hz};
+  const RobotPath robot(world.path, motion);
+  const std::vector<Pose2> truth = SampleRobotPath(world.path, motion);
+  std::vector<double> times;
+  for (std::size_t i = 0; i < truth.size(); ++i) times.push_back(static_cast<double>(i) / options.rate_hz);
+  const SimulatedOdometry odometry =
+      SimulateOdometry(robot, truth, times, profile.odometry, options.odometry_noise, options.seed);
+  const Crowd crowd(profile.scene, world.path, options.seed);
+  DetectionSimulator detector(profile.detections, options.detection_noise, sensor.camera.fx, options.seed);
 
   StagingFolder staging(output);
   fs::create_directories(staging.path() / "rgb");
   fs::create_directories(staging.path() / "depth");
-  Random odometry_random(options.seed ^ kOdometryStream);
   Random depth_random(options.seed ^ kDepthStream);
-  Random detection_random(options.seed ^ kDetectionStream);
 
   std::string rgb_txt = "# color images\n# simulated by roomslam from world '" + world.name +
                         "'\n# timestamp filename\n";
   std::string depth_txt = "# depth maps\n# simulated by roomslam from world '" + world.name +
                           "'\n# timestamp filename\n";
   std::string detections_txt = "# timestamp class score x_min y_min x_max y_max\n";
-  std::vector<StampedPose> groundtruth, odometry;
-  SimulationSummary summary;
+  std::vector<StampedPose> groundtruth;
   RaycastImage image;
   DepthImage depth;
   ColorImage color;
-  Pose2 odometry_pose = truth.front();
+  std::vector<const WorldObject*> objects;
   Progress progress("simulate " + world.name, static_cast<long>(truth.size()));
   for (std::size_t i = 0; i < truth.size(); ++i) {
-    const double t = static_cast<double>(i) / options.rate_hz;
+    const double t = times[i];
     const std::string stamp = FormatTimestamp(t);
-    if (i > 0) {
-      const Pose2 step = truth[i - 1].inverse() * truth[i];
-      odometry_pose = odometry_pose * NoisyOdometryStep(step, options.odometry_noise, &odometry_random);
-      summary.path_length_m += step.translation().norm();
-    }
-    raycaster.Render(truth[i], &image);
-    AddDepthNoise(image, options.depth_noise, sensor.camera.depth_factor, &depth_random, &depth);
+    if (i > 0) summary.path_length_m += (truth[i - 1].inverse() * truth[i]).translation().norm();
+    const std::vector<WorldObject> people = crowd.At(t);
+    raycaster.Render(truth[i], &image, people);
+    SenseDepth(image, profile.depth, options.depth_noise, sensor.camera.fx, sensor.camera.depth_factor,
+               &depth_random, &depth);
     color.width = image.width;
     color.height = image.height;
     color.rgb = image.rgb;
@@ -221,8 +188,10 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
     rgb_txt += stamp + " rgb/" + stamp + ".png\n";
     depth_txt += stamp + " depth/" + stamp + ".png\n";
     groundtruth.push_back({t, ToIsometry(truth[i])});
-    odometry.push_back({t, ToIsometry(odometry_pose)});
-    for (const Detection& d : DetectObjects(world, image, options, &detection_random)) {
+    objects.clear();
+    for (const WorldObject& o : scene.objects) objects.push_back(&o);
+    for (const WorldObject& o : people) objects.push_back(&o);
+    for (const Detection& d : detector.Detect(objects, image)) {
       detections_txt += FormatDetectionLine({t, d});
       ++summary.detections;
     }
@@ -235,10 +204,11 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   WriteFileAtomically(staging.path() / "detections.txt", detections_txt);
   WriteTumTrajectory(staging.path() / "groundtruth.txt", groundtruth,
                      {"ground truth of the robot base (planar), simulated", "timestamp tx ty tz qx qy qz qw"});
-  WriteTumTrajectory(staging.path() / "odometry.txt", odometry,
+  WriteTumTrajectory(staging.path() / "odometry.txt", odometry.poses,
                      {"wheel odometry of the robot base (planar), simulated", "timestamp tx ty tz qx qy qz qw"});
-  WriteFileAtomically(staging.path() / "world.json", WorldToJson(world));
-  WriteSensorSetup(staging.path() / "sequence.json", sensor, SimulatorSettingsJson(world, options));
+  WriteFileAtomically(staging.path() / "world.json", WorldToJson(scene));
+  WriteSensorSetup(staging.path() / "sequence.json", sensor,
+                   SimulatorSettingsJson(world, options, odometry, summary.clutter));
 
   CheckReplaceable(output);
   staging.MoveTo(output);

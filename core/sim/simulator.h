@@ -7,6 +7,7 @@
 #include "core/common/pose2.h"
 #include "core/common/random.h"
 #include "core/io/world.h"
+#include "core/sim/profile.h"
 
 namespace roomslam {
 
@@ -25,6 +26,9 @@ struct SimulatorOptions {
   // positive = its right side down (about the forward axis, as ROS's camera_link).
   double camera_forward_m = 0.1, camera_height_m = 1.0;
   double camera_pitch_deg = 0.0, camera_roll_deg = 0.0;
+  // The sensor and scene models; UseProfile also takes the profile's camera mounting.
+  SimulatorProfile profile;
+  void UseProfile(const SimulatorProfile& p);
 
   // Names the first bad option in `error`, as Ceres' option structs do.
   bool IsValid(std::string* error) const;
@@ -34,7 +38,8 @@ struct SimulatorOptions {
 // Odometry, per step of length d and turn a: translation sigma 0.02 d on each axis, rotation
 // sigma 0.05 |a| + 0.01 d, plus a constant heading bias of 0.005 rad per metre driven.
 Pose2 NoisyOdometryStep(const Pose2& true_step, double scale, Random* random);
-// Kinect-style axial depth noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 metres.
+// Kinect-style axial depth noise sigma(z) = 0.0012 + 0.0019 (z - 0.4)^2 metres (the default
+// profile's; sensor_models.h has every profile's).
 double DepthNoiseSigma(double z);
 inline constexpr double kMinDepthM = 0.5, kMaxDepthM = 4.5;
 // Depth value stored for a true depth z (noise added by the caller): 0 outside the range.
@@ -43,6 +48,7 @@ std::uint16_t QuantizeDepth(double z, double depth_factor);
 struct SimulationSummary {
   int frames = 0;
   int detections = 0;
+  int clutter = 0;  // boxes of no detector class the profile added
   double path_length_m = 0.0;
   double seconds = 0.0;
 };

@@ -70,6 +70,48 @@ TEST(Cli, BadWorldFilesExitWithStatusTwoAndNameTheProblem) {
   EXPECT_EQ(option.status, 2);
 }
 
+// The realistic profile from the command line: its camera, its clock, its parameters, and the
+// docs' table of them as the program prints it.
+TEST(Cli, SimulateTakesAProfileAndItsParameters) {
+  TempDir dir;
+  WriteText(dir / "box.json", testing::kBoxWorldJson);
+  const std::string simulate = "simulate " + (dir / "box.json").string() + " --width 96 --height 72 --rate 3 -o ";
+  const Outcome real = RunRoomslam(simulate + (dir / "real").string() + " --profile realistic");
+  ASSERT_EQ(real.status, 0) << real.output;
+  EXPECT_TRUE(Contains(real, "at profile realistic")) << real.output;
+  const SensorSetup sensor = ReadSensorSetup(dir / "real" / "sequence.json");
+  EXPECT_NEAR(sensor.camera_in_base.translation().z(), 0.6, 1e-9);
+  const std::vector<StampedPose> odometry = ReadTumTrajectory(dir / "real" / "odometry.txt");
+  ASSERT_GT(odometry.size(), 10u);
+  EXPECT_NEAR(odometry[1].timestamp - odometry[0].timestamp, 0.1, 1e-5);  // 10 Hz under a 3 Hz camera
+
+  const Outcome set = RunRoomslam(simulate + (dir / "set").string() +
+                                  " --profile realistic --profile-set scene.people=0,odometry.rate_hz=0 --camera-height 0.8");
+  ASSERT_EQ(set.status, 0) << set.output;
+  EXPECT_NEAR(ReadSensorSetup(dir / "set" / "sequence.json").camera_in_base.translation().z(), 0.8, 1e-9);
+  const std::vector<StampedPose> at_frames = ReadTumTrajectory(dir / "set" / "odometry.txt");
+  ASSERT_GT(at_frames.size(), 2u);
+  EXPECT_NEAR(at_frames[1].timestamp - at_frames[0].timestamp, 1.0 / 3.0, 1e-5);
+
+  for (const auto& [arguments, message] :
+       {std::pair{" --profile kind", "unknown profile 'kind'"},
+        std::pair{" --profile-set depth.bogus=1", "unknown parameter 'depth.bogus'"},
+        std::pair{" --profile-set depth.baseline_m=x", "'x' is not a number"},
+        std::pair{" --profile-set detections.miss_rate=3", "detections.miss_rate must be in"}}) {
+    const Outcome bad = RunRoomslam(simulate + (dir / "bad").string() + arguments);
+    EXPECT_EQ(bad.status, 2) << arguments;
+    EXPECT_TRUE(Contains(bad, message)) << bad.output;
+    EXPECT_FALSE(fs::exists(dir / "bad"));
+  }
+
+  const Outcome table = RunRoomslam("simulate --profile-parameters");
+  ASSERT_EQ(table.status, 0);
+  EXPECT_TRUE(Contains(table, "| `detections.false_per_frame` | 0 | 0.4 |")) << table.output;
+  const std::string docs = testing::ReadText(fs::path(ROOMSLAM_SOURCE_DIR) / "docs" / "formats.md");
+  EXPECT_NE(docs.find(table.output), std::string::npos)
+      << "docs/formats.md must hold the table `roomslam simulate --profile-parameters` prints";
+}
+
 class CliSequence : public ::testing::Test {
  protected:
   void SetUp() override {

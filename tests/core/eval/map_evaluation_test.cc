@@ -44,6 +44,21 @@ TEST(MapEvaluation, CountsOverlapsErrorsAndDuplicates) {
   EXPECT_NEAR(e.max_object_error_m, 0.4, 1e-12);
 }
 
+TEST(MapEvaluation, CountsObjectsWithNoTrueOneOfTheirClassNearAndLeavesClutterOut) {
+  World world;
+  world.objects = {{"chair", {1, 1}, {0.5, 0.5, 0.9}, 0}, {"cupboard", {3, 1}, {1, 0.5, 1.8}, 0, true}};
+  MapSnapshot map;
+  map.objects = {{0, "chair", {1.5, 1.0}, 0, 3},    // 0.5 m off: matched
+                 {1, "chair", {2.0, 1.0}, 0, 3},    // 1 m off: unmatched, though its class is the world's
+                 {2, "person", {1.0, 1.0}, 0, 3},   // a class the world does not have
+                 {3, "cupboard", {3.0, 1.0}, 0, 3}};  // clutter is nothing to map
+  const MapEvaluation e = EvaluateMap(map, world, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(e.all_mapped_objects, 4);
+  EXPECT_EQ(e.mapped_objects, 2);
+  EXPECT_EQ(e.unmatched_objects, 3);
+  EXPECT_EQ(e.true_objects, 1);
+}
+
 TEST(MapEvaluation, FitsTheMapFrameOntoTheWorld) {
   const Eigen::Rotation2Dd rotation(0.4);
   const Eigen::Vector2d shift(3, -1);

@@ -41,6 +41,21 @@ TEST(World, RoundTripsThroughJson) {
   EXPECT_EQ(WorldToJson(again), WorldToJson(world));
 }
 
+TEST(World, ClutterTakesAnyClassNameAndRoundTrips) {
+  const World world = ParseWorld(R"({"format": "roomslam-world/1", "walls": [],
+      "objects": [{"class": "cupboard", "clutter": true, "position": [1, 2], "size": [1, 0.5, 1.8]},
+                  {"class": "chair", "position": [0, 0], "size": [0.5, 0.5, 0.9]}],
+      "path": [[0, 0], [1, 0]]})",
+                                 "w.json");
+  ASSERT_EQ(world.objects.size(), 2u);
+  EXPECT_TRUE(world.objects[0].clutter);
+  EXPECT_FALSE(world.objects[1].clutter);
+  const World again = ParseWorld(WorldToJson(world), "copy.json");
+  EXPECT_TRUE(again.objects[0].clutter);
+  EXPECT_EQ(again.objects[0].class_name, "cupboard");
+  EXPECT_FALSE(again.objects[1].clutter);
+}
+
 TEST(World, NamesTheKeyOfEveryMistake) {
   ExpectError("{", {"w.json", "not valid JSON", "line 1"});
   ExpectError(R"({"format": "roomslam-world/2", "walls": [], "path": [[0,0],[1,0]]})",
@@ -55,7 +70,11 @@ TEST(World, NamesTheKeyOfEveryMistake) {
   ExpectError(R"({"format": "roomslam-world/1", "walls": [],
                   "objects": [{"class": "spaceship", "position": [0,0], "size": [1,1,1]}],
                   "path": [[0,0],[1,0]]})",
-              {"'objects[0].class'", "spaceship", "COCO"});
+              {"'objects[0].class'", "spaceship", "COCO", "clutter"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [],
+                  "objects": [{"class": "cupboard", "clutter": "yes", "position": [0,0], "size": [1,1,1]}],
+                  "path": [[0,0],[1,0]]})",
+              {"'objects[0].clutter'"});
   ExpectError(R"({"format": "roomslam-world/1", "walls": [], "path": [[0,0]]})",
               {"'path'", "at least 2"});
   ExpectError(R"({"format": "roomslam-world/1", "walls": [], "path": [[0,0],[0,0]]})",
