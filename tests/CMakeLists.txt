@@ -40,6 +40,9 @@ target_include_directories(core_frontend_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS}
 roomslam_add_test(slam_accuracy_test LABEL integration
   SOURCES integration/slam_accuracy_test.cc
   LIBS roomslam::core)
+roomslam_add_test(profile_accuracy_test LABEL integration
+  SOURCES integration/profile_accuracy_test.cc
+  LIBS roomslam::core)
 roomslam_add_test(core_sim_test LABEL core
   SOURCES core/sim/raycaster_test.cc core/sim/sensor_models_test.cc core/sim/simulator_test.cc
   LIBS roomslam::sim)

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <string>
+
+#include "core/common/object_class.h"
 
 #include "core/frontend/internal/organized_cloud.h"
 
@@ -28,16 +32,31 @@ double Overlap(const Detection& a, const Detection& b) {
   return w > 0.0 && h > 0.0 && area > 0.0 ? w * h / area : 0.0;
 }
 
+// The class keys of a comma-separated list of class names.
+std::set<std::string> ClassKeys(const std::string& list) {
+  std::set<std::string> keys;
+  std::size_t start = 0;
+  while (start <= list.size()) {
+    const std::size_t comma = std::min(list.find(',', start), list.size());
+    const std::string key = ObjectClassKey(list.substr(start, comma - start));
+    if (!key.empty()) keys.insert(key);
+    start = comma + 1;
+  }
+  return keys;
+}
+
 }  // namespace
 
 struct FrontEnd::Impl {
-  Impl(const FrontEndOptions& o, const SensorSetup& s) : options(o), sensor(s), builder(s, o.cloud) {}
+  Impl(const FrontEndOptions& o, const SensorSetup& s)
+      : options(o), sensor(s), builder(s, o.cloud), ignored(ClassKeys(o.objects.ignore_classes)) {}
 
   FrontEndOptions options;
   SensorSetup sensor;
   frontend_internal::CloudBuilder builder;
   frontend_internal::Frame frame;
   std::vector<std::uint8_t> mask;
+  std::set<std::string> ignored;  // class keys that are never map objects
 };
 
 FrontEnd::FrontEnd(const FrontEndOptions& options, const SensorSetup& sensor)
@@ -79,6 +98,7 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
   }
   std::vector<frontend_internal::ObjectCandidate> candidates;
   for (const Detection& d : detections) {
+    if (s.ignored.count(ObjectClassKey(d.class_name))) continue;  // it occludes, though (others below)
     std::vector<const Detection*> others;
     for (const Detection& o : detections) {
       if (&o != &d && o.score >= s.options.objects.min_score) others.push_back(&o);

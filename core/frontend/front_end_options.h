@@ -55,6 +55,9 @@ struct ObjectMeasurementOptions {       // paper, Section III-C
   double sample_spacing_deg = 0.44;     // the box is read on a grid of this spacing (2 px at 320x240)
   double wall_exclusion_m = 0.1;        // points this close to a wall seen in the frame are not
                                         // the object's (not in the paper)
+  // Classes that move (comma-separated, any spelling): their boxes still mask walls and occlude
+  // other objects, but they are not measured as map objects. Not in the paper.
+  std::string ignore_classes = "person";
 };
 
 enum class DetectorType { kFile, kYolo, kNone };

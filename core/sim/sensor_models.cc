@@ -35,12 +35,15 @@ double EdgeJump(double z) { return 0.04 + 0.02 * z; }
 
 // Unit-variance noise shared by neighbouring pixels: Gaussian values on a grid of `spacing`
 // pixels, interpolated bilinearly and rescaled to unit variance at every pixel.
-std::vector<double> SharedNoise(int width, int height, double spacing, Random* random) {
+void SharedNoise(int width, int height, double spacing, Random* random, std::vector<double>* nodes_out,
+                 std::vector<double>* noise_out) {
   const int nx = static_cast<int>(std::ceil((width - 1) / spacing)) + 2;
   const int ny = static_cast<int>(std::ceil((height - 1) / spacing)) + 2;
-  std::vector<double> nodes(static_cast<std::size_t>(nx) * ny);
+  std::vector<double>& nodes = *nodes_out;
+  nodes.resize(static_cast<std::size_t>(nx) * ny);
   for (double& node : nodes) node = random->Gaussian(1.0);
-  std::vector<double> noise(static_cast<std::size_t>(width) * height);
+  std::vector<double>& noise = *noise_out;
+  noise.resize(static_cast<std::size_t>(width) * height);
   for (int v = 0; v < height; ++v) {
     const double gy = v / spacing;
     const int j = static_cast<int>(gy);
@@ -55,7 +58,6 @@ std::vector<double> SharedNoise(int width, int height, double spacing, Random* r
       noise[static_cast<std::size_t>(v) * width + u] = value / std::sqrt(wx * wy);
     }
   }
-  return noise;
 }
 
 std::uint16_t Store(double z, const DepthModel& model, double depth_factor) {
@@ -70,10 +72,13 @@ double DepthNoiseSigma(double z, const DepthModel& model) {
 }
 
 void SenseDepth(const RaycastImage& truth, const DepthModel& model, double scale, double fx,
-                double depth_factor, Random* random, DepthImage* depth) {
+                double depth_factor, Random* random, DepthImage* depth, DepthScratch* scratch) {
+  DepthScratch local;
+  DepthScratch& buffers = scratch ? *scratch : local;
   const int width = truth.width, height = truth.height;
   const std::size_t n = truth.depth.size();
-  std::vector<double> z(truth.depth.begin(), truth.depth.end());
+  std::vector<double>& z = buffers.z;
+  z.assign(truth.depth.begin(), truth.depth.end());
   auto at = [&](int u, int v) -> double { return truth.depth[static_cast<std::size_t>(v) * width + u]; };
 
   // Flying pixels: an edge pixel reads somewhere between its own surface and its neighbour's.
@@ -119,9 +124,11 @@ void SenseDepth(const RaycastImage& truth, const DepthModel& model, double scale
   }
   if (scale > 0.0) {
     const double shared = model.correlated_fraction;
-    const std::vector<double> field =
-        shared > 0.0 ? SharedNoise(width, height, std::max(1.0, model.correlation_px * width / 640.0), random)
-                     : std::vector<double>();
+    if (shared > 0.0) {
+      SharedNoise(width, height, std::max(1.0, model.correlation_px * width / 640.0), random, &buffers.nodes,
+                  &buffers.noise);
+    }
+    const std::vector<double>& field = buffers.noise;
     for (std::size_t i = 0; i < n; ++i) {
       if (z[i] <= 0.0) continue;
       const double sigma = scale * DepthNoiseSigma(z[i], model);

@@ -26,8 +26,12 @@ double DepthNoiseSigma(double z, const DepthModel& model);
 // sigma, partly shared between neighbours), 1/z quantisation, shadows and flying pixels at depth
 // edges, no reading at grazing angles, out of range or in dropout blobs; stored with
 // `depth_factor`.
+// `scratch`, when given, keeps the working buffers from frame to frame.
+struct DepthScratch {
+  std::vector<double> z, nodes, noise;
+};
 void SenseDepth(const RaycastImage& truth, const DepthModel& model, double scale, double fx,
-                double depth_factor, Random* random, DepthImage* depth);
+                double depth_factor, Random* random, DepthImage* depth, DepthScratch* scratch = nullptr);
 
 // Boxes of the objects in view (the extent of their visible pixels), jittered, missed for runs of
 // frames, sometimes given a confusable class, among false boxes on walls and furniture.

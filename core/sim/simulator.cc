@@ -160,6 +160,7 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   fs::create_directories(staging.path() / "rgb");
   fs::create_directories(staging.path() / "depth");
   Random depth_random(options.seed ^ kDepthStream);
+  DepthScratch depth_scratch;
 
   std::string rgb_txt = "# color images\n# simulated by roomslam from world '" + world.name +
                         "'\n# timestamp filename\n";
@@ -179,7 +180,7 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
     const std::vector<WorldObject> people = crowd.At(t);
     raycaster.Render(truth[i], &image, people);
     SenseDepth(image, profile.depth, options.depth_noise, sensor.camera.fx, sensor.camera.depth_factor,
-               &depth_random, &depth);
+               &depth_random, &depth, &depth_scratch);
     color.width = image.width;
     color.height = image.height;
     color.rgb = image.rgb;

@@ -40,15 +40,18 @@ double SquaredMahalanobis(const Object& object, const Pose2& robot,
 }
 
 std::optional<int> AssociateObject(const SlamMap& map, const Room& room, const Pose2& robot,
-                                   const ObjectMeasurement& measurement, double chi2) {
+                                   const ObjectMeasurement& measurement, double chi2, double cross_class_m) {
   const std::string key = ObjectClassKey(measurement.class_name);
   std::optional<int> best;
-  double best_distance = chi2;
+  double best_cost = 2.0 * chi2;  // another class costs chi2 more: its own class always wins
   for (const int id : room.objects) {
     const Object& object = map.objects[id];
-    if (object.class_key != key) continue;
+    const bool same = object.class_key == key;
+    if (!same && !((robot * measurement.position - object.position).norm() < cross_class_m)) continue;
     const double d2 = SquaredMahalanobis(object, robot, measurement);
-    if (d2 < best_distance) best_distance = d2, best = id;
+    if (d2 >= chi2) continue;
+    const double cost = d2 + (same ? 0.0 : chi2);
+    if (cost < best_cost) best_cost = cost, best = id;
   }
   return best;
 }

@@ -22,10 +22,13 @@ struct WallGates {
 std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pose2& robot,
                                  const WallMeasurement& measurement, const WallGates& gates);
 
-// The object a measurement belongs to: same class, squared Mahalanobis distance (eq. 4) with
-// S = R^-1 Sigma_o R^-T + Q (eq. 5, Q the rigid-body covariance) under `chi2`, the smallest.
+// The object a measurement belongs to: squared Mahalanobis distance (eq. 4) with
+// S = R^-1 Sigma_o R^-T + Q (eq. 5, Q the rigid-body covariance) under `chi2`, the smallest, of
+// the measurement's class; failing one of its class, the nearest of another class whose centre
+// is also within `cross_class_m` of the measured one (two objects cannot stand in one place;
+// 0: the paper's same-class association).
 std::optional<int> AssociateObject(const SlamMap& map, const Room& room, const Pose2& robot,
-                                   const ObjectMeasurement& measurement, double chi2);
+                                   const ObjectMeasurement& measurement, double chi2, double cross_class_m = 0.0);
 
 // Eq. (4)-(5) for one pair, for tests and diagnostics.
 double SquaredMahalanobis(const Object& object, const Pose2& robot, const ObjectMeasurement& measurement);

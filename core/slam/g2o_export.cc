@@ -62,7 +62,7 @@ std::string GraphToG2o(const SlamMap& map, const GraphOptions& options) {
            wall.line.rho);
   }
   for (const Object& object : map.objects) {
-    if (object.room < 0) continue;
+    if (!map.Confirmed(object)) continue;
     Append(&out, "VERTEX_XY %d %.17g %.17g\n", object_base + object.id, object.position.x(), object.position.y());
   }
   if (poses > 0) Append(&out, "FIX %d\n", 0);
@@ -83,8 +83,8 @@ std::string GraphToG2o(const SlamMap& map, const GraphOptions& options) {
              wall_theta_information, wall_rho_information);
     }
     for (const ObjectObservation& o : kf.objects) {
-      if (map.objects[o.object].room < 0) continue;
-      const Eigen::Matrix2d information = o.covariance.inverse();
+      if (!map.Confirmed(map.objects[o.object])) continue;
+      const Eigen::Matrix2d information = map.ObservationCovariance(kf, o).inverse();
       Append(&out, "EDGE_SE2_XY %d %d %.17g %.17g %.17g %.17g %.17g\n", kf.id, object_base + o.object,
              o.position.x(), o.position.y(), information(0, 0), information(0, 1), information(1, 1));
     }

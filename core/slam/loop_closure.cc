@@ -26,7 +26,9 @@ double RoomSlam::Impl::CloseLoop(const PendingLoop& loop) {
   for (int k = loop.start_keyframe; k < static_cast<int>(map.keyframes.size()); ++k) {
     selection.keyframes.push_back(k);
     for (const auto& o : map.keyframes[k].walls) walls.insert(o.wall);
-    for (const auto& o : map.keyframes[k].objects) objects.insert(o.object);
+    for (const auto& o : map.keyframes[k].objects) {
+      if (Confirmed(o.object)) objects.insert(o.object);
+    }
   }
   selection.walls.assign(walls.begin(), walls.end());
   selection.objects.assign(objects.begin(), objects.end());

@@ -127,7 +127,7 @@ int GraphJob::Data::AddObservations(const SlamMap& map, int k, const std::unorde
   }
   for (const ObjectObservation& o : kf.objects) {
     if (!selected_objects.count(o.object)) continue;
-    problem.AddResidualBlock(backend::ObjectResidual::Create(o.position, o.covariance),
+    problem.AddResidualBlock(backend::ObjectResidual::Create(o.position, map.ObservationCovariance(kf, o)),
                              new ceres::HuberLoss(huber_delta), PoseBlock(map, k), ObjectBlock(map, o.object));
     ++edges;
   }
@@ -259,15 +259,15 @@ GraphFit EvaluateWholeGraph(const SlamMap& map, const GraphOptions& options) {
     }
     for (const ObjectObservation& o : kf.objects) {
       const Object& object = map.objects[o.object];
-      if (object.room < 0) continue;
+      if (!map.Confirmed(object)) continue;
       double r[2];
-      backend::ObjectResidual(o.position, o.covariance)(pose.data(), object.position.data(), r);
+      backend::ObjectResidual(o.position, map.ObservationCovariance(kf, o))(pose.data(), object.position.data(), r);
       add(r, 2);
     }
   }
   int walls = 0, objects = 0;
   for (const Wall& wall : map.walls) walls += wall.real;
-  for (const Object& object : map.objects) objects += object.room >= 0;
+  for (const Object& object : map.objects) objects += map.Confirmed(object);
   fit.parameters = 3 * std::max(0, static_cast<int>(map.keyframes.size()) - 1) + 2 * walls + 2 * objects;
   return fit;
 }

@@ -23,7 +23,9 @@ GraphSelection RoomSlam::Impl::RoomSelection(int room_id) const {
   for (const int w : room.walls) {
     if (map.walls[w].real) selection.walls.push_back(w);
   }
-  selection.objects = room.objects;
+  for (const int o : room.objects) {
+    if (Confirmed(o)) selection.objects.push_back(o);
+  }
   return selection;
 }
 
@@ -35,7 +37,7 @@ GraphSelection RoomSlam::Impl::GlobalSelection() const {
     if (wall.real) selection.walls.push_back(wall.id);
   }
   for (const Object& object : map.objects) {
-    if (object.room >= 0) selection.objects.push_back(object.id);
+    if (object.room >= 0 && Confirmed(object.id)) selection.objects.push_back(object.id);
   }
   if (!selection.keyframes.empty()) selection.fixed_keyframes.insert(0);
   return selection;

@@ -125,17 +125,15 @@ void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeas
     if (!map.InsideRealWalls(room, world, options.rooms.outside_margin_m)) continue;
     const Eigen::Matrix2d covariance = rotation * m.point_covariance * rotation.transpose();
     const Eigen::Matrix2d information = covariance.inverse();
-    auto id = AssociateObject(map, room, pose, m, options.association.object_chi2);
+    auto id = AssociateObject(map, room, pose, m, options.association.object_chi2, options.association.cross_class_m);
     if (id) {
       ++info.objects_associated;
       if (pending_loop && map.objects[*id].observers.front() < pending_loop->entry_keyframe) {
         ++pending_loop->evidence;
       }
     } else {
-      Object object;
+      Object object;  // a candidate until measured from min_object_observations graph poses
       object.id = static_cast<int>(map.objects.size());
-      object.class_name = m.class_name;
-      object.class_key = ObjectClassKey(m.class_name);
       object.position = world;
       object.room = room.id;
       map.objects.push_back(object);
@@ -148,9 +146,15 @@ void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeas
     object.position = total.ldlt().solve(object.information * object.position + information * world);
     object.information = total;
     object.covariance = total.inverse();
+    object.VoteClass(m.class_name);
+    object.AddMeasured(world);
+    if (object.observers.empty() || object.observers.back() != kf->id) ++object.observations;
     object.observers.push_back(kf->id);
-    ++object.observations;
-    kf->objects.push_back({*id, m.position, m.point_covariance});
+    const Eigen::Vector2d look = world - pose.translation();
+    const double bearing = std::atan2(look.y(), look.x()) + std::numbers::pi;  // [0, 2 pi]
+    const int bin = std::min(Object::kViewBins - 1, static_cast<int>(bearing / (2.0 * std::numbers::pi) * Object::kViewBins));
+    ++object.view_bins[bin];
+    kf->objects.push_back({*id, m.position, m.point_covariance, bin});
   }
 }
 

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/object_class.h"
+
 namespace roomslam {
 namespace {
 
@@ -91,7 +93,49 @@ double SlamMap::Area(const Room& room) const {
   return 0.5 * std::fabs(twice);
 }
 
-MapSnapshot SlamMap::Snapshot(int current_room, const std::string& method, int min_object_observations) const {
+void Object::VoteClass(const std::string& name) {
+  const std::string key = ObjectClassKey(name);
+  auto it = std::find_if(class_votes.begin(), class_votes.end(),
+                         [&](const auto& vote) { return ObjectClassKey(vote.first) == key; });
+  if (it == class_votes.end()) it = class_votes.insert(class_votes.end(), {name, 0});
+  ++it->second;
+  // A tie keeps the class it has.
+  int current = 0;
+  for (const auto& [vote, count] : class_votes) {
+    if (ObjectClassKey(vote) == class_key) current = count;
+  }
+  if (it->second > current) {
+    class_name = it->first;
+    class_key = key;
+  }
+}
+
+void Object::AddMeasured(const Eigen::Vector2d& world) {
+  // Welford's update of the mean and the scatter.
+  ++measured_count;
+  const Eigen::Vector2d before = world - measured_mean;
+  measured_mean += before / measured_count;
+  measured_scatter += before * (world - measured_mean).transpose();
+}
+
+Eigen::Matrix2d Object::Spread() const {
+  if (measured_count < 3) return Eigen::Matrix2d::Zero();
+  const Eigen::Matrix2d s = measured_scatter / (measured_count - 1);
+  return 0.5 * (s + s.transpose());
+}
+
+int Object::SimilarViews(int bin) const {
+  return view_bins[(bin + kViewBins - 1) % kViewBins] + view_bins[bin] + view_bins[(bin + 1) % kViewBins];
+}
+
+Eigen::Matrix2d SlamMap::ObservationCovariance(const Keyframe& kf, const ObjectObservation& o) const {
+  const Object& object = objects[o.object];
+  const Eigen::Matrix2d r = kf.pose.rotation();
+  const int similar = std::max(1, object.SimilarViews(o.view_bin));
+  return (1.0 + (similar - 1) * view_correlation) * (o.covariance + r.transpose() * object.Spread() * r);
+}
+
+MapSnapshot SlamMap::Snapshot(int current_room, const std::string& method, int min_observations) const {
   MapSnapshot snapshot;
   snapshot.method = method;
   snapshot.current_room = current_room;
@@ -109,7 +153,7 @@ MapSnapshot SlamMap::Snapshot(int current_room, const std::string& method, int m
     snapshot.rooms.push_back(r);
   }
   for (const Object& object : objects) {
-    if (object.room < 0 || object.observations < min_object_observations) continue;
+    if (object.room < 0 || object.observations < min_observations) continue;
     snapshot.objects.push_back(
         {object.id, object.class_name, object.position, object.room, object.observations});
   }

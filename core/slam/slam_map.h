@@ -41,8 +41,25 @@ struct Object {
   Eigen::Vector2d prior = Eigen::Vector2d::Zero();         // finished visits, summarised
   Eigen::Matrix2d prior_information = Eigen::Matrix2d::Zero();
   int room = -1;
-  int observations = 0;
+  int observations = 0;         // graph poses that measured it
   std::vector<int> observers;
+  // How often each class was measured (first spelling seen, count); class_name is the majority.
+  std::vector<std::pair<std::string, int>> class_votes;
+  void VoteClass(const std::string& name);
+  // The spread of its measurements in the world frame (at the poses of their time): what the
+  // measurement model does not know, a view's bias that changes with the view.
+  Eigen::Vector2d measured_mean = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d measured_scatter = Eigen::Matrix2d::Zero();  // sum of outer products about the mean
+  int measured_count = 0;
+  void AddMeasured(const Eigen::Vector2d& world);
+  // The sample covariance of the measurements, zero before three.
+  Eigen::Matrix2d Spread() const;
+  // Its measurements by the direction they looked from (world bearing, kViewBins bins): those
+  // from one direction share that view's bias, so they count as correlated.
+  static constexpr int kViewBins = 16;
+  std::array<int, kViewBins> view_bins{};
+  // How many of its measurements looked from about the direction of bin b (it and its neighbours).
+  int SimilarViews(int bin) const;
 };
 
 struct Room {
@@ -68,6 +85,7 @@ struct ObjectObservation {
   int object = -1;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();        // robot frame
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity();  // point covariance
+  int view_bin = 0;                                          // Object::view_bins of its direction
 };
 
 struct Keyframe {
@@ -106,8 +124,21 @@ class SlamMap {
   // The signed distance of a point from wall k, positive towards the room's inside.
   double InwardDistance(const Room& room, int k, const Eigen::Vector2d& point) const;
 
-  // Objects observed fewer than `min_object_observations` times are left out.
-  MapSnapshot Snapshot(int current_room, const std::string& method, int min_object_observations = 1) const;
+  // The covariance an object observation enters a graph with: the measurement's plus the
+  // object's spread turned into the keyframe's frame, times 1 + (n - 1) `view_correlation` for
+  // the n measurements from about its direction (n correlated measurements then carry
+  // n / (1 + (n - 1) rho) measurements' information, not n).
+  Eigen::Matrix2d ObservationCovariance(const Keyframe& kf, const ObjectObservation& o) const;
+  double view_correlation = 0.0;
+  // An object is in the graphs (and the map) once measured from this many graph poses; before,
+  // a candidate.
+  int min_object_observations = 1;
+  bool Confirmed(const Object& object) const {
+    return object.room >= 0 && object.observations >= min_object_observations;
+  }
+
+  // Objects measured from fewer than `min_observations` graph poses are left out.
+  MapSnapshot Snapshot(int current_room, const std::string& method, int min_observations = 1) const;
 
   // Ends the current visit of a room: the measurements of its keyframes are folded into their
   // landmarks' priors (information J^T Q^-1 J at the current estimates, with eq. (1) and (2)'s

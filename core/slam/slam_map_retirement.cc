@@ -33,7 +33,7 @@ void SlamMap::RetireVisit(int room_id, double sigma_rho, double sigma_theta, std
       Object& object = objects[o.object];
       // d g / d o for eq. (1) is R^-1: the information in the world frame is R Q^-1 R^T.
       const Eigen::Matrix2d rotation = r.rotation();
-      object.prior_information += rotation * o.covariance.inverse() * rotation.transpose();
+      object.prior_information += rotation * ObservationCovariance(kf, o).inverse() * rotation.transpose();
       object.prior = object.position;
     }
   }

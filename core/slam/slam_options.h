@@ -38,9 +38,19 @@ struct AssociationOptions {             // paper, Section III-G
   double object_chi2 = 5.99;            // chi2(2, 0.95)
   double wall_rho_m = 0.2;
   double wall_theta_deg = 25.0;
-  // Objects seen fewer times stay in the graph but out of the map (a stray measurement is not
-  // an object). Not in the paper.
-  int min_object_observations = 2;
+  // An object enters the graph and the map once measured from this many graph poses; until
+  // then it is a candidate, so a false detection neither pulls the poses nor shows. Not in the
+  // paper.
+  int min_object_observations = 3;
+  // A measurement joins an object of another class within the gate and this close to it when
+  // none of its own class is in the gate (a detector calls one chair a sofa now and then, and
+  // two objects cannot stand in one place); an object's class is the majority of its
+  // measurements'. 0: the paper's same-class association. Not in the paper.
+  double cross_class_m = 0.3;
+  // Measurements of an object from about one direction share that view's bias (the depth of a
+  // face seen alone, a top out of sight): n of them count as n / (1 + (n - 1) rho) measurements
+  // (0: independent, as in the paper). Not in the paper.
+  double object_view_correlation = 0.5;
 };
 
 // Which graphs the back-end optimises.

@@ -152,8 +152,8 @@ TEST_P(SlamAccuracy, MeetsTheAccuracyTargetsAtBothImageSizes) {
   EXPECT_DOUBLE_EQ(small.odometry_ate, full.odometry_ate) << "the same odometry at both sizes";
   // The finer image must not map worse: at most 1.5 times the 320x240 ATE (below 1 cm the
   // difference is noise). Issue 16's defect was 0.08 m at 640x480 against 0.02 m at 320x240.
-  // Mapping better with four times the pixels is allowed: on the demo world, 0.015 and 0.023 m
-  // at 640x480 against 0.026 and 0.031 m at 320x240 (seeds 1 and 2).
+  // Mapping better with four times the pixels is allowed: on the demo world (seed 1), 0.0129 m
+  // at 640x480 against 0.0137 m at 320x240.
   EXPECT_LE(full.ate, 1.5 * std::max(small.ate, 0.01))
       << s.name << ": ATE " << small.ate << " m at 320x240, " << full.ate << " m at 640x480";
 }

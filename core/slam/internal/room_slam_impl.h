@@ -24,6 +24,8 @@ struct RoomSlam::Impl {
   Impl(const SlamOptions& o, const SensorSetup& s, std::unique_ptr<ObjectDetector> d)
       : options(o), sensor(s), detector(std::move(d)), front_end(o.front_end(), s) {
     if (o.backend.background) solver = std::make_unique<BackgroundSolver>();
+    map.view_correlation = o.association.object_view_correlation;
+    map.min_object_observations = o.association.min_object_observations;
   }
 
   using Clock = std::chrono::steady_clock;
@@ -84,6 +86,8 @@ struct RoomSlam::Impl {
   GraphSelection RoomSelection(int room_id) const;
   // The baseline: every graph pose, real wall and object in one graph, the first pose fixed.
   GraphSelection GlobalSelection() const;
+  // Whether an object is measured from enough graph poses to be in the graphs and the map.
+  bool Confirmed(int object) const { return map.Confirmed(map.objects[object]); }
   int AddKeyframe(int frame, double timestamp, const Pose2& odometry, bool entry);
   bool NeedsKeyframe(const Pose2& odometry) const;
   // The first room: made from the nearest measured wall, or of four virtual walls.

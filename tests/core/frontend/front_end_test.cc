@@ -121,6 +121,23 @@ TEST(ObjectMeasurement, PlacesTheChairNearItsCentreWithBothCovariances) {
   EXPECT_TRUE(front_end.Process(r.depth, r.color, {cut}).objects.empty());
 }
 
+TEST(ObjectMeasurement, ClassesThatMoveAreNeverMapObjects) {
+  const World world = Room();
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(0.6, 1.2, 0.0);
+  const Rendered r = Render(world, sensor, pose);
+  Detection person = ChairBox(r);
+  person.class_name = "person";  // a person standing where the chair is, as a detector would box it
+  FrontEnd front_end(FrontEndOptions{}, sensor);
+  EXPECT_TRUE(front_end.Process(r.depth, r.color, {person}).objects.empty());
+  FrontEndOptions none;
+  none.objects.ignore_classes = "";
+  EXPECT_EQ(FrontEnd(none, sensor).Process(r.depth, r.color, {person}).objects.size(), 1u);
+  FrontEndOptions listed;
+  listed.objects.ignore_classes = "Person, chair";
+  EXPECT_TRUE(FrontEnd(listed, sensor).Process(r.depth, r.color, {ChairBox(r)}).objects.empty());
+}
+
 TEST(ObjectMeasurement, MeasuresANearChairWhoseFootLeavesTheView) {
   const World world = Room();
   const SensorSetup sensor = Sensor();

@@ -78,7 +78,7 @@ TEST(ObjectAssociation, MahalanobisWithTheRigidBodyCovariance) {
   EXPECT_NEAR(SquaredMahalanobis(f.map.objects[0], robot, m), (0.04 + 0.01) / 0.21, 1e-9);
   EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], robot, m, 5.99), 0);
 
-  m.class_name = "sofa";  // another class never matches
+  m.class_name = "sofa";  // another class does not match, by the paper's rule
   EXPECT_FALSE(AssociateObject(f.map, f.map.rooms[f.room], robot, m, 5.99));
   m.class_name = "Chair";  // the same class spelt otherwise does
   EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], robot, m, 5.99), 0);
@@ -103,6 +103,96 @@ TEST(ObjectAssociation, TheSmallestDistanceWins) {
   m.position = {1.7, 0.0};
   m.rigid_covariance = Eigen::Matrix2d::Identity();
   EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99), 1);
+}
+
+// An object of `name` at `position` in the fixture's room.
+int AddObject(Fixture* f, const std::string& name, const Eigen::Vector2d& position) {
+  Object o;
+  o.id = static_cast<int>(f->map.objects.size());
+  o.VoteClass(name);
+  o.position = position;
+  o.covariance = 0.01 * Eigen::Matrix2d::Identity();
+  o.room = f->room;
+  f->map.objects.push_back(o);
+  f->map.rooms[f->room].objects.push_back(o.id);
+  return o.id;
+}
+
+TEST(ObjectAssociation, AnotherClassJoinsOnlyAnObjectStandingWhereItWasMeasured) {
+  Fixture f;
+  const int chair = AddObject(&f, "chair", {2.0, 0.0});
+  ObjectMeasurement m;
+  m.class_name = "sofa";
+  m.rigid_covariance = 0.3 * Eigen::Matrix2d::Identity();  // a wide gate: 0.5 m off is inside it
+  m.position = {2.2, 0.0};
+  EXPECT_FALSE(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99)) << "the paper's rule";
+  EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99, 0.3), chair);
+  m.position = {2.5, 0.0};  // in the gate, but 0.5 m from the chair: another object
+  EXPECT_LT(SquaredMahalanobis(f.map.objects[chair], Pose2(), m), 5.99);
+  EXPECT_FALSE(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99, 0.3));
+  // Its own class wins over a nearer object of another class.
+  const int sofa = AddObject(&f, "sofa", {2.45, 0.0});
+  m.position = {2.1, 0.0};
+  EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99, 0.3), sofa);
+}
+
+TEST(ObjectClassVotes, TheMajorityOfTheMeasurementsNamesTheObject) {
+  Object o;
+  o.VoteClass("chair");
+  EXPECT_EQ(o.class_name, "chair");
+  o.VoteClass("sofa");  // a tie keeps the class it has
+  EXPECT_EQ(o.class_name, "chair");
+  o.VoteClass("Sofa");  // the same class spelt otherwise
+  EXPECT_EQ(o.class_name, "sofa");
+  EXPECT_EQ(o.class_key, ObjectClassKey("sofa"));
+  ASSERT_EQ(o.class_votes.size(), 2u);
+  o.VoteClass("chair");
+  o.VoteClass("chair");
+  EXPECT_EQ(o.class_name, "chair");
+}
+
+TEST(ObjectObservations, MeasurementsFromOneDirectionCountAsCorrelated) {
+  SlamMap map;
+  map.view_correlation = 0.5;
+  Object o;
+  o.id = 0;
+  o.view_bins[4] = 6;  // six measurements from one direction, one from its neighbour bin
+  o.view_bins[5] = 1;
+  o.view_bins[12] = 1;  // and one from the other side
+  map.objects.push_back(o);
+  Keyframe kf;
+  ObjectObservation seen;
+  seen.object = 0;
+  seen.covariance = 0.04 * Eigen::Matrix2d::Identity();
+  seen.view_bin = 4;
+  // 7 similar views: 1 + 6 * 0.5 = 4 times the covariance; the lone opposite view keeps its own.
+  EXPECT_TRUE(map.ObservationCovariance(kf, seen).isApprox(0.16 * Eigen::Matrix2d::Identity()));
+  seen.view_bin = 12;
+  EXPECT_TRUE(map.ObservationCovariance(kf, seen).isApprox(0.04 * Eigen::Matrix2d::Identity()));
+  map.view_correlation = 0.0;  // the paper: independent
+  seen.view_bin = 4;
+  EXPECT_TRUE(map.ObservationCovariance(kf, seen).isApprox(0.04 * Eigen::Matrix2d::Identity()));
+}
+
+TEST(ObjectObservations, TheSpreadOfTheMeasurementsAddsToTheirCovariance) {
+  Object o;
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1, 0), Eigen::Vector2d(1.2, 0), Eigen::Vector2d(1.4, 0)}) {
+    EXPECT_TRUE(o.Spread().isZero());
+    o.AddMeasured(p);
+  }
+  // x: 1, 1.2, 1.4 -> sample variance 0.04; y: none.
+  EXPECT_NEAR(o.Spread()(0, 0), 0.04, 1e-12);
+  EXPECT_NEAR(o.Spread()(1, 1), 0.0, 1e-12);
+  SlamMap map;
+  map.objects.push_back(o);
+  Keyframe kf;
+  kf.pose = Pose2(0, 0, M_PI / 2);  // facing +y: the world's x is the robot's -y
+  ObjectObservation seen;
+  seen.object = 0;
+  seen.covariance = 0.01 * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix2d c = map.ObservationCovariance(kf, seen);
+  EXPECT_NEAR(c(0, 0), 0.01, 1e-12);
+  EXPECT_NEAR(c(1, 1), 0.05, 1e-12);
 }
 
 }  // namespace

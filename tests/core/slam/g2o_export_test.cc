@@ -229,7 +229,8 @@ class G2oAgreement : public ::testing::Test {
     const int vertex = WallBase() + static_cast<int>(map_->walls.size()) + o.object;
     const std::vector<double>& point = file_.vertices.at(vertex);
     double r[2];
-    backend::ObjectResidual(o.position, o.covariance)(pose.data(), point.data(), r);
+    // With the covariance the graphs use: the measurement's, widened for its correlated views.
+    backend::ObjectResidual(o.position, map_->ObservationCovariance(kf, o))(pose.data(), point.data(), r);
     const G2oEdge& edge = file_.Take("EDGE_SE2_XY", kf.id, vertex);
     const Eigen::Vector2d e = PointError(pose, point, edge.values);
     const Eigen::Vector2d whitened = Eigen::LLT<Eigen::Matrix2d>(Information<2>(edge.values, 2)).matrixU() * e;
@@ -262,7 +263,7 @@ TEST_F(G2oAgreement, EveryEdgeErrorInG2oEqualsRoomslamsResidual) {
       ++line_edges, ++checked;
     }
     for (const ObjectObservation& o : kf.objects) {
-      if (map_->objects[o.object].room < 0) continue;
+      if (!map_->Confirmed(map_->objects[o.object])) continue;  // candidates are in no graph
       total_chi2 += CheckObjectEdge(kf, o), ++checked;
     }
   }
@@ -294,7 +295,7 @@ TEST_F(G2oAgreement, OptimisingTheWholeGraphBarelyMovesTheEstimate) {
     if (wall.real) whole.walls.push_back(wall.id);
   }
   for (const Object& object : map.objects) {
-    if (object.room >= 0) whole.objects.push_back(object.id);
+    if (map.Confirmed(object)) whole.objects.push_back(object.id);
   }
   whole.fixed_keyframes.insert(0);
   OptimiseGraph(&optimised, whole, options_.graph());
