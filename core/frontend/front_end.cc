@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/common/object_class.h"
+#include "core/common/text.h"
 
 #include "core/frontend/internal/organized_cloud.h"
 
@@ -35,12 +36,9 @@ double Overlap(const Detection& a, const Detection& b) {
 // The class keys of a comma-separated list of class names.
 std::set<std::string> ClassKeys(const std::string& list) {
   std::set<std::string> keys;
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t comma = std::min(list.find(',', start), list.size());
-    const std::string key = ObjectClassKey(list.substr(start, comma - start));
+  for (const std::string& name : SplitAtCommas(list)) {
+    const std::string key = ObjectClassKey(name);
     if (!key.empty()) keys.insert(key);
-    start = comma + 1;
   }
   return keys;
 }

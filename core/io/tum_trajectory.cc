@@ -5,6 +5,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/text.h"
 #include "core/io/text_table.h"
 
 namespace roomslam {
@@ -39,12 +40,7 @@ std::vector<StampedPose> ReadStataPoses(const std::filesystem::path& path) {
   for (const TextRow& row : rows) {
     std::string line;
     for (const std::string& field : row.fields) line += field;
-    TextRow values{row.line, {}};
-    for (std::size_t from = 0; from <= line.size();) {
-      const std::size_t comma = std::min(line.find(',', from), line.size());
-      values.fields.push_back(line.substr(from, comma - from));
-      from = comma + 1;
-    }
+    const TextRow values{row.line, SplitAtCommas(line)};
     const bool first = &row == &rows.front();
     if (first && values.fields[0].find_first_of("0123456789") == std::string::npos) {
       continue;  // a header line

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "core/common/error.h"
+#include "core/common/text.h"
 
 namespace roomslam {
 const std::vector<ProfileParameter>& ProfileParameters() {
@@ -129,11 +130,7 @@ std::string ProfileParameterTable() {
 
 void SetProfileParameters(std::string_view assignments, SimulatorProfile* profile) {
   SimulatorProfile changed = *profile;  // assigned only when every value is good
-  std::size_t start = 0;
-  while (start <= assignments.size()) {
-    const std::size_t comma = std::min(assignments.find(',', start), assignments.size());
-    const std::string item(assignments.substr(start, comma - start));
-    start = comma + 1;
+  for (const std::string& item : SplitAtCommas(assignments)) {
     if (item.empty()) continue;
     const std::size_t equals = item.find('=');
     if (equals == std::string::npos) {
