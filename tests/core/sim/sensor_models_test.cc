@@ -41,19 +41,36 @@ DepthModel Plain() {
 
 double Metres(const DepthImage& depth, int u, int v) { return depth.at(u, v) / 5000.0; }
 
+RaycastImage TrueImage(const World& world, const SensorSetup& sensor) {
+  RaycastImage truth;
+  Raycaster(world, sensor).Render(Pose2(), &truth);
+  return truth;
+}
+
+// What the depth model makes of the true image, its noise drawn from `seed`.
+DepthImage Sense(const RaycastImage& truth, const DepthModel& model, double fx, std::uint64_t seed,
+                 double depth_factor = 5000.0) {
+  Random random(seed);
+  DepthImage depth;
+  SenseDepth(truth, model, 1.0, fx, depth_factor, &random, &depth);
+  return depth;
+}
+
+// A chair whose front is 1.5 m ahead, before a wall at 4 m.
+World ChairBeforeWall() {
+  return Walls(R"("walls": [{"from": [4, -50], "to": [4, 50]}],
+      "objects": [{"class": "chair", "position": [1.75, 0], "size": [0.5, 0.6, 1.0]}])");
+}
+
 TEST(SenseDepth, QuantisesInverseDepthInStepsGrowingWithTheSquare) {
   for (const double z : {1.0, 2.0, 4.0}) {
     const SensorSetup sensor = Camera();
     const World world = Walls(R"("walls": [{"from": [)" + std::to_string(z) + R"(, -50], "to": [)" +
                               std::to_string(z) + R"(, 50]}])");
-    RaycastImage truth;
-    Raycaster(world, sensor).Render(Pose2(), &truth);
     DepthModel model = Plain();
     model.disparity_step = 2.85e-3;
     model.sigma_base_m = 0.01;  // noise spreads the readings over several steps
-    Random random(3);
-    DepthImage depth;
-    SenseDepth(truth, model, 1.0, sensor.camera.fx, 5000.0, &random, &depth);
+    const DepthImage depth = Sense(TrueImage(world, sensor), model, sensor.camera.fx, 3);
     std::set<double> levels;
     for (int v = 0; v < depth.height; ++v) {
       for (int u = 0; u < depth.width; ++u) levels.insert(Metres(depth, u, v));
@@ -77,12 +94,9 @@ TEST(SenseDepth, NoReadingAtGrazingAnglesOrOutOfRange) {
   // A wall running away at 10 degrees off the optical axis: met at 50 to 90 degrees of incidence.
   const SensorSetup sensor = Camera();
   const World world = Walls(R"("walls": [{"from": [0.5, -0.2], "to": [12, 1.83]}])");
-  RaycastImage truth;
-  Raycaster(world, sensor).Render(Pose2(), &truth);
+  const RaycastImage truth = TrueImage(world, sensor);
   DepthModel model = Plain();
-  Random random(1);
-  DepthImage depth;
-  SenseDepth(truth, model, 1.0, sensor.camera.fx, 5000.0, &random, &depth);
+  DepthImage depth = Sense(truth, model, sensor.camera.fx, 1);
   const double min_cos = std::cos(75.0 * M_PI / 180.0);
   int oblique = 0, head_on = 0;
   for (std::size_t i = 0; i < depth.pixels.size(); ++i) {
@@ -93,7 +107,7 @@ TEST(SenseDepth, NoReadingAtGrazingAnglesOrOutOfRange) {
   ASSERT_GT(oblique, 100);
   ASSERT_GT(head_on, 100);
   model.max_incidence_deg = 75.0;
-  SenseDepth(truth, model, 1.0, sensor.camera.fx, 5000.0, &random, &depth);
+  depth = Sense(truth, model, sensor.camera.fx, 1);
   int kept = 0;
   for (std::size_t i = 0; i < depth.pixels.size(); ++i) {
     if (truth.surface[i] != RaycastImage::kWall || depth.pixels[i] == 0) continue;
@@ -106,15 +120,10 @@ TEST(SenseDepth, NoReadingAtGrazingAnglesOrOutOfRange) {
 TEST(SenseDepth, ShadowsTheBackgroundLeftOfANearEdgeAsWideAsTheBaselineSays) {
   // A box 1.5 m ahead in front of a wall at 4 m; the camera looks level at 0.5 m.
   const SensorSetup sensor = Camera(320, 240, 0.5);
-  const World world = Walls(R"("walls": [{"from": [4, -50], "to": [4, 50]}],
-      "objects": [{"class": "chair", "position": [1.75, 0], "size": [0.5, 0.6, 1.0]}])");
-  RaycastImage truth;
-  Raycaster(world, sensor).Render(Pose2(), &truth);
+  const RaycastImage truth = TrueImage(ChairBeforeWall(), sensor);
   DepthModel model = Plain();
   model.baseline_m = 0.075;
-  Random random(1);
-  DepthImage depth;
-  SenseDepth(truth, model, 1.0, sensor.camera.fx, 5000.0, &random, &depth);
+  const DepthImage depth = Sense(truth, model, sensor.camera.fx, 1);
   const int v = 120;
   int left_edge = -1, right_edge = -1;
   for (int u = 0; u < truth.width; ++u) {
@@ -134,15 +143,10 @@ TEST(SenseDepth, ShadowsTheBackgroundLeftOfANearEdgeAsWideAsTheBaselineSays) {
 
 TEST(SenseDepth, FlyingPixelsLieBetweenTheTwoSidesOfAnEdge) {
   const SensorSetup sensor = Camera(320, 240, 0.5);
-  const World world = Walls(R"("walls": [{"from": [4, -50], "to": [4, 50]}],
-      "objects": [{"class": "chair", "position": [1.75, 0], "size": [0.5, 0.6, 1.0]}])");
-  RaycastImage truth;
-  Raycaster(world, sensor).Render(Pose2(), &truth);
+  const RaycastImage truth = TrueImage(ChairBeforeWall(), sensor);
   DepthModel model = Plain();
   model.flying_pixel_rate = 1.0;
-  Random random(1);
-  DepthImage depth;
-  SenseDepth(truth, model, 1.0, sensor.camera.fx, 5000.0, &random, &depth);
+  const DepthImage depth = Sense(truth, model, sensor.camera.fx, 1);
   // Every reading that moved lies between its own surface and a neighbour's.
   int moved = 0, box_to_wall = 0;
   for (int v = 0; v < truth.height; ++v) {
@@ -169,14 +173,11 @@ TEST(SenseDepth, FlyingPixelsLieBetweenTheTwoSidesOfAnEdge) {
 double NeighbourCorrelation(double shared_fraction) {
   const SensorSetup sensor = Camera(320, 240);
   const World world = Walls(R"("walls": [{"from": [2, -50], "to": [2, 50]}])");
-  RaycastImage truth;
-  Raycaster(world, sensor).Render(Pose2(), &truth);
+  const RaycastImage truth = TrueImage(world, sensor);
   DepthModel model = Plain();
   model.sigma_base_m = 0.02;
   model.correlated_fraction = shared_fraction;
-  Random random(5);
-  DepthImage depth;
-  SenseDepth(truth, model, 1.0, sensor.camera.fx, 1e4, &random, &depth);
+  const DepthImage depth = Sense(truth, model, sensor.camera.fx, 5, 1e4);
   double sum_xy = 0, sum_xx = 0;
   for (int v = 60; v < 180; ++v) {
     for (int u = 0; u + 1 < depth.width; ++u) {
@@ -197,8 +198,7 @@ TEST(SenseDepth, SharedNoiseIsCorrelatedBetweenNeighbours) {
 TEST(SenseDepth, DropoutBlobsLeaveHoles) {
   const SensorSetup sensor = Camera(320, 240);
   const World world = Walls(R"("walls": [{"from": [2, -50], "to": [2, 50]}])");
-  RaycastImage truth;
-  Raycaster(world, sensor).Render(Pose2(), &truth);
+  const RaycastImage truth = TrueImage(world, sensor);
   DepthModel model = Plain();
   model.dropouts_per_frame = 4.0;
   Random random(2);
@@ -243,8 +243,7 @@ DetectionCounts Detect(const DetectionModel& model, int frames) {
       "objects": [{"class": "chair", "position": [2, 0.3], "size": [0.5, 0.5, 0.9]},
                   {"class": "cupboard", "clutter": true, "position": [2, -0.5], "size": [0.6, 0.5, 1.6]}])");
   const SensorSetup sensor = Camera(160, 120);
-  RaycastImage image;
-  Raycaster(world, sensor).Render(Pose2(), &image);
+  const RaycastImage image = TrueImage(world, sensor);
   std::vector<const WorldObject*> objects;
   for (const WorldObject& o : world.objects) objects.push_back(&o);
   // The exact boxes: a detector with no noise, the clutter taken as furniture.
