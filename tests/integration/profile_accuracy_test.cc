@@ -10,12 +10,8 @@
 #include <string>
 
 #include "core/common/assets.h"
-#include "core/eval/map_evaluation.h"
-#include "core/eval/trajectory_error.h"
-#include "core/frontend/object_detector.h"
-#include "core/pipeline/run.h"
 #include "core/sim/simulator.h"
-#include "core/slam/room_slam.h"
+#include "tests/integration/map_sequence.h"
 #include "tests/test_util.h"
 
 namespace roomslam {
@@ -60,20 +56,10 @@ TEST_P(ProfileAccuracy, EverySeedStaysWithinTheBounds) {
     simulator.seed = seed;
     const auto folder = dir / ("seed" + std::to_string(seed));
     Simulate(world, folder, simulator);
-    const Sequence sequence = Sequence::Open(folder, {});
-    SlamOptions options;
-    RoomSlam slam(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
-    const RunResult run = RunEstimator(sequence, &slam);
-    const double ate = ComputeAte(sequence.groundtruth(), TrajectoryInGroundTruthFrame(run, sequence.sensor())).rmse;
-    const double odometry =
-        ComputeAte(sequence.groundtruth(), TrajectoryInGroundTruthFrame(sequence, DeadReckoning(sequence))).rmse;
-    std::vector<Eigen::Vector2d> estimate, truth;
-    for (std::size_t i = 0; i < run.frames.size(); ++i) {
-      estimate.push_back(run.frames[i].pose.translation());
-      truth.push_back(sequence.frames()[i].groundtruth_base->translation());
-    }
-    // The sequence's own world: the profile's clutter in it, marked so.
-    const MapEvaluation map = EvaluateMap(run.map, LoadWorld(folder / "world.json"), FitMapToWorld(estimate, truth));
+    // Scored against the sequence's own world: the profile's clutter is in it, marked so.
+    const testing::Outcome o = testing::MapSequence(Sequence::Open(folder, {}), LoadWorld(folder / "world.json"));
+    const double ate = o.ate, odometry = o.odometry_ate;
+    const MapEvaluation& map = o.map;
     RecordProperty("ate_seed" + std::to_string(seed) + "_m", std::to_string(ate));
     RecordProperty("odometry_ate_seed" + std::to_string(seed) + "_m", std::to_string(odometry));
     EXPECT_LE(ate, bounds.max_ate_m) << name;
@@ -85,7 +71,7 @@ TEST_P(ProfileAccuracy, EverySeedStaysWithinTheBounds) {
     EXPECT_EQ(map.duplicate_objects, 0) << name;
     EXPECT_LE(map.unmatched_objects, bounds.max_unmatched_fraction * map.all_mapped_objects) << name;
     // People are never map objects.
-    for (const ObjectSnapshot& object : run.map.objects) EXPECT_NE(object.class_name, "person") << name;
+    for (const ObjectSnapshot& object : o.run.map.objects) EXPECT_NE(object.class_name, "person") << name;
   }
 }
 

@@ -16,6 +16,7 @@
 #include "core/sim/simulator.h"
 #include "core/sim/world_generator.h"
 #include "core/slam/room_slam.h"
+#include "tests/integration/map_sequence.h"
 #include "tests/test_util.h"
 
 namespace roomslam {
@@ -55,12 +56,7 @@ std::vector<Scenario> Scenarios() {
   return scenarios;
 }
 
-struct Outcome {
-  double ate = 0, odometry_ate = 0;
-  MapEvaluation map;
-  RunResult run;
-  std::vector<StampedPose> trajectory;
-};
+using testing::Outcome;
 
 struct ImageSize {
   int width = 320, height = 240;
@@ -92,20 +88,7 @@ Outcome RunScenario(const World& world, const std::filesystem::path& folder, Sla
     EXPECT_NEAR(found.roll_deg, camera.roll_deg, 0.5);
     EXPECT_LT((sequence.sensor().camera_in_base.translation() - truth.translation()).norm(), 0.02);
   }
-  RoomSlam slam(options, sequence.sensor(), MakeObjectDetector(options.detector, sequence));
-  Outcome outcome;
-  outcome.run = RunEstimator(sequence, &slam);
-  outcome.trajectory = TrajectoryInGroundTruthFrame(outcome.run, sequence.sensor());
-  outcome.ate = ComputeAte(sequence.groundtruth(), outcome.trajectory).rmse;
-  outcome.odometry_ate =
-      ComputeAte(sequence.groundtruth(), TrajectoryInGroundTruthFrame(sequence, DeadReckoning(sequence))).rmse;
-  std::vector<Eigen::Vector2d> estimate, truth;
-  for (std::size_t i = 0; i < outcome.run.frames.size(); ++i) {
-    estimate.push_back(outcome.run.frames[i].pose.translation());
-    truth.push_back(sequence.frames()[i].groundtruth_base->translation());
-  }
-  outcome.map = EvaluateMap(outcome.run.map, world, FitMapToWorld(estimate, truth));
-  return outcome;
+  return testing::MapSequence(sequence, world, options);
 }
 
 class SlamAccuracy : public ::testing::TestWithParam<Scenario> {};
