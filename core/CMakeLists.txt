@@ -9,9 +9,12 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus)
 set(ROOMSLAM_ASSET_FILES
     classes/coco.names
     config/default.json
+    worlds/corridor40.json
     worlds/demo.json
     worlds/hall.json
+    worlds/home.json
     worlds/l_shape.json
+    worlds/open_plan.json
     worlds/ring.json
     worlds/small_rooms.json
     worlds/suite.json

@@ -156,8 +156,9 @@ void AddGrid(const FloorPlanFrame& f, Drawing* d) {
 }
 
 // Rooms: fills first, then virtual walls, then real walls on top (a wall shared by two rooms
-// may be real in one and still virtual in the other).
-void AddRooms(const std::vector<RoomSnapshot>& rooms, const FloorPlanFrame& f, Drawing* d) {
+// may be real in one and still virtual in the other), then free walls as the parts seen.
+void AddRooms(const std::vector<RoomSnapshot>& rooms, const std::vector<FreeWallSnapshot>& free_walls,
+              const FloorPlanFrame& f, Drawing* d) {
   for (const RoomSnapshot& room : rooms) {
     PolylineElement fill;
     for (const auto& corner : room.polygon) fill.points.push_back(f.ToPixel(corner));
@@ -177,6 +178,7 @@ void AddRooms(const std::vector<RoomSnapshot>& rooms, const FloorPlanFrame& f, D
       }
     }
   }
+  for (const FreeWallSnapshot& w : free_walls) d->elements.push_back(Line({f.ToPixel(w.from), f.ToPixel(w.to)}, kRealWall, 3.5));
 }
 
 // Object markers; their labels go beside them, on whichever side does not cover a label
@@ -213,6 +215,7 @@ void AddObjects(const std::vector<ObjectSnapshot>& objects, const FloorPlanFrame
 
 void AddRoomLabels(const std::vector<RoomSnapshot>& rooms, const FloorPlanFrame& f, Drawing* d) {
   for (const RoomSnapshot& room : rooms) {
+    if (room.part > 0) continue;  // one label a room
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     for (const auto& corner : room.polygon) centre += corner / 4.0;
     const Eigen::Vector2d p = f.ToPixel(centre);
@@ -236,7 +239,7 @@ Drawing BuildFloorPlan(const FloorPlanInput& input, const FloorPlanStyle& style)
   d.width = layout.width;
   d.height = layout.height;
   AddGrid(f, &d);
-  AddRooms(input.map.rooms, f, &d);
+  AddRooms(input.map.rooms, input.map.free_walls, f, &d);
   AddTrajectory(input.groundtruth, f, kGroundTruth, 1.5, true, &d);
   AddTrajectory(input.odometry, f, kOdometry, 1.2, false, &d);
   AddTrajectory(input.estimate, f, kEstimate, 2.0, false, &d);

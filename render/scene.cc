@@ -178,7 +178,16 @@ void AddRooms(vtkRenderer* renderer, const MapSnapshot& map) {
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     for (const auto& p : room.polygon) centre += p / 4.0;
     const std::string text = "R" + std::to_string(room.id) + (room.corridor ? " corridor" : "");
-    renderer->AddActor(Label(text, {centre.x(), centre.y(), 0.1}, kText, 15, true));
+    if (room.part == 0) renderer->AddActor(Label(text, {centre.x(), centre.y(), 0.1}, kText, 15, true));
+  }
+  // Free walls (a diagonal wall, a half wall): the part that was seen, standing up in the
+  // current room.
+  for (const FreeWallSnapshot& w : map.free_walls) {
+    real.push_back({{w.from.x(), w.from.y(), 0.02}, {w.to.x(), w.to.y(), 0.02}});
+    if (w.room == map.current_room) {
+      real_faces.push_back({{w.from.x(), w.from.y(), 0}, {w.to.x(), w.to.y(), 0},
+                            {w.to.x(), w.to.y(), kWallHeight}, {w.from.x(), w.from.y(), kWallHeight}});
+    }
   }
   renderer->AddActor(LinesActor(other_fill, {0.82, 0.88, 0.97}, 1, 0.35, true));
   renderer->AddActor(LinesActor(corridor_fill, {0.98, 0.92, 0.78}, 1, 0.45, true));

@@ -29,11 +29,19 @@ class Builder:
                                    "to": [a[0] + ux * e, a[1] + uy * e],
                                    "height": 2.5, "glass": glass})
 
-    def obj(self, cls, x, y, size, yaw=0.0):
-        self.objects.append({"class": cls, "position": [x, y], "size": size, "yaw": yaw})
+    def obj(self, cls, x, y, size, yaw=0.0, clutter=False):
+        """An object; clutter (a cupboard, cartons) is of no detector class and never mapped."""
+        o = {"class": cls, "position": [x, y], "size": size, "yaw": yaw}
+        if clutter:
+            o["clutter"] = True
+        self.objects.append(o)
 
     def room(self, name, x0, y0, x1, y1):
         self.rooms.append({"name": name, "polygon": [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]})
+
+    def polygon_room(self, name, corners):
+        """A room of any shape (an L, a cut corner): its corners in order."""
+        self.rooms.append({"name": name, "polygon": [list(c) for c in corners]})
 
     def rotated(self, angle, origin=(0.0, 0.0)):
         c, s = math.cos(angle), math.sin(angle)
@@ -256,7 +264,117 @@ def small_rooms():
     return b
 
 
+# The worlds below break the rectangular-room assumptions (the realism issue, Part B).
+
+
+def home():
+    """A flat: a hallway, an L-shaped living room, a bedroom with a diagonal wall across a
+    corner, a 2 x 2 m WC, furniture along the walls and a cupboard in the hallway."""
+    b = Builder("home")
+    b.wall((0, 0), (8, 0), doors=[(3.0, 4.0), (6.6, 7.4)])       # hallway, south: bedroom, WC
+    b.wall((0, 1.5), (8, 1.5), doors=[(1.0, 2.0)])                # hallway, north: living room
+    b.wall((0, 0), (0, 1.5))
+    b.wall((8, 0), (8, 1.5))
+    # the L: (0, 1.5) (6, 1.5) (6, 4.5) (3.5, 4.5) (3.5, 7) (0, 7)
+    b.wall((0, 1.5), (0, 7)), b.wall((0, 7), (3.5, 7)), b.wall((3.5, 7), (3.5, 4.5))
+    b.wall((3.5, 4.5), (6, 4.5)), b.wall((6, 4.5), (6, 1.5))
+    # the bedroom, its corner at (5, -4) cut by a wall at 45 degrees
+    b.wall((0, 0), (0, -4)), b.wall((0, -4), (3.5, -4)), b.wall((3.5, -4), (5, -2.5)), b.wall((5, -2.5), (5, 0))
+    b.wall((6, 0), (6, -2)), b.wall((6, -2), (8, -2)), b.wall((8, -2), (8, 0))   # WC
+    b.room("hallway", 0, 0, 8, 1.5)
+    b.polygon_room("living", [(0, 1.5), (6, 1.5), (6, 4.5), (3.5, 4.5), (3.5, 7), (0, 7)])
+    b.polygon_room("bedroom", [(0, -4), (3.5, -4), (5, -2.5), (5, 0), (0, 0)])
+    b.room("wc", 6, -2, 8, 0)
+    b.obj("sofa", 0.45, 3.2, [0.8, 1.8, 0.8])           # against the west wall
+    b.obj("tvmonitor", 5.85, 3.0, [0.15, 1.0, 1.2])     # on the east wall
+    b.obj("pottedplant", 5.6, 4.15, [0.4, 0.4, 1.0])
+    b.obj("book", 1.5, 6.8, [1.2, 0.35, 1.9])           # a bookcase on the north wall
+    b.obj("chair", 3.0, 6.3, [0.5, 0.5, 0.9])
+    b.obj("dining table", 1.8, 5.4, [1.4, 0.8, 0.75])
+    b.obj("bed", 1.1, -2.6, [1.6, 2.0, 0.6])            # against the west wall
+    b.obj("chair", 4.6, -0.5, [0.5, 0.5, 0.9])
+    b.obj("laptop", 0.3, -0.5, [0.5, 0.4, 0.8])
+    b.obj("toilet", 7.0, -1.7, [0.4, 0.6, 0.8])
+    b.obj("sink", 7.7, -0.9, [0.4, 0.5, 0.9])
+    b.obj("cupboard", 4.5, 0.3, [1.0, 0.45, 1.9], clutter=True)
+    b.path = [[0.7, 0.75], [1.5, 0.75], [1.5, 2.6], [4.6, 2.6], [4.6, 3.6], [1.9, 3.6], [1.9, 6.0],
+              [2.6, 6.0], [2.6, 3.0], [1.5, 3.0], [1.5, 0.75], [3.5, 0.75], [3.5, -1.2], [1.9, -1.0],
+              [2.6, -3.2], [3.8, -2.2], [3.5, -1.0], [3.5, 0.75], [7.0, 0.75], [7.0, -0.8], [6.6, -0.9],
+              [7.0, -0.8], [7.0, 0.75], [0.7, 0.75]]
+    return b
+
+
+def open_plan():
+    """A 12 x 8 m kitchen and living room in one, with a short half wall, an entrance hall and
+    a 2 x 2 m store."""
+    b = Builder("open_plan")
+    b.wall((0, 0), (12, 0), doors=[(1.0, 2.0)])        # south: the hall's doorway
+    b.wall((12, 0), (12, 8), doors=[(6.0, 6.9)])       # east: the store's door
+    b.wall((12, 8), (0, 8)), b.wall((0, 8), (0, 0))
+    b.wall((0, 0), (0, -2.5)), b.wall((0, -2.5), (3, -2.5)), b.wall((3, -2.5), (3, 0))   # hall
+    b.wall((12, 5.5), (14, 5.5)), b.wall((14, 5.5), (14, 7.5)), b.wall((14, 7.5), (12, 7.5))  # store
+    b.wall((7.0, 0), (7.0, 1.2))                       # a half wall, too short to bound a room
+    b.room("kitchen and living", 0, 0, 12, 8)
+    b.room("hall", 0, -2.5, 3, 0)
+    b.room("store", 12, 5.5, 14, 7.5)
+    b.obj("refrigerator", 11.55, 7.5, [0.7, 0.7, 1.8])
+    b.obj("sink", 9.5, 7.65, [0.9, 0.6, 0.9])
+    b.obj("oven", 8.2, 7.65, [0.6, 0.6, 0.9])
+    b.obj("dining table", 9.0, 4.5, [1.8, 0.9, 0.75])
+    b.obj("chair", 8.4, 3.7, [0.5, 0.5, 0.9])
+    b.obj("chair", 9.6, 5.3, [0.5, 0.5, 0.9])
+    b.obj("sofa", 0.45, 4.5, [0.8, 2.0, 0.8])
+    b.obj("tvmonitor", 3.6, 7.85, [1.1, 0.15, 1.2])
+    b.obj("pottedplant", 0.4, 7.6, [0.5, 0.5, 1.1])
+    b.obj("chair", 3.2, 3.5, [0.6, 0.6, 0.9])
+    b.obj("book", 5.5, 0.2, [1.2, 0.35, 1.9])
+    b.obj("bench", 1.5, -2.2, [1.0, 0.4, 0.45])
+    b.obj("cupboard", 6.5, 7.7, [0.9, 0.5, 2.0], clutter=True)
+    b.obj("carton", 13.6, 7.1, [0.6, 0.5, 0.6], clutter=True)
+    b.obj("bottle", 13.6, 6.0, [0.3, 0.3, 0.9])
+    b.path = [[1.5, -1.6], [1.5, -0.8], [1.5, 1.6], [6.0, 1.6], [6.0, 2.4], [10.8, 2.2], [10.8, 6.45],
+              [13.0, 6.45], [12.6, 6.45], [10.8, 6.45], [6.0, 6.2], [2.0, 6.2], [2.0, 2.2], [4.5, 4.2],
+              [1.5, 1.2], [1.5, -1.6]]
+    return b
+
+
+def corridor40():
+    """A 40 m corridor with rooms on both sides, driven out and back; the two rooms at its ends
+    are alike, furniture and all."""
+    b = Builder("corridor40")
+    b.wall((0, 0), (40, 0), doors=[(13.5, 14.5), (25.5, 26.5)])   # south: two rooms
+    b.wall((0, 2), (40, 2), doors=[(1.5, 2.5), (36.0, 37.0)])     # north: the two end rooms
+    b.wall((0, 0), (0, 2)), b.wall((40, 0), (40, 2))
+    for x0 in (0, 36):                                            # the end rooms, 4 x 4 m
+        b.wall((x0 + 4, 2), (x0 + 4, 6)), b.wall((x0 + 4, 6), (x0, 6)), b.wall((x0, 6), (x0, 2))
+    for x0 in (12, 24):                                           # the south rooms, 5 x 4 m
+        b.wall((x0, 0), (x0, -4)), b.wall((x0, -4), (x0 + 5, -4)), b.wall((x0 + 5, -4), (x0 + 5, 0))
+    b.room("corridor", 0, 0, 40, 2)
+    b.room("west room", 0, 2, 4, 6)
+    b.room("east room", 36, 2, 40, 6)
+    b.room("south 1", 12, -4, 17, 0)
+    b.room("south 2", 24, -4, 29, 0)
+    for x0 in (0, 36):
+        b.obj("bed", x0 + 1.0, 5.0, [1.6, 2.0, 0.6])
+        b.obj("chair", x0 + 3.4, 4.2, [0.5, 0.5, 0.9])
+        b.obj("tvmonitor", x0 + 3.85, 3.0, [0.15, 1.0, 1.2])
+    b.obj("dining table", 14.5, -2.5, [1.8, 0.9, 0.75])
+    b.obj("chair", 13.4, -2.5, [0.5, 0.5, 0.9])
+    b.obj("refrigerator", 16.5, -3.5, [0.7, 0.7, 1.8])
+    b.obj("sofa", 28.5, -2.0, [0.8, 1.8, 0.8])
+    b.obj("pottedplant", 24.4, -3.6, [0.5, 0.5, 1.1])
+    b.obj("bench", 20.0, 0.25, [1.2, 0.4, 0.45])
+    b.obj("pottedplant", 8.0, 1.75, [0.4, 0.4, 1.0])
+    b.obj("cupboard", 31.0, 0.3, [1.0, 0.45, 1.9], clutter=True)
+    b.path = [[0.8, 1.0], [2.0, 1.0], [2.0, 3.2], [2.6, 4.2], [1.6, 3.0], [2.0, 1.0], [14.0, 1.0],
+              [14.0, -1.5], [15.5, -2.0], [14.0, -1.0], [14.0, 1.0], [26.0, 1.0], [26.0, -1.5],
+              [27.0, -2.6], [26.0, -1.0], [26.0, 1.0], [36.5, 1.0], [36.5, 3.2], [37.1, 4.2],
+              [38.0, 3.0], [36.5, 1.5], [36.5, 1.0], [0.8, 1.0]]
+    return b
+
+
 if __name__ == "__main__":
     folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "assets", "worlds")
-    for builder in (demo(), l_shape(), ring(), suite(), t_junction(), hall(), small_rooms()):
+    for builder in (demo(), l_shape(), ring(), suite(), t_junction(), hall(), small_rooms(), home(),
+                    open_plan(), corridor40()):
         builder.write(folder)

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config
-  libeigen3-dev libceres-dev libpcl-dev libvtk9-dev
+  libeigen3-dev libceres-dev libpcl-dev libvtk9-dev libboost-dev
   libopencv-dev libopencv-dnn-dev
   libglew-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "core/common/object_class.h"
 
@@ -50,6 +51,36 @@ double ConvexIntersectionArea(const std::vector<Eigen::Vector2d>& a_in, const st
   return subject.size() >= 3 ? PolygonArea(subject) : 0.0;
 }
 
+bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& point) {
+  bool inside = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[j];
+    if ((a.y() > point.y()) != (b.y() > point.y()) &&
+        point.x() < (b.x() - a.x()) * (point.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+double CoveredShare(const std::vector<Eigen::Vector2d>& polygon,
+                    const std::vector<std::vector<Eigen::Vector2d>>& cover, double step) {
+  if (polygon.size() < 3) return 0.0;
+  Eigen::Vector2d low = polygon[0], high = polygon[0];
+  for (const auto& p : polygon) low = low.cwiseMin(p), high = high.cwiseMax(p);
+  int samples = 0, covered = 0;
+  for (double y = low.y() + 0.5 * step; y < high.y(); y += step) {
+    for (double x = low.x() + 0.5 * step; x < high.x(); x += step) {
+      const Eigen::Vector2d p(x, y);
+      if (!PolygonContains(polygon, p)) continue;
+      ++samples;
+      covered += std::any_of(cover.begin(), cover.end(), [&](const auto& c) { return PolygonContains(c, p); });
+    }
+  }
+  return samples > 0 ? static_cast<double>(covered) / samples : 0.0;
+}
+
 Eigen::Matrix3d FitMapToWorld(const std::vector<Eigen::Vector2d>& estimate,
                               const std::vector<Eigen::Vector2d>& truth) {
   Eigen::Matrix2Xd src(2, estimate.size()), dst(2, truth.size());
@@ -60,7 +91,9 @@ Eigen::Matrix3d FitMapToWorld(const std::vector<Eigen::Vector2d>& estimate,
 MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eigen::Matrix3d& map_to_world) {
   MapEvaluation e;
   e.true_rooms = static_cast<int>(world.rooms.size());
-  e.mapped_rooms = static_cast<int>(map.rooms.size());
+  std::set<int> ids;  // a room of several parts counts once
+  for (const RoomSnapshot& room : map.rooms) ids.insert(room.id);
+  e.mapped_rooms = static_cast<int>(ids.size());
   auto to_world = [&](const Eigen::Vector2d& p) { return (map_to_world * p.homogeneous()).head<2>().eval(); };
 
   std::vector<std::vector<Eigen::Vector2d>> polygons;
@@ -77,6 +110,21 @@ MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eige
       e.worst_overlap = std::max(e.worst_overlap, overlap);
       e.overlapping_pairs += overlap > 0.10;
     }
+  }
+
+  // Coverage of the true rooms the path enters (sampled every 0.1 m along it).
+  for (const WorldRoom& room : world.rooms) {
+    bool entered = false;
+    for (std::size_t k = 0; k + 1 < world.path.size() && !entered; ++k) {
+      const Eigen::Vector2d a = world.path[k], b = world.path[k + 1];
+      const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.1)));
+      for (int i = 0; i <= steps && !entered; ++i) entered = PolygonContains(room.polygon, a + (b - a) * i / steps);
+    }
+    if (!entered) continue;
+    ++e.entered_rooms;
+    const double share = CoveredShare(room.polygon, polygons);
+    e.worst_coverage = std::min(e.worst_coverage, share);
+    e.uncovered_rooms += share < MapEvaluation::kCoveredShare;
   }
 
   // Objects: nearest true object of the same class; duplicates are further mapped objects of

@@ -21,8 +21,13 @@ std::string MapToJson(const MapSnapshot& map) {
     }
     Json polygon = Json::array();
     for (const Eigen::Vector2d& p : room.polygon) polygon.push_back({p.x(), p.y()});
-    rooms.push_back({{"id", room.id}, {"corridor", room.corridor}, {"walls", walls},
+    rooms.push_back({{"id", room.id}, {"part", room.part}, {"corridor", room.corridor}, {"walls", walls},
                      {"polygon", polygon}});
+  }
+  Json free_walls = Json::array();
+  for (const FreeWallSnapshot& w : map.free_walls) {
+    free_walls.push_back({{"id", w.id}, {"room", w.room}, {"rho", w.rho}, {"theta", w.theta},
+                          {"from", {w.from.x(), w.from.y()}}, {"to", {w.to.x(), w.to.y()}}});
   }
   Json objects = Json::array();
   for (const ObjectSnapshot& o : map.objects) {
@@ -32,13 +37,19 @@ std::string MapToJson(const MapSnapshot& map) {
                        {"room", o.room},
                        {"observations", o.observations}});
   }
-  Json loops = Json::array();
-  for (const LoopClosureSnapshot& l : map.loop_closures) {
-    loops.push_back({{"frame", l.frame}, {"from_room", l.from_room}, {"to_room", l.to_room}});
-  }
+  const auto loops_json = [](const std::vector<LoopClosureSnapshot>& list) {
+    Json loops = Json::array();
+    for (const LoopClosureSnapshot& l : list) {
+      loops.push_back({{"frame", l.frame}, {"from_room", l.from_room}, {"to_room", l.to_room},
+                       {"chi2", l.chi2}, {"dof", l.dof}, {"bound", l.bound}});
+    }
+    return loops;
+  };
   const Json root = {{"format", kFormat},     {"method", map.method},
                      {"current_room", map.current_room}, {"rooms", rooms},
-                     {"objects", objects},    {"loop_closures", loops}};
+                     {"free_walls", free_walls}, {"objects", objects},
+                     {"loop_closures", loops_json(map.loop_closures)},
+                     {"rejected_loops", loops_json(map.rejected_loops)}};
   return root.dump(2) + "\n";
 }
 
@@ -60,6 +71,7 @@ MapSnapshot ReadMapJson(const std::filesystem::path& path) {
     const JsonNode node = rooms.at(i);
     RoomSnapshot room;
     room.id = node["id"].Integer();
+    if (const auto part = node.Find("part")) room.part = part->Integer();
     room.corridor = node.BoolOr("corridor", false);
     const JsonNode walls = node["walls"], polygon = node["polygon"];
     if (walls.size() != 4) walls.Fail("a room has exactly 4 walls");
@@ -70,6 +82,13 @@ MapSnapshot ReadMapJson(const std::filesystem::path& path) {
       room.polygon[k] = polygon.at(k).Vector2();
     }
     map.rooms.push_back(room);
+  }
+  if (const auto free_walls = root.Find("free_walls")) {
+    for (std::size_t i = 0; i < free_walls->size(); ++i) {
+      const JsonNode node = free_walls->at(i);
+      map.free_walls.push_back({node["id"].Integer(), node["room"].Integer(), node["rho"].Number(),
+                                node["theta"].Number(), node["from"].Vector2(), node["to"].Vector2()});
+    }
   }
   const JsonNode objects = root["objects"];
   for (std::size_t i = 0; i < objects.size(); ++i) {
@@ -82,11 +101,16 @@ MapSnapshot ReadMapJson(const std::filesystem::path& path) {
     if (const auto observations = node.Find("observations")) o.observations = observations->Integer();
     map.objects.push_back(o);
   }
-  if (const auto loops = root.Find("loop_closures")) {
+  for (const auto& [key, list] : {std::pair{"loop_closures", &map.loop_closures}, std::pair{"rejected_loops", &map.rejected_loops}}) {
+    const auto loops = root.Find(key);
+    if (!loops) continue;
     for (std::size_t i = 0; i < loops->size(); ++i) {
       const JsonNode node = loops->at(i);
-      map.loop_closures.push_back(
-          {node["frame"].Integer(), node["from_room"].Integer(), node["to_room"].Integer()});
+      LoopClosureSnapshot l{node["frame"].Integer(), node["from_room"].Integer(), node["to_room"].Integer()};
+      if (const auto chi2 = node.Find("chi2")) l.chi2 = chi2->Number();
+      if (const auto dof = node.Find("dof")) l.dof = dof->Integer();
+      if (const auto bound = node.Find("bound")) l.bound = bound->Number();
+      list->push_back(l);
     }
   }
   return map;

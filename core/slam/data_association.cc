@@ -7,6 +7,13 @@
 
 namespace roomslam {
 
+std::optional<double> WallGateCost(const WallLine& predicted, const WallLine& measured, const WallGates& gates) {
+  const double d_rho = std::fabs(predicted.rho - measured.rho);            // eq. (6)
+  const double d_theta = AngleDistance(predicted.theta, measured.theta);
+  if (d_rho >= gates.rho_m || d_theta >= gates.theta_rad) return std::nullopt;
+  return d_rho / gates.rho_m + d_theta / gates.theta_rad;
+}
+
 std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pose2& robot,
                                  const WallMeasurement& measurement, const WallGates& gates) {
   std::optional<int> best_real, best_virtual;
@@ -14,13 +21,11 @@ std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pos
   for (int k = 0; k < 4; ++k) {
     const Wall& wall = map.walls[room.walls[k]];
     const WallLine predicted = WallInRobotFrame(wall.line, robot).Canonical();  // eq. (2)
-    const double d_rho = std::fabs(predicted.rho - measurement.line.rho);      // eq. (6)
     const double d_theta = AngleDistance(predicted.theta, measurement.line.theta);
     if (d_theta >= gates.theta_rad) continue;
     if (wall.real) {
-      if (d_rho >= gates.rho_m) continue;
-      const double cost = d_rho / gates.rho_m + d_theta / gates.theta_rad;
-      if (cost < best_real_cost) best_real_cost = cost, best_real = k;
+      const auto cost = WallGateCost(predicted, measurement.line, gates);
+      if (cost && *cost < best_real_cost) best_real_cost = *cost, best_real = k;
     } else if (d_theta < best_virtual_cost) {
       best_virtual_cost = d_theta;
       best_virtual = k;

@@ -15,6 +15,11 @@ struct WallGates {
   double theta_rad = 0.436;  // 25 degrees
 };
 
+// The cost of matching a measured line with a predicted one (both robot frame, canonical):
+// |rho difference| / rho gate + |theta difference| / theta gate, when both are under their
+// gates; nullopt otherwise.
+std::optional<double> WallGateCost(const WallLine& predicted, const WallLine& measured, const WallGates& gates);
+
 // The room's wall (its index 0..3 in the room) that a measurement belongs to: a real wall when
 // both |rho difference| and |theta difference| (eq. 6, robot frame, angles wrapped) are under the
 // gates, the closest such; failing that, a virtual wall facing the same way within the angle gate

@@ -17,8 +17,8 @@ namespace roomslam {
 
 // Loop closure (paper, Section III-H): one optimisation across every keyframe from the
 // revisited room's previous visit to now, the oldest held fixed; priors of the visits in
-// between are re-anchored to the corrected poses.
-double RoomSlam::Impl::CloseLoop(const PendingLoop& loop) {
+// between are re-anchored to the corrected poses. Checked before it is kept (not in the paper).
+bool RoomSlam::Impl::CloseLoop(const PendingLoop& loop, double* backend_ms) {
   ApplyFinished(/*wait=*/true);
   const auto start = Clock::now();
   GraphSelection selection;
@@ -33,14 +33,34 @@ double RoomSlam::Impl::CloseLoop(const PendingLoop& loop) {
   selection.walls.assign(walls.begin(), walls.end());
   selection.objects.assign(objects.begin(), objects.end());
   selection.fixed_keyframes.insert(loop.start_keyframe);
-  OptimiseGraph(&map, selection, options.graph());
+  LoopClosureSnapshot record{loop.frame, loop.from_room, loop.room};
+  info.optimised = true;
+  if (options.loop_closure.check) {
+    const LoopCheck check = CheckLoop(&map, selection, loop.entry_keyframe, options.graph(),
+                                      options.loop_closure.check_probability);
+    record.chi2 = check.chi2, record.dof = check.dof, record.bound = check.bound;
+    if (!check.kept) {
+      rejected_loops.push_back(record);
+      info.loop_rejected = true;
+      *backend_ms += Milliseconds(start);
+      return false;
+    }
+  } else {
+    OptimiseGraph(&map, selection, options.graph());
+  }
   for (const int k : selection.keyframes) {
     if (map.keyframes[k].entry) map.keyframes[k].entry_prior = map.keyframes[k].pose;
   }
   map.RecentrePriors();
-  loop_closures.push_back({loop.frame, loop.from_room, loop.room});
-  info.loop_closed = info.optimised = true;
-  return Milliseconds(start);
+  loop_closures.push_back(record);
+  info.loop_closed = true;
+  *backend_ms += Milliseconds(start);
+  return true;
+}
+
+void RoomSlam::Impl::LeaveWrongRoom(const PendingLoop& loop) {
+  current_room = SplitOffVisit(&map, loop.room, loop.entry_keyframe, pose, options.rooms);
+  relocalising = 0;
 }
 
 // The room's last keyframe before its current visit began, or -1.
@@ -118,6 +138,9 @@ void RoomSlam::Impl::MergeInto(int from, int into) {
   for (const int o : source.objects) {
     map.objects[o].room = into;
     target.objects.push_back(o);
+  }
+  for (const int w : source.free_walls) {
+    if (std::find(target.walls.begin(), target.walls.end(), w) == target.walls.end()) target.free_walls.push_back(w);
   }
   ++target.visits;
   source.merged_into = into;

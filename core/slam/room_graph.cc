@@ -1,5 +1,7 @@
 #include "core/slam/room_graph.h"
 
+#include <boost/math/distributions/chi_squared.hpp>
+
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -31,6 +33,11 @@ struct GraphJob::Data {
 
   MotionOptions motion;
   double huber_delta, sigma_rho, sigma_theta;
+  int without_loop_from = -1;  // GraphSelection::without_loop_from
+  bool LeftOut(int k, const std::vector<int>& observers) const {
+    return without_loop_from >= 0 && k >= without_loop_from && !observers.empty() &&
+           observers.front() < without_loop_from;
+  }
   Eigen::Vector3d entry_prior_sigma;
 };
 
@@ -120,13 +127,13 @@ int GraphJob::Data::AddObservations(const SlamMap& map, int k, const std::unorde
   int edges = 0;
   const Keyframe& kf = map.keyframes[k];
   for (const WallObservation& o : kf.walls) {
-    if (!selected_walls.count(o.wall)) continue;
+    if (!selected_walls.count(o.wall) || LeftOut(k, map.walls[o.wall].observers)) continue;
     problem.AddResidualBlock(backend::WallResidual::Create(o.measured, o.sign, sigma_rho, sigma_theta),
                              new ceres::HuberLoss(huber_delta), PoseBlock(map, k), WallBlock(map, o.wall));
     ++edges;
   }
   for (const ObjectObservation& o : kf.objects) {
-    if (!selected_objects.count(o.object)) continue;
+    if (!selected_objects.count(o.object) || LeftOut(k, map.objects[o.object].observers)) continue;
     problem.AddResidualBlock(backend::ObjectResidual::Create(o.position, map.ObservationCovariance(kf, o)),
                              new ceres::HuberLoss(huber_delta), PoseBlock(map, k), ObjectBlock(map, o.object));
     ++edges;
@@ -158,6 +165,7 @@ GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const Gr
     : data_(std::make_unique<Data>(options)), max_iterations_(options.backend.max_iterations) {
   if (selection.keyframes.empty()) return;
   Data& d = *data_;
+  d.without_loop_from = selection.without_loop_from;
   const std::unordered_set<int> in(selection.keyframes.begin(), selection.keyframes.end());
   const std::unordered_set<int> selected_walls(selection.walls.begin(), selection.walls.end());
   const std::unordered_set<int> selected_objects(selection.objects.begin(), selection.objects.end());
@@ -217,6 +225,29 @@ void GraphJob::Solve() {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+LandmarkCovariances GraphJob::Covariances(int anchor) {
+  LandmarkCovariances result;
+  Data& d = *data_;
+  if (d.poses.count(anchor)) d.problem.SetParameterBlockConstant(d.poses.at(anchor).data());
+  std::vector<std::pair<const double*, const double*>> blocks;
+  for (const auto& [w, p] : d.walls) blocks.emplace_back(p.data(), p.data());
+  for (const auto& [o, p] : d.objects) blocks.emplace_back(p.data(), p.data());
+  if (blocks.empty()) return result;
+  ceres::Covariance::Options options;
+  options.algorithm_type = ceres::SPARSE_QR;
+  options.num_threads = 1;
+  ceres::Covariance covariance(options);
+  if (!covariance.Compute(blocks, &d.problem)) return result;
+  const auto get = [&](const std::array<double, 2>& p) {
+    Eigen::Matrix<double, 2, 2, Eigen::RowMajor> c;
+    covariance.GetCovarianceBlock(p.data(), p.data(), c.data());
+    return Eigen::Matrix2d(c);
+  };
+  for (const auto& [w, p] : d.walls) result.walls[w] = get(p);
+  for (const auto& [o, p] : d.objects) result.objects[o] = get(p);
+  return result;
+}
+
 void GraphJob::Apply(SlamMap* map) const {
   for (const auto& [k, p] : data_->poses) {
     if (!data_->constant_poses.count(k)) map->keyframes[k].pose = Pose2(p[0], p[1], p[2]);
@@ -270,6 +301,51 @@ GraphFit EvaluateWholeGraph(const SlamMap& map, const GraphOptions& options) {
   for (const Object& object : map.objects) objects += map.Confirmed(object);
   fit.parameters = 3 * std::max(0, static_cast<int>(map.keyframes.size()) - 1) + 2 * walls + 2 * objects;
   return fit;
+}
+
+double ChiSquareQuantile(double probability, int dof) {
+  if (dof <= 0) return 0.0;
+  return boost::math::quantile(boost::math::chi_squared(dof), probability);
+}
+
+namespace {
+
+// The estimates an optimisation of a selection changes, to put back or to choose between.
+struct Estimates {
+  std::vector<Pose2> poses;
+  std::vector<WallLine> lines;
+  std::vector<Eigen::Vector2d> positions;
+
+  Estimates(const SlamMap& map, const GraphSelection& s) {
+    for (const int k : s.keyframes) poses.push_back(map.keyframes[k].pose);
+    for (const int w : s.walls) lines.push_back(map.walls[w].line);
+    for (const int o : s.objects) positions.push_back(map.objects[o].position);
+  }
+  void Restore(SlamMap* map, const GraphSelection& s) const {
+    for (std::size_t i = 0; i < poses.size(); ++i) map->keyframes[s.keyframes[i]].pose = poses[i];
+    for (std::size_t i = 0; i < lines.size(); ++i) map->walls[s.walls[i]].line = lines[i];
+    for (std::size_t i = 0; i < positions.size(); ++i) map->objects[s.objects[i]].position = positions[i];
+  }
+};
+
+}  // namespace
+
+LoopCheck CheckLoop(SlamMap* map, const GraphSelection& selection, int entry_keyframe, const GraphOptions& options,
+                    double probability) {
+  const Estimates before(*map, selection);
+  const GraphSummary with_loop = OptimiseGraph(map, selection, options);
+  const Estimates closed(*map, selection);
+  before.Restore(map, selection);
+  GraphSelection without = selection;
+  without.without_loop_from = entry_keyframe;
+  const GraphSummary no_loop = OptimiseGraph(map, without, options);
+  LoopCheck check;
+  check.chi2 = std::max(0.0, 2.0 * (with_loop.final_cost - no_loop.final_cost));
+  check.dof = 2 * (with_loop.edges - no_loop.edges);  // two residuals a measurement
+  check.bound = ChiSquareQuantile(probability, check.dof);
+  check.kept = check.dof <= 0 || check.chi2 <= check.bound;
+  (check.kept ? closed : before).Restore(map, selection);
+  return check;
 }
 
 GraphSummary OptimiseGraph(SlamMap* map, const GraphSelection& selection, const GraphOptions& options) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <map>
 #include <memory>
 #include <set>
 #include <vector>
@@ -21,6 +23,9 @@ struct GraphSelection {
   // enters. Without (loop closure): observations from keyframes outside the selection enter
   // with those keyframes held constant, and no priors.
   bool landmark_priors = false;
+  // When >= 0: the measurements by keyframes from this one on of landmarks first measured
+  // before it are left out, the graph without a loop's evidence (the loop check).
+  int without_loop_from = -1;
 };
 
 struct GraphSummary {
@@ -39,6 +44,11 @@ Eigen::Vector3d OdometrySigma(const Pose2& motion, const MotionOptions& options)
 // to the map. Observations of the selected landmarks from keyframes outside the selection (a wall
 // shared with a neighbouring room) enter with those keyframes held constant, so that a shared
 // wall is not pulled back and forth between two rooms' graphs. One thread: deterministic.
+// Marginal covariances of landmarks, by wall and object id.
+struct LandmarkCovariances {
+  std::map<int, Eigen::Matrix2d> walls, objects;
+};
+
 class GraphJob {
  public:
   GraphJob(const SlamMap& map, const GraphSelection& selection, const GraphOptions& options);
@@ -51,6 +61,9 @@ class GraphJob {
   // caller carry the correction on to keyframes added while the job was solving.
   void Apply(SlamMap* map) const;
   const GraphSummary& summary() const { return summary_; }
+  // The marginal covariances of the job's walls and objects at its current estimate, keyframe
+  // `anchor` held fixed (Ceres' Covariance). Empty when the problem is rank deficient.
+  LandmarkCovariances Covariances(int anchor);
   int newest_keyframe() const { return newest_keyframe_; }
   const Pose2& newest_keyframe_before() const { return newest_before_; }
 
@@ -79,6 +92,24 @@ struct GraphFit {
   double Chi2PerDegreeOfFreedom() const;
 };
 GraphFit EvaluateWholeGraph(const SlamMap& map, const GraphOptions& options);
+
+// A loop closure's test (not in the paper): the selection optimised with and without what
+// keyframes from `entry_keyframe` on measured of landmarks measured before it (the revisited
+// room's old walls and objects). What those measurements add to the optimum's chi2 (twice its
+// cost) is chi-square, one degree of freedom per scalar residual, when they are measurements of
+// the same room; the loop is kept if it stays within the bound at `probability`. The map is
+// left at the loop's optimum when kept, else as it was.
+struct LoopCheck {
+  double chi2 = 0.0;
+  int dof = 0;
+  double bound = 0.0;
+  bool kept = true;
+};
+LoopCheck CheckLoop(SlamMap* map, const GraphSelection& selection, int entry_keyframe, const GraphOptions& options,
+                    double probability);
+
+// The chi-square distribution's quantile: the chi2 that `probability` of draws stay below.
+double ChiSquareQuantile(double probability, int dof);
 
 // The size the selection's graph would have, without solving.
 GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection);

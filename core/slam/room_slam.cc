@@ -23,6 +23,9 @@ GraphSelection RoomSlam::Impl::RoomSelection(int room_id) const {
   for (const int w : room.walls) {
     if (map.walls[w].real) selection.walls.push_back(w);
   }
+  for (const int w : room.free_walls) {
+    if (map.walls[w].real) selection.walls.push_back(w);
+  }
   for (const int o : room.objects) {
     if (Confirmed(o)) selection.objects.push_back(o);
   }
@@ -141,6 +144,7 @@ bool RoomSlam::Impl::ChangeRooms(const SequenceFrame& frame, double* backend_ms)
   const Pose2 before = PoseOf(frames.back());
   const RoomChange change = DetectRoom(&map, current_room, before, pose, options.rooms);
   if (change.kind == RoomChange::Kind::kPushedVirtualWall) info.room_event = "pushed";
+  if (change.kind == RoomChange::Kind::kSetAsideWall) info.room_event = "set aside";
   if (change.kind != RoomChange::Kind::kEnteredKnownRoom && change.kind != RoomChange::Kind::kCreatedRoom) {
     return false;
   }
@@ -148,7 +152,7 @@ bool RoomSlam::Impl::ChangeRooms(const SequenceFrame& frame, double* backend_ms)
   // visit retired into its landmarks' priors.
   ApplyFinished(/*wait=*/true);
   *backend_ms += OptimiseRoom(/*force_synchronous=*/true);
-  if (pending_loop && pending_loop->evidence > 0) *backend_ms += CloseLoop(*pending_loop);
+  if (pending_loop && pending_loop->evidence > 0) CloseOrLeave(*pending_loop, backend_ms);
   pending_loop.reset();
   if (options.backend.graph == GraphMode::kRoom) RetireCurrentVisit();
   const int from = current_room;
@@ -183,7 +187,7 @@ int RoomSlam::Impl::AddGraphPose(const SequenceFrame& frame, const FrontEndOutpu
     *backend_ms += MergeKnownCorridor(frame);
   }
   if (pending_loop && pending_loop->evidence >= kLoopEvidence) {
-    *backend_ms += CloseLoop(*pending_loop);
+    CloseOrLeave(*pending_loop, backend_ms);
     pending_loop.reset();
   }
   WindowLongVisit();
@@ -201,12 +205,20 @@ double RoomSlam::Impl::MergeKnownCorridor(const SequenceFrame& frame) {
   if (!known) return 0.0;
   const int from = current_room;
   const int start_kf = PreviousVisitEnd(*known, map.rooms[from].keyframes.front());
+  pending_loop.reset();
+  if (start_kf < 0) return 0.0;
+  // A merge is undone as a whole if its loop does not hold: the map as it was before.
+  ApplyFinished(/*wait=*/true);
+  SlamMap before = map;
   MergeInto(from, *known);
   current_room = *known;
-  info.room_event = "merged";
   double backend_ms = 0.0;
-  if (start_kf >= 0) backend_ms = CloseLoop({*known, from, start_kf, map.rooms[from].keyframes.front(), frame.index, 0});
-  pending_loop.reset();
+  if (CloseLoop({*known, from, start_kf, map.rooms[from].keyframes.front(), frame.index, 0}, &backend_ms)) {
+    info.room_event = "merged";
+  } else {
+    map = std::move(before);
+    current_room = from;
+  }
   return backend_ms;
 }
 
@@ -221,7 +233,20 @@ void RoomSlam::Impl::WindowLongVisit() {
 }
 
 void RoomSlam::Impl::RetireCurrentVisit(std::size_t keep_newest) {
-  map.RetireVisit(current_room, options.walls.sigma_rho_m, options.walls.sigma_theta_deg * kDegree, keep_newest);
+  const double sigma_rho = options.walls.sigma_rho_m, sigma_theta = options.walls.sigma_theta_deg * kDegree;
+  const GraphSelection selection = RoomSelection(current_room);
+  if (keep_newest > 0 || !options.backend.marginal_priors || selection.keyframes.empty()) {
+    map.RetireVisit(current_room, sigma_rho, sigma_theta, keep_newest);
+    return;
+  }
+  // The whole visit retires: its landmarks keep their marginals from the room's graph.
+  GraphJob job(map, selection, options.graph());
+  const LandmarkCovariances marginals = job.Covariances(selection.keyframes.front());
+  if (marginals.walls.empty() && marginals.objects.empty()) {
+    map.RetireVisit(current_room, sigma_rho, sigma_theta);
+  } else {
+    map.RetireVisit(current_room, sigma_rho, sigma_theta, 0, &marginals.walls, &marginals.objects);
+  }
 }
 
 RoomSlam::RoomSlam(const SlamOptions& options, const SensorSetup& sensor,
@@ -235,7 +260,8 @@ StepResult RoomSlam::Step(const FrameInput& input) { return impl_->Step(input); 
 void RoomSlam::Finish() {
   Impl& s = *impl_;
   s.ApplyFinished(/*wait=*/true);
-  if (s.pending_loop && s.pending_loop->evidence > 0) s.CloseLoop(*s.pending_loop);
+  double backend_ms = 0.0;
+  if (s.pending_loop && s.pending_loop->evidence > 0) s.CloseOrLeave(*s.pending_loop, &backend_ms);
   s.pending_loop.reset();
   if (s.current_room >= 0) s.OptimiseRoom(/*force_synchronous=*/true);
 }
@@ -246,6 +272,7 @@ MapSnapshot RoomSlam::Snapshot() const {
                                                                      : "RoomSLAM (per-room graphs)",
       impl_->options.association.min_object_observations);
   snapshot.loop_closures = impl_->loop_closures;
+  snapshot.rejected_loops = impl_->rejected_loops;
   return snapshot;
 }
 

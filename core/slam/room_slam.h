@@ -21,7 +21,8 @@ struct RoomSlamStepInfo {
   int objects_measured = 0, objects_associated = 0;
   bool optimised = false;
   bool loop_closed = false;
-  std::string room_event;            // "", "pushed", "entered", "created", "merged"
+  bool loop_rejected = false;        // a loop's check failed (RoomSlam::Impl::CloseLoop)
+  std::string room_event;            // "", "pushed", "set aside", "entered", "created", "merged"
 };
 
 // RoomSLAM (paper, Section III): per frame, the motion model of eq. (3), the front-end, room

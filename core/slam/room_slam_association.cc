@@ -14,10 +14,20 @@
 
 namespace roomslam {
 
-// The first room: made from the nearest measured wall, or of four virtual walls.
+// The first room: made from the nearest measured wall along the frame's dominant direction, or
+// of four virtual walls.
 void RoomSlam::Impl::CreateFirstRoom(const FrontEndOutput& measured) {
+  // The frame's dominant direction (mod 90 degrees), weighted by points: one diagonal wall
+  // nearer than the others does not set the room's axes.
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const WallMeasurement& w : measured.walls) {
+    sum += w.points * Eigen::Vector2d(std::cos(4.0 * w.line.theta), std::sin(4.0 * w.line.theta));
+  }
+  const double dominant = 0.25 * std::atan2(sum.y(), sum.x());
   const WallMeasurement* nearest = nullptr;
   for (const WallMeasurement& w : measured.walls) {
+    const double off = 0.25 * std::fabs(WrapAngle(4.0 * (w.line.theta - dominant)));
+    if (off > options.rooms.off_axis_deg * kDegree) continue;
     if (!nearest || w.line.rho < nearest->line.rho) nearest = &w;
   }
   if (nearest) {
@@ -44,12 +54,8 @@ std::optional<int> RoomSlam::Impl::SharedWall(const WallMeasurement& m, int room
       bool already = false;
       for (const int own : room.walls) already = already || own == w;
       if (already) continue;
-      const WallLine predicted = WallInRobotFrame(wall.line, pose).Canonical();
-      const double d_rho = std::fabs(predicted.rho - m.line.rho);
-      const double d_theta = AngleDistance(predicted.theta, m.line.theta);
-      if (d_rho >= gates.rho_m || d_theta >= gates.theta_rad) continue;
-      const double cost = d_rho / gates.rho_m + d_theta / gates.theta_rad;
-      if (cost < best_cost) best_cost = cost, best = w;
+      const auto cost = WallGateCost(WallInRobotFrame(wall.line, pose).Canonical(), m.line, gates);
+      if (cost && *cost < best_cost) best_cost = *cost, best = w;
     }
   }
   return best;
@@ -83,14 +89,21 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
                                          : options.association.wall_rho_m,
                         options.association.wall_theta_deg * kDegree};
   std::array<const WallMeasurement*, 4> chosen{};
+  std::vector<const WallMeasurement*> unplaced;  // taken by no side: free walls
   for (const WallMeasurement& m : walls) {
     if (m.beyond_wall) continue;
     // A wall seen beyond a real wall of this room belongs to another room.
     const Eigen::Vector2d middle = pose * (0.5 * (m.from + m.to));
     if (!map.InsideRealWalls(room, middle, options.rooms.outside_margin_m)) continue;
     const auto k = AssociateWall(map, room, pose, m, gates);
-    if (!k) continue;
-    if (!chosen[*k] || m.points > chosen[*k]->points) chosen[*k] = &m;
+    if (!k) {
+      unplaced.push_back(&m);
+    } else if (!chosen[*k] || m.points > chosen[*k]->points) {
+      if (chosen[*k]) unplaced.push_back(chosen[*k]);
+      chosen[*k] = &m;
+    } else {
+      unplaced.push_back(&m);
+    }
   }
   for (int k = 0; k < 4; ++k) {
     const WallMeasurement* m = chosen[k];
@@ -99,8 +112,14 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
     int id = room.walls[k];
     if (!map.walls[id].real) {
       const auto shared = options.rooms.share_walls ? SharedWall(*m, current_room) : std::nullopt;
+      const auto free = MatchFreeWall(*m, room, gates);
       if (shared) {
         room.walls[k] = id = *shared;
+        std::erase(room.free_walls, id);
+      } else if (free && map.walls[*free].real) {
+        // A free wall of the room found to bound it in this direction becomes the side.
+        room.walls[k] = id = *free;
+        std::erase(room.free_walls, id);
       } else if (!ConfirmVirtualWall(&map.walls[id], WallInWorldFrame(m->line, pose))) {
         continue;  // not yet seen often enough to turn real
       }
@@ -108,12 +127,69 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
                map.walls[id].observers.front() < pending_loop->entry_keyframe) {
       ++pending_loop->evidence;
     }
-    Wall& wall = map.walls[id];
-    const int sign = WallInRobotFrame(wall.line, pose).rho >= 0.0 ? 1 : -1;
-    kf->walls.push_back({id, m->line, sign});
-    wall.observers.push_back(kf->id);
-    ++wall.observations;
+    AddWallObservation(kf, id, *m);
   }
+  std::vector<int> matched;  // free walls measured in this graph pose
+  for (const WallMeasurement* m : unplaced) AssociateFreeWall(kf, *m, gates, &matched);
+}
+
+void RoomSlam::Impl::AddWallObservation(Keyframe* kf, int id, const WallMeasurement& m) {
+  Wall& wall = map.walls[id];
+  const int sign = WallInRobotFrame(wall.line, pose).rho >= 0.0 ? 1 : -1;
+  kf->walls.push_back({id, m.line, sign});
+  wall.observers.push_back(kf->id);
+  ++wall.observations;
+  wall.ExtendSeen(pose * m.from, pose * m.to);
+}
+
+std::optional<int> RoomSlam::Impl::MatchFreeWall(const WallMeasurement& m, const Room& room,
+                                                 const WallGates& gates) const {
+  std::optional<int> best;
+  double best_cost = 1e18;
+  for (const int id : room.free_walls) {
+    const auto cost = WallGateCost(WallInRobotFrame(map.walls[id].line, pose).Canonical(), m.line, gates);
+    if (cost && *cost < best_cost) best_cost = *cost, best = id;
+  }
+  return best;
+}
+
+void RoomSlam::Impl::AssociateFreeWall(Keyframe* kf, const WallMeasurement& m, const WallGates& gates,
+                                       std::vector<int>* matched) {
+  Room& room = map.rooms[current_room];
+  const WallGates wide{2.0 * gates.rho_m, gates.theta_rad};
+  for (const int side : room.walls) {
+    const Wall& wall = map.walls[side];
+    if (wall.real && WallGateCost(WallInRobotFrame(wall.line, pose).Canonical(), m.line, wide)) return;
+  }
+  const WallLine world = WallInWorldFrame(m.line, pose);
+  const auto id = MatchFreeWall(m, room, gates);
+  if (!id) {
+    // Stray lines (clutter, noise) would pile up as candidates over a long visit: the oldest
+    // beyond kMaxFreeWallCandidates make way.
+    constexpr int kMaxFreeWallCandidates = 32;
+    int candidates = 0;
+    for (const int w : room.free_walls) candidates += !map.walls[w].real;
+    if (candidates >= kMaxFreeWallCandidates) {
+      room.free_walls.erase(std::find_if(room.free_walls.begin(), room.free_walls.end(),
+                                         [&](int w) { return !map.walls[w].real; }));
+    }
+    const int candidate = map.AddWall(world, false);
+    map.walls[candidate].candidate = world;
+    map.walls[candidate].candidate_count = 1;
+    room.free_walls.push_back(candidate);
+    matched->push_back(candidate);
+    return;
+  }
+  if (std::find(matched->begin(), matched->end(), *id) != matched->end()) return;  // one a graph pose
+  matched->push_back(*id);
+  Wall& wall = map.walls[*id];
+  if (!wall.real) {
+    if (!ConfirmVirtualWall(&wall, world)) {
+      wall.line = wall.candidate;
+      return;
+    }
+  }
+  AddWallObservation(kf, *id, m);
 }
 
 void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeasurement>& objects) {

@@ -1,7 +1,9 @@
 #include "core/slam/rooms.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 namespace roomslam {
 namespace {
@@ -26,15 +28,29 @@ int WallIndex(const Room& room, int wall) {
 int CreateRoom(SlamMap* map, const Pose2& robot, int real_wall, const RoomOptions& options) {
   const WallLine seen = WallInRobotFrame(map->walls[real_wall].line, robot).Canonical();
   const double rho = std::max(options.min_virtual_distance_m, seen.rho);
+  // How far the wall's direction is off the nearest dominant direction (signed, mod 90 degrees).
+  const std::optional<double> dominant = map->DominantDirection();
+  const double off = dominant ? 0.25 * WrapAngle(4.0 * (seen.theta + robot.theta() - *dominant)) : 0.0;
   std::array<int, 4> walls{real_wall, -1, -1, -1};
-  for (int l = 1; l <= 3; ++l) walls[l] = AddVirtualWall(map, robot, rho, seen.theta + l * kHalfPi);
-  return map->AddRoom(walls);
+  if (std::fabs(off) <= options.off_axis_deg * kDegree) {
+    for (int l = 1; l <= 3; ++l) walls[l] = AddVirtualWall(map, robot, rho, seen.theta + l * kHalfPi);
+    return map->AddRoom(walls);
+  }
+  const double axis = seen.theta - off;  // the dominant direction nearest the wall's normal
+  walls[0] = AddVirtualWall(map, robot, seen.rho, axis);
+  for (int l = 1; l <= 3; ++l) walls[l] = AddVirtualWall(map, robot, rho, axis + l * kHalfPi);
+  const int room = map->AddRoom(walls);
+  map->rooms[room].free_walls.push_back(real_wall);
+  return room;
 }
 
 int CreateVirtualRoom(SlamMap* map, const Pose2& robot, const RoomOptions& options) {
+  // Along the map's dominant directions once it has walls, else the robot's.
+  const std::optional<double> dominant = map->DominantDirection();
+  const double axis = dominant ? *dominant - robot.theta() : 0.0;
   std::array<int, 4> walls{};
   for (int l = 0; l < 4; ++l) {
-    walls[l] = AddVirtualWall(map, robot, options.min_virtual_distance_m, l * kHalfPi);
+    walls[l] = AddVirtualWall(map, robot, options.min_virtual_distance_m, axis + l * kHalfPi);
   }
   return map->AddRoom(walls);
 }
@@ -52,6 +68,19 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
     // without the step between them crossing it: beyond a virtual wall is outside all the same.
     if (!SegmentCrosses(wall.line, a, b) && (wall.real || inward_b >= 0.0)) continue;
     change.crossed_wall = wall.id;
+    if (wall.real) {
+      const double da = wall.line.SignedDistance(a), db = wall.line.SignedDistance(b);
+      const Eigen::Vector2d crossing = a + (b - a) * (da / (da - db));
+      if (wall.BeyondSeen(crossing) > options.doorway_m) {
+        // Not the room's boundary here: the wall stays in the room as a free wall, and the
+        // side becomes a virtual wall parallel to it, virtual_push_m beyond the robot.
+        const WallLine pushed{wall.line.rho + db + std::copysign(options.virtual_push_m, db), wall.line.theta};
+        room.free_walls.push_back(wall.id);
+        room.walls[k] = map->AddWall(pushed, false);
+        change.kind = RoomChange::Kind::kSetAsideWall;
+        return change;
+      }
+    }
     if (!wall.real) {
       // Push the virtual wall outward, far enough that the robot is inside again.
       const double shift = std::max(options.virtual_push_m, -inward_b + options.virtual_push_m);
@@ -82,6 +111,35 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
     return change;
   }
   return change;
+}
+
+int SplitOffVisit(SlamMap* map, int room_id, int entry_keyframe, const Pose2& robot, const RoomOptions& options) {
+  const int fresh = CreateVirtualRoom(map, robot, options);
+  Room& wrong = map->rooms[room_id];
+  Room& room = map->rooms[fresh];
+  const auto old = [&](const std::vector<int>& observers) {
+    return !observers.empty() && observers.front() < entry_keyframe;
+  };
+  const auto since = std::find_if(wrong.keyframes.begin(), wrong.keyframes.end(),
+                                  [&](int k) { return k >= entry_keyframe; });
+  for (auto it = since; it != wrong.keyframes.end(); ++it) {
+    Keyframe& kf = map->keyframes[*it];
+    kf.room = fresh;
+    std::erase_if(kf.walls, [&](const WallObservation& o) { return old(map->walls[o.wall].observers); });
+    std::erase_if(kf.objects, [&](const ObjectObservation& o) { return old(map->objects[o.object].observers); });
+    room.keyframes.push_back(*it);
+  }
+  wrong.keyframes.erase(since, wrong.keyframes.end());
+  wrong.active_from = std::min(wrong.active_from, wrong.keyframes.size());
+  std::erase_if(wrong.objects, [&](int o) {
+    if (old(map->objects[o].observers)) return false;
+    map->objects[o].room = fresh;
+    room.objects.push_back(o);
+    return true;
+  });
+  --wrong.visits;
+  room.visits = 1;
+  return fresh;
 }
 
 std::optional<std::pair<int, int>> CorridorWalls(const SlamMap& map, const Room& room,

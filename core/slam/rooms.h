@@ -13,12 +13,16 @@ namespace roomslam {
 
 // createRoom: one real wall (an existing wall id) and three virtual walls at
 // max(min_virtual_distance, rho) from the robot, at right angles, forming a rectangle around it.
+// A real wall more than off_axis_deg off the map's dominant directions does not turn the room:
+// the room is then four virtual walls along the dominant directions (the one towards the wall
+// at its distance) and the wall is kept as a free wall of the room. Not in the paper.
 int CreateRoom(SlamMap* map, const Pose2& robot, int real_wall, const RoomOptions& options);
-// The first room when no wall is seen: four virtual walls around the robot.
+// A room of four virtual walls around the robot (the first room when no wall is seen), along
+// the map's dominant directions once it has seen walls.
 int CreateVirtualRoom(SlamMap* map, const Pose2& robot, const RoomOptions& options);
 
 struct RoomChange {
-  enum class Kind { kStayed, kPushedVirtualWall, kEnteredKnownRoom, kCreatedRoom };
+  enum class Kind { kStayed, kPushedVirtualWall, kSetAsideWall, kEnteredKnownRoom, kCreatedRoom };
   Kind kind = Kind::kStayed;
   int room = -1;          // the room the robot is in now
   int crossed_wall = -1;  // the wall whose line the path crossed
@@ -27,9 +31,17 @@ struct RoomChange {
 // DetectRoom: the path between two consecutive poses is tested against the current room's
 // walls. Crossing a virtual wall pushes it outward and the robot stays; crossing a real wall
 // leaves the room, into a known room whose polygon contains the pose (preferring the room on the
-// far side of the same wall), else into a new room made with that wall.
+// far side of the same wall), else into a new room made with that wall. Crossing a real wall's
+// line more than doorway_m beyond the part of it that was seen is not leaving: the wall is set
+// aside as a free wall and the side turns virtual just beyond the robot (not in the paper).
 RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, const Pose2& pose,
                       const RoomOptions& options);
+
+// After a rejected loop (not in the paper): the robot was not in `room` since `entry_keyframe`.
+// That visit's keyframes leave it for a new room of virtual walls around the robot, without
+// what they measured of the room's older landmarks; the objects first seen since go with
+// them. Returns the new room.
+int SplitOffVisit(SlamMap* map, int room, int entry_keyframe, const Pose2& robot, const RoomOptions& options);
 
 // Paper, Section III-H: two real, (near) parallel walls facing each other less than
 // corridor_max_width apart. Returns the indices (in the room) of the pair.

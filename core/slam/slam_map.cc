@@ -3,6 +3,8 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <optional>
 
 #include "core/common/object_class.h"
 
@@ -32,11 +34,11 @@ int SlamMap::AddRoom(const std::array<int, 4>& room_walls) {
   return room.id;
 }
 
-std::array<Eigen::Vector2d, 4> SlamMap::Corners(const Room& room) const {
+std::array<Eigen::Vector2d, 4> SlamMap::Corners(const std::array<int, 4>& quadrilateral) const {
   std::array<Eigen::Vector2d, 4> corners;
   for (int k = 0; k < 4; ++k) {
-    const WallLine& a = walls[room.walls[k]].line;
-    const WallLine& b = walls[room.walls[(k + 1) % 4]].line;
+    const WallLine& a = walls[quadrilateral[k]].line;
+    const WallLine& b = walls[quadrilateral[(k + 1) % 4]].line;
     if (const auto p = Intersect(a, b)) {
       corners[k] = *p;
     } else {
@@ -46,6 +48,86 @@ std::array<Eigen::Vector2d, 4> SlamMap::Corners(const Room& room) const {
     }
   }
   return corners;
+}
+
+namespace {
+
+// The smallest inward distance of a point from a quadrilateral's lines (negative outside).
+double QuadrilateralMargin(const std::vector<Wall>& walls, const std::array<int, 4>& q,
+                           const std::array<Eigen::Vector2d, 4>& corners, const Eigen::Vector2d& point) {
+  const Eigen::Vector2d centre = Centre(corners);
+  double margin = 1e18;
+  for (const int w : q) {
+    const WallLine& line = walls[w].line;
+    const double side = line.SignedDistance(centre) >= 0.0 ? 1.0 : -1.0;
+    margin = std::min(margin, side * line.SignedDistance(point));
+  }
+  return margin;
+}
+
+// Which of a quadrilateral's lines faces `direction` (its outward normal nearest it).
+int Facing(const std::vector<Wall>& walls, const std::array<int, 4>& q, const Eigen::Vector2d& centre,
+           const Eigen::Vector2d& direction) {
+  int best = 0;
+  double best_dot = -1e18;
+  for (int k = 0; k < 4; ++k) {
+    const WallLine& line = walls[q[k]].line;
+    const Eigen::Vector2d outward = line.SignedDistance(centre) >= 0.0 ? -line.normal() : line.normal();
+    if (outward.dot(direction) > best_dot) best_dot = outward.dot(direction), best = k;
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<std::array<int, 4>> SlamMap::Parts(const Room& room) const {
+  constexpr double kNear = 0.5;  // how near the meeting point and the sides the walls are seen
+  std::vector<std::array<int, 4>> parts{room.walls};
+  std::vector<int> free;
+  for (const int w : room.free_walls) {
+    if (walls[w].real && walls[w].seen) free.push_back(w);
+  }
+  std::vector<bool> used(free.size(), false);
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    for (std::size_t j = 0; j < free.size() && !used[i]; ++j) {
+      if (i == j || used[j]) continue;
+      const Wall& a = walls[free[i]];
+      const Wall& b = walls[free[j]];
+      if (std::fabs(AngleDistance(a.line.theta, b.line.theta) - std::numbers::pi / 2) > off_axis_rad) continue;
+      const auto meet = Intersect(a.line, b.line);
+      if (!meet) continue;
+      // Each wall's seen part runs from near the meeting point outwards: its far end.
+      auto outward = [&](const Wall& w) -> std::optional<Eigen::Vector2d> {
+        const bool from_near = (w.seen_from - *meet).norm() < (w.seen_to - *meet).norm();
+        const Eigen::Vector2d near = from_near ? w.seen_from : w.seen_to, far = from_near ? w.seen_to : w.seen_from;
+        if ((near - *meet).norm() > kNear || (far - *meet).norm() < min_part_m) return std::nullopt;
+        return far;
+      };
+      const auto far_a = outward(a), far_b = outward(b);
+      if (!far_a || !far_b) continue;
+      const Eigen::Vector2d da = (*far_a - *meet).normalized(), db = (*far_b - *meet).normalized();
+      for (std::size_t p = 0; p < parts.size(); ++p) {
+        const auto corners = Corners(parts[p]);
+        if (QuadrilateralMargin(walls, parts[p], corners, *meet) < kNear) continue;
+        const Eigen::Vector2d centre = Centre(corners);
+        const int plus_b = Facing(walls, parts[p], centre, db), minus_b = Facing(walls, parts[p], centre, -db);
+        const int plus_a = Facing(walls, parts[p], centre, da);
+        // Both walls reach the sides they run towards.
+        if (std::fabs(walls[parts[p][plus_a]].line.SignedDistance(*far_a)) > kNear ||
+            std::fabs(walls[parts[p][plus_b]].line.SignedDistance(*far_b)) > kNear) {
+          continue;
+        }
+        std::array<int, 4> beside = parts[p], beyond = parts[p];
+        beside[plus_b] = free[i];                       // the side of wall a away from the corner
+        beyond[minus_b] = free[i], beyond[plus_a] = free[j];  // beyond wall a, short of wall b
+        parts[p] = beside;
+        parts.push_back(beyond);
+        used[i] = used[j] = true;
+        break;
+      }
+    }
+  }
+  return parts;
 }
 
 bool SlamMap::Contains(const Room& room, const Eigen::Vector2d& point) const {
@@ -70,8 +152,10 @@ double SlamMap::InwardDistance(const Room& room, int k, const Eigen::Vector2d& p
 }
 
 double SlamMap::InsideMargin(const Room& room, const Eigen::Vector2d& point) const {
-  double margin = 1e18;
-  for (int k = 0; k < 4; ++k) margin = std::min(margin, InwardDistance(room, k, point));
+  double margin = -1e18;
+  for (const auto& part : Parts(room)) {
+    margin = std::max(margin, QuadrilateralMargin(walls, part, Corners(part), point));
+  }
   return margin;
 }
 
@@ -91,6 +175,40 @@ double SlamMap::Area(const Room& room) const {
     twice += a.x() * b.y() - b.x() * a.y();
   }
   return 0.5 * std::fabs(twice);
+}
+
+namespace {
+Eigen::Vector2d Along(const WallLine& line) { return {-std::sin(line.theta), std::cos(line.theta)}; }
+}  // namespace
+
+void Wall::ExtendSeen(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d t = Along(line), foot = line.rho * line.normal();
+  double low = std::min(t.dot(a), t.dot(b)), high = std::max(t.dot(a), t.dot(b));
+  if (seen) {
+    low = std::min({low, t.dot(seen_from), t.dot(seen_to)});
+    high = std::max({high, t.dot(seen_from), t.dot(seen_to)});
+  }
+  seen = true;
+  seen_from = foot + low * t;
+  seen_to = foot + high * t;
+}
+
+double Wall::BeyondSeen(const Eigen::Vector2d& point) const {
+  if (!seen) return 0.0;
+  const Eigen::Vector2d t = Along(line);
+  const double s = t.dot(point), a = t.dot(seen_from), b = t.dot(seen_to);
+  return std::max({0.0, std::min(a, b) - s, s - std::max(a, b)});
+}
+
+std::optional<double> SlamMap::DominantDirection() const {
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const Wall& wall : walls) {
+    if (!wall.real || !wall.seen) continue;
+    const double angle = 4.0 * wall.line.theta;
+    sum += wall.SeenLength() * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  }
+  if (sum.norm() <= 1e-9) return std::nullopt;
+  return 0.25 * std::atan2(sum.y(), sum.x());
 }
 
 void Object::VoteClass(const std::string& name) {
@@ -141,16 +259,30 @@ MapSnapshot SlamMap::Snapshot(int current_room, const std::string& method, int m
   snapshot.current_room = current_room;
   for (const Room& room : rooms) {
     if (room.merged_into >= 0) continue;
-    RoomSnapshot r;
-    r.id = room.id;
-    r.corridor = room.corridor;
-    r.polygon = Corners(room);
-    for (int k = 0; k < 4; ++k) {
-      const Wall& wall = walls[room.walls[k]];
-      const WallLine canonical = wall.line.Canonical();
-      r.walls[k] = {wall.id, canonical.rho, canonical.theta, wall.real};
+    const auto parts = Parts(room);
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      RoomSnapshot r;
+      r.id = room.id;
+      r.part = static_cast<int>(p);
+      r.corridor = room.corridor;
+      r.polygon = Corners(parts[p]);
+      for (int k = 0; k < 4; ++k) {
+        const Wall& wall = walls[parts[p][k]];
+        const WallLine canonical = wall.line.Canonical();
+        const bool side = std::find(room.walls.begin(), room.walls.end(), wall.id) != room.walls.end();
+        r.walls[k] = {wall.id, canonical.rho, canonical.theta, wall.real && side};
+      }
+      snapshot.rooms.push_back(r);
     }
-    snapshot.rooms.push_back(r);
+    for (const int w : room.free_walls) {
+      const Wall& wall = walls[w];
+      if (!wall.real) continue;
+      const WallLine canonical = wall.line.Canonical();
+      // The seen part's ends, moved onto the line as optimised.
+      const Eigen::Vector2d from = wall.seen_from - wall.line.SignedDistance(wall.seen_from) * wall.line.normal();
+      const Eigen::Vector2d to = wall.seen_to - wall.line.SignedDistance(wall.seen_to) * wall.line.normal();
+      snapshot.free_walls.push_back({wall.id, room.id, canonical.rho, canonical.theta, from, to});
+    }
   }
   for (const Object& object : objects) {
     if (object.room < 0 || object.observations < min_observations) continue;

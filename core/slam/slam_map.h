@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,15 @@ struct Wall {
   // `prior` with this information in (rho, theta). Zero information: no prior yet.
   WallLine prior;
   Eigen::Matrix2d prior_information = Eigen::Matrix2d::Zero();
+  // The part of the line measurements have covered (world frame, on the line), not in the
+  // paper: where the robot saw the wall, as against the infinite line the method keeps.
+  bool seen = false;
+  Eigen::Vector2d seen_from = Eigen::Vector2d::Zero(), seen_to = Eigen::Vector2d::Zero();
+  // Grows the seen part by a measured segment (its end points' feet on the line).
+  void ExtendSeen(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+  // How far along the line a point's foot lies outside the seen part (0 within; 0 if unseen).
+  double BeyondSeen(const Eigen::Vector2d& point) const;
+  double SeenLength() const { return seen ? (seen_to - seen_from).norm() : 0.0; }
 };
 
 struct Object {
@@ -73,6 +83,11 @@ struct Room {
   std::size_t active_from = 0;
   std::vector<int> objects;
   int visits = 0;
+  // Walls measured in the room that are none of its four sides: a diagonal wall, a half wall,
+  // a side the robot walked past the end of, a wall of a room that is not a quadrilateral.
+  // Candidates until seen from rooms.confirm_keyframes graph poses (real = false); once real,
+  // landmarks of the room's graph and walls of the map. Not in the paper.
+  std::vector<int> free_walls;
 };
 
 struct WallObservation {
@@ -113,10 +128,21 @@ class SlamMap {
   int AddRoom(const std::array<int, 4>& walls);
 
   // Corner k of a room: the intersection of walls k and k+1. Parallel neighbours (a degenerate
-  // room) fall back to the foot of the perpendicular from `fallback`.
-  std::array<Eigen::Vector2d, 4> Corners(const Room& room) const;
+  // room) fall back to the foot of wall k+1's normal on wall k.
+  std::array<Eigen::Vector2d, 4> Corners(const Room& room) const { return Corners(room.walls); }
+  std::array<Eigen::Vector2d, 4> Corners(const std::array<int, 4>& quadrilateral) const;
+
+  // The room's floor as quadrilaterals that do not overlap (not in the paper). A room is one
+  // quadrilateral unless two of its free walls, at right angles, make an inner corner inside
+  // it: seen from near their meeting point outwards to the room's sides, each at least
+  // min_part_m long (an L-shaped room). The corner's quadrant is then no floor of the room, and
+  // the rest is cut along one of the two walls into two quadrilaterals, each four wall ids.
+  std::vector<std::array<int, 4>> Parts(const Room& room) const;
+  double min_part_m = 1.0;
+  double off_axis_rad = 0.26;  // how far from a right angle the two walls may be
   bool Contains(const Room& room, const Eigen::Vector2d& point) const;
-  // How far inside the room a point is: the smallest distance to its walls (negative outside).
+  // How far inside the room a point is: the smallest distance to its walls (negative outside),
+  // in the part of the room that holds it best (see Parts).
   double InsideMargin(const Room& room, const Eigen::Vector2d& point) const;
   double Area(const Room& room) const;
   // Whether the point lies on the inner side of every real wall of the room, within `margin`.
@@ -137,6 +163,11 @@ class SlamMap {
     return object.room >= 0 && object.observations >= min_object_observations;
   }
 
+  // The building's dominant wall direction modulo 90 degrees, in [-pi/4, pi/4): the
+  // seen-length-weighted circular mean of 4 theta over the real walls. nullopt before any wall
+  // was seen.
+  std::optional<double> DominantDirection() const;
+
   // Objects measured from fewer than `min_observations` graph poses are left out.
   MapSnapshot Snapshot(int current_room, const std::string& method, int min_observations = 1) const;
 
@@ -145,7 +176,13 @@ class SlamMap {
   // Jacobians), and the keyframes leave the room's graph. The room's graph thus holds one visit
   // at a time, however often the room is revisited. With keep_newest > 0, only the keyframes
   // beyond the newest keep_newest retire: a window over a long visit. Not in the paper.
-  void RetireVisit(int room, double sigma_rho, double sigma_theta, std::size_t keep_newest = 0);
+  // With `marginals` (covariances from the room's graph, see GraphJob::Covariances), each
+  // landmark they cover takes its marginal as its prior instead: the room's graph held the old
+  // prior too, so the marginal is what all visits so far say, with the uncertainty of the
+  // visit's poses in it. Not in the paper.
+  void RetireVisit(int room, double sigma_rho, double sigma_theta, std::size_t keep_newest = 0,
+                   const std::map<int, Eigen::Matrix2d>* wall_marginals = nullptr,
+                   const std::map<int, Eigen::Matrix2d>* object_marginals = nullptr);
   // After an optimisation that moved landmarks outside a room graph (a loop closure), the priors
   // are re-centred on the new estimates.
   void RecentrePriors();

@@ -10,7 +10,9 @@
 
 namespace roomslam {
 
-void SlamMap::RetireVisit(int room_id, double sigma_rho, double sigma_theta, std::size_t keep_newest) {
+void SlamMap::RetireVisit(int room_id, double sigma_rho, double sigma_theta, std::size_t keep_newest,
+                          const std::map<int, Eigen::Matrix2d>* wall_marginals,
+                          const std::map<int, Eigen::Matrix2d>* object_marginals) {
   ROOMSLAM_CHECK(room_id >= 0 && room_id < static_cast<int>(rooms.size()));
   Room& room = rooms[room_id];
   const std::size_t active = room.keyframes.size() - room.active_from;
@@ -23,6 +25,7 @@ void SlamMap::RetireVisit(int room_id, double sigma_rho, double sigma_theta, std
     const Pose2& r = kf.pose;
     for (const WallObservation& o : kf.walls) {
       Wall& wall = walls[o.wall];
+      if (wall_marginals && wall_marginals->count(o.wall)) continue;
       // d h / d (rho, theta) for eq. (2): [[1, x sin(theta) - y cos(theta)], [0, 1]].
       Eigen::Matrix2d j;
       j << 1.0, r.x() * std::sin(wall.line.theta) - r.y() * std::cos(wall.line.theta), 0.0, 1.0;
@@ -31,10 +34,27 @@ void SlamMap::RetireVisit(int room_id, double sigma_rho, double sigma_theta, std
     }
     for (const ObjectObservation& o : kf.objects) {
       Object& object = objects[o.object];
+      if (object_marginals && object_marginals->count(o.object)) continue;
       // d g / d o for eq. (1) is R^-1: the information in the world frame is R Q^-1 R^T.
       const Eigen::Matrix2d rotation = r.rotation();
       object.prior_information += rotation * ObservationCovariance(kf, o).inverse() * rotation.transpose();
       object.prior = object.position;
+    }
+  }
+  const auto information = [](const Eigen::Matrix2d& covariance) {
+    const Eigen::Matrix2d symmetric = 0.5 * (covariance + covariance.transpose());
+    return Eigen::Matrix2d(symmetric.inverse());
+  };
+  if (wall_marginals) {
+    for (const auto& [w, covariance] : *wall_marginals) {
+      walls[w].prior = walls[w].line;
+      walls[w].prior_information = information(covariance);
+    }
+  }
+  if (object_marginals) {
+    for (const auto& [o, covariance] : *object_marginals) {
+      objects[o].prior = objects[o].position;
+      objects[o].prior_information = information(covariance);
     }
   }
 }

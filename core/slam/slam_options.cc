@@ -109,7 +109,10 @@ std::vector<Section> Describe(SlamOptions& o) {
                  {"virtual_push_m", &o.rooms.virtual_push_m, 0.01, 100.0},
                  {"outside_margin_m", &o.rooms.outside_margin_m, 0.0, 10.0},
                  {"share_walls", &o.rooms.share_walls},
-                 {"confirm_keyframes", &o.rooms.confirm_keyframes, 1, 1000}}},
+                 {"confirm_keyframes", &o.rooms.confirm_keyframes, 1, 1000},
+                 {"doorway_m", &o.rooms.doorway_m, 0.0, kBig},
+                 {"off_axis_deg", &o.rooms.off_axis_deg, 0.0, 45.0},
+                 {"min_part_m", &o.rooms.min_part_m, 0.0, kBig}}},
       {"association", {{"object_chi2", &o.association.object_chi2, 0.01, 1000.0},
                        {"wall_rho_m", &o.association.wall_rho_m, 0.0, 10.0},
                        {"wall_theta_deg", &o.association.wall_theta_deg, 0.0, 90.0},
@@ -123,6 +126,7 @@ std::vector<Section> Describe(SlamOptions& o) {
                    {"entry_prior_sigma_deg", &o.backend.entry_prior_sigma_deg, 1e-6, 180.0},
                    {"background", &o.backend.background},
                    {"max_room_poses", &o.backend.max_room_poses, 10, 1000000},
+                   {"marginal_priors", &o.backend.marginal_priors},
                    {"graph", Choice(&o.backend.graph, kGraphModes)}}},
       {"loop_closure", {{"enabled", &o.loop_closure.enabled},
                         {"any_room", &o.loop_closure.any_room},
@@ -130,7 +134,10 @@ std::vector<Section> Describe(SlamOptions& o) {
                         {"corridor_parallel_deg", &o.loop_closure.corridor_parallel_deg, 0.0, 90.0},
                         {"corridor_distance_m", &o.loop_closure.corridor_distance_m, 0.0, 100.0},
                         {"corridor_angle_deg", &o.loop_closure.corridor_angle_deg, 0.0, 180.0},
-                        {"relocalise_rho_m", &o.loop_closure.relocalise_rho_m, 0.0, 100.0}}},
+                        {"relocalise_rho_m", &o.loop_closure.relocalise_rho_m, 0.0, 100.0},
+                        {"check", &o.loop_closure.check},
+                        {"check_probability", &o.loop_closure.check_probability, 0.5, 0.999999},
+                        {"split_rejected", &o.loop_closure.split_rejected}}},
   };
 }
 

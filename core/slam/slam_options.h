@@ -32,6 +32,18 @@ struct RoomOptions {                    // paper, Section III-F
   bool share_walls = true;              // a virtual wall turning real may reuse a neighbour's wall
   int confirm_keyframes = 3;            // graph poses that must see a line before a virtual
                                         // wall takes it (not in the paper)
+  // Not in the paper: the path may cross a real wall's line this far beyond the part of it that
+  // was seen (a doorway at the end of a wall); crossing further out means the line was not the
+  // room's boundary there (a half wall, a cupboard's face), so it is set aside as a free wall
+  // and the side turns virtual again.
+  double doorway_m = 1.0;
+  // Not in the paper: a room is built along the building's dominant wall directions; a wall
+  // more than this off them (a diagonal wall) does not turn a new room but is kept as a free
+  // wall of it.
+  double off_axis_deg = 15.0;
+  // Not in the paper: two free walls at right angles making an inner corner inside a room, each
+  // seen at least this long, split it into two quadrilateral parts (an L-shaped room).
+  double min_part_m = 1.0;
 };
 
 struct AssociationOptions {             // paper, Section III-G
@@ -69,6 +81,11 @@ struct BackEndOptions {                 // paper, Section III-I
   bool background = false;              // optimise in a worker thread (the viewer)
   int max_room_poses = 300;             // a room's graph keeps this many poses of a long visit;
                                         // older ones retire into landmark priors (not in the paper)
+  // Not in the paper: a finished visit leaves on each landmark of the room's graph a prior of
+  // its marginal covariance there (Ceres' Covariance, the visit's first pose held), which
+  // carries the uncertainty of the visit's poses; false: the sum of the measurements'
+  // information at the final estimates, as if the poses were known.
+  bool marginal_priors = false;
   GraphMode graph = GraphMode::kRoom;
 };
 
@@ -88,6 +105,14 @@ struct LoopClosureOptions {             // paper, Section III-H
   double corridor_distance_m = 1.0;     // two corridors are the same within these
   double corridor_angle_deg = 15.0;
   double relocalise_rho_m = 1.0;        // wall gate when re-entering a known room
+  // Not in the paper: a loop is kept only if its optimisation leaves the new visit's
+  // measurements of the room's old landmarks within the chi-square bound at this probability.
+  bool check = true;
+  double check_probability = 0.999;
+  // After a rejected loop, the visit's graph poses leave the room for a room of their own (the
+  // robot was not where it seemed); false: the visit stays, only the loop's optimisation is
+  // not kept.
+  bool split_rejected = false;
 };
 
 struct SlamOptions {

@@ -17,11 +17,24 @@ struct WallSnapshot {
   bool real = false;  // measured at least once; virtual walls were made up to close the room
 };
 
+// A room, or one quadrilateral part of a room that is not a quadrilateral (an L-shaped room is
+// two parts with the room's id, numbered by `part`); a part's side along a free wall's line
+// (where the room was cut) is virtual in that part.
 struct RoomSnapshot {
   int id = -1;
+  int part = 0;
   bool corridor = false;
   std::array<WallSnapshot, 4> walls;
   std::array<Eigen::Vector2d, 4> polygon;
+};
+
+// A measured wall that none of a room's four sides took (a diagonal wall, a half wall), as the
+// part of its line that was seen, from `from` to `to`.
+struct FreeWallSnapshot {
+  int id = -1;
+  int room = -1;
+  double rho = 0.0, theta = 0.0;
+  Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();
 };
 
 struct ObjectSnapshot {
@@ -32,15 +45,22 @@ struct ObjectSnapshot {
   int observations = 0;
 };
 
+// A loop closure, kept or rejected: the chi2 of the re-observed landmarks' measurements after
+// its optimisation, their scalar residuals and the chi-square bound it was held to.
 struct LoopClosureSnapshot {
   int frame = 0;
   int from_room = -1, to_room = -1;
+  double chi2 = 0.0;
+  int dof = 0;
+  double bound = 0.0;
 };
 
 struct MapSnapshot {
   std::vector<RoomSnapshot> rooms;
+  std::vector<FreeWallSnapshot> free_walls;
   std::vector<ObjectSnapshot> objects;
   std::vector<LoopClosureSnapshot> loop_closures;
+  std::vector<LoopClosureSnapshot> rejected_loops;
   int current_room = -1;
   // What produced the map, written into map.json so the file says what it holds.
   std::string method;

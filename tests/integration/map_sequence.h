@@ -17,6 +17,7 @@ namespace roomslam::testing {
 struct Outcome {
   double ate = 0, odometry_ate = 0;
   MapEvaluation map;
+  Eigen::Matrix3d map_to_world = Eigen::Matrix3d::Identity();
   RunResult run;
   std::vector<StampedPose> trajectory;
 };
@@ -34,7 +35,8 @@ inline Outcome MapSequence(const Sequence& sequence, const World& world, const S
     estimate.push_back(outcome.run.frames[i].pose.translation());
     truth.push_back(sequence.frames()[i].groundtruth_base->translation());
   }
-  outcome.map = EvaluateMap(outcome.run.map, world, FitMapToWorld(estimate, truth));
+  outcome.map_to_world = FitMapToWorld(estimate, truth);
+  outcome.map = EvaluateMap(outcome.run.map, world, outcome.map_to_world);
   return outcome;
 }
 

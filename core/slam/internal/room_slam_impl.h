@@ -14,6 +14,7 @@
 #include "core/frontend/front_end.h"
 #include "core/frontend/object_detector.h"
 #include "core/slam/internal/background_solver.h"
+#include "core/slam/data_association.h"
 #include "core/slam/room_graph.h"
 #include "core/slam/room_slam.h"
 #include "core/slam/slam_map.h"
@@ -26,6 +27,8 @@ struct RoomSlam::Impl {
     if (o.backend.background) solver = std::make_unique<BackgroundSolver>();
     map.view_correlation = o.association.object_view_correlation;
     map.min_object_observations = o.association.min_object_observations;
+    map.min_part_m = o.rooms.min_part_m;
+    map.off_axis_rad = o.rooms.off_axis_deg * kDegree;
   }
 
   using Clock = std::chrono::steady_clock;
@@ -67,7 +70,7 @@ struct RoomSlam::Impl {
   int keyframes_since_optimisation = 0;
   int relocalising = 0;
   std::optional<PendingLoop> pending_loop;
-  std::vector<LoopClosureSnapshot> loop_closures;
+  std::vector<LoopClosureSnapshot> loop_closures, rejected_loops;
   GraphSummary room_graph;
   RoomSlamStepInfo info;
 
@@ -90,7 +93,8 @@ struct RoomSlam::Impl {
   bool Confirmed(int object) const { return map.Confirmed(map.objects[object]); }
   int AddKeyframe(int frame, double timestamp, const Pose2& odometry, bool entry);
   bool NeedsKeyframe(const Pose2& odometry) const;
-  // The first room: made from the nearest measured wall, or of four virtual walls.
+  // The first room: made from the nearest measured wall along the frame's dominant direction,
+  // or of four virtual walls.
   void CreateFirstRoom(const FrontEndOutput& measured);
   // A virtual wall about to turn real may already exist as a real wall of a neighbouring room
   // (the two rooms share it); reusing it keeps rooms from overlapping. Not in the paper.
@@ -99,6 +103,15 @@ struct RoomSlam::Impl {
   // gates) in confirm_keyframes graph poses. Returns true when the wall has turned real.
   bool ConfirmVirtualWall(Wall* wall, const WallLine& measured) const;
   void AssociateWalls(Keyframe* kf, const std::vector<WallMeasurement>& walls);
+  // The room's free wall (real or candidate) that a measurement matches within the gates.
+  std::optional<int> MatchFreeWall(const WallMeasurement& m, const Room& room, const WallGates& gates) const;
+  // A measured wall that no side of the room took: an observation of a free wall, a count
+  // towards a candidate free wall, or a new candidate. Lines within twice the gates of a real
+  // side are that side seen under a pose error and are left out. `matched`: the free walls
+  // this graph pose has measured already (one measurement each).
+  void AssociateFreeWall(Keyframe* kf, const WallMeasurement& m, const WallGates& gates, std::vector<int>* matched);
+  // An observation of wall `id` by the keyframe (with eq. (2)'s sign) and its seen part grown.
+  void AddWallObservation(Keyframe* kf, int id, const WallMeasurement& m);
   void AssociateObjects(Keyframe* kf, const std::vector<ObjectMeasurement>& objects);
   // After an optimisation moved keyframe `newest` from `before` to its new pose, keyframes made
   // since (while a worker was solving) follow it rigidly.
@@ -108,8 +121,21 @@ struct RoomSlam::Impl {
   double OptimiseRoom(bool force_synchronous);
   // Loop closure (paper, Section III-H): one optimisation across every keyframe from the
   // revisited room's previous visit to now, the oldest held fixed; priors of the visits in
-  // between are re-anchored to the corrected poses.
-  double CloseLoop(const PendingLoop& loop);
+  // between are re-anchored to the corrected poses. The loop is kept only if what the new
+  // visit measured of the room's old landmarks adds to the optimum's chi2 no more than the
+  // chi-square bound at loop_closure.check_probability for as many residuals (the same graph
+  // optimised without them is the reference); else the estimates are put back as they were and
+  // the loop is logged as rejected (not in the paper). Returns whether it was kept; adds the
+  // time spent to *backend_ms.
+  bool CloseLoop(const PendingLoop& loop, double* backend_ms);
+  // After a rejected loop the robot is not in the room it seemed to enter: the keyframes since
+  // the entry leave it for a new room around the robot, without what they measured of the
+  // room's old landmarks, and the objects first seen since go with them.
+  void LeaveWrongRoom(const PendingLoop& loop);
+  // A loop closed, or a rejected one left behind (loop_closure.split_rejected).
+  void CloseOrLeave(const PendingLoop& loop, double* backend_ms) {
+    if (!CloseLoop(loop, backend_ms) && options.loop_closure.split_rejected) LeaveWrongRoom(loop);
+  }
   // The room's last keyframe before its current visit began, or -1.
   int PreviousVisitEnd(int room_id, int before_keyframe) const;
   // A room that has just become a corridor may be a known corridor entered again with a drifted

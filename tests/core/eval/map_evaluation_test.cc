@@ -22,6 +22,36 @@ TEST(MapEvaluation, IntersectionOfConvexPolygons) {
   EXPECT_NEAR(PolygonArea(Box(0, 0, 2, 3)), 6.0, 1e-12);
 }
 
+TEST(MapEvaluation, CoverageOfARoomThatIsNoQuadrilateral) {
+  // An L: a 4 x 4 square without its 2 x 2 top right quarter (area 12).
+  const std::vector<Eigen::Vector2d> l_room{{0, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {0, 4}};
+  EXPECT_TRUE(PolygonContains(l_room, {1, 3}));
+  EXPECT_FALSE(PolygonContains(l_room, {3, 3}));
+  const std::vector<Eigen::Vector2d> bottom{{0, 0}, {4, 0}, {4, 2}, {0, 2}}, top_left{{0, 2}, {2, 2}, {2, 4}, {0, 4}};
+  EXPECT_NEAR(CoveredShare(l_room, {bottom}), 8.0 / 12.0, 0.01);
+  EXPECT_NEAR(CoveredShare(l_room, {bottom, top_left}), 1.0, 1e-9);
+  EXPECT_NEAR(CoveredShare(l_room, {}), 0.0, 1e-9);
+
+  // The evaluation covers only the rooms the path enters.
+  World world;
+  world.rooms = {{"l", l_room}, {"far", {{10, 0}, {12, 0}, {12, 2}, {10, 2}}}};
+  world.path = {{1, 1}, {1, 3}};
+  MapSnapshot map;
+  RoomSnapshot part;
+  part.polygon = {Eigen::Vector2d(0, 0), Eigen::Vector2d(4, 0), Eigen::Vector2d(4, 2), Eigen::Vector2d(0, 2)};
+  map.rooms.push_back(part);
+  MapEvaluation e = EvaluateMap(map, world, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(e.entered_rooms, 1);
+  EXPECT_NEAR(e.worst_coverage, 8.0 / 12.0, 0.01);
+  EXPECT_EQ(e.uncovered_rooms, 1);
+  part.part = 1;
+  part.polygon = {Eigen::Vector2d(0, 2), Eigen::Vector2d(2, 2), Eigen::Vector2d(2, 4), Eigen::Vector2d(0, 4)};
+  map.rooms.push_back(part);
+  e = EvaluateMap(map, world, Eigen::Matrix3d::Identity());
+  EXPECT_EQ(e.uncovered_rooms, 0);
+  EXPECT_NEAR(e.worst_overlap, 0.0, 1e-9);  // the two parts only share an edge
+}
+
 TEST(MapEvaluation, CountsOverlapsErrorsAndDuplicates) {
   World world;
   world.rooms = {{"a", Box(0, 0, 4, 4)}, {"b", Box(4, 0, 8, 4)}};
@@ -29,6 +59,7 @@ TEST(MapEvaluation, CountsOverlapsErrorsAndDuplicates) {
   MapSnapshot map;
   for (const auto& [x0, x1] : {std::pair{0.0, 4.5}, std::pair{4.0, 8.0}}) {
     RoomSnapshot room;
+    room.id = static_cast<int>(map.rooms.size());
     const auto box = Box(x0, 0, x1, 4);
     std::copy(box.begin(), box.end(), room.polygon.begin());
     map.rooms.push_back(room);

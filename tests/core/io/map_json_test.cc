@@ -19,12 +19,19 @@ TEST(MapJson, RoundTripsAMap) {
     room.polygon[k] = Eigen::Vector2d(k, -k);
   }
   map.rooms.push_back(room);
+  room.part = 1;  // a second part of the same room
+  map.rooms.push_back(room);
+  map.free_walls.push_back({17, 3, 3.5, 0.7854, {3.5, -4.0}, {5.0, -2.5}});
   map.objects.push_back({0, "chair", {1.5, 2.5}, 3, 12});
   map.loop_closures.push_back({812, 5, 1});
   testing::TempDir dir;
   WriteMapJson(dir / "map.json", map);
   const MapSnapshot read = ReadMapJson(dir / "map.json");
-  ASSERT_EQ(read.rooms.size(), 1u);
+  ASSERT_EQ(read.rooms.size(), 2u);
+  EXPECT_EQ(read.rooms[1].part, 1);
+  ASSERT_EQ(read.free_walls.size(), 1u);
+  EXPECT_EQ(read.free_walls[0].room, 3);
+  EXPECT_EQ(read.free_walls[0].to, Eigen::Vector2d(5.0, -2.5));
   EXPECT_TRUE(read.rooms[0].corridor);
   EXPECT_EQ(read.rooms[0].walls[2].id, 12);
   EXPECT_TRUE(read.rooms[0].walls[2].real);

@@ -2,8 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/common/assets.h"
 #include "core/common/error.h"
+#include "core/eval/map_evaluation.h"
 #include "tests/test_util.h"
 
 namespace roomslam {
@@ -89,12 +92,35 @@ TEST(World, MissingFileIsAnInputError) {
 
 TEST(World, BundledWorldsParseAndHaveRoomsObjectsAndPaths) {
   for (const char* name : {"worlds/demo.json", "worlds/l_shape.json", "worlds/ring.json", "worlds/suite.json",
-                           "worlds/t_junction.json", "worlds/hall.json", "worlds/small_rooms.json"}) {
+                           "worlds/t_junction.json", "worlds/hall.json", "worlds/small_rooms.json",
+                           "worlds/home.json", "worlds/open_plan.json", "worlds/corridor40.json"}) {
     const World world = ParseWorld(std::string(BundledAsset(name)), name);
     EXPECT_GE(world.rooms.size(), 3u) << name;
     EXPECT_GE(world.objects.size(), 6u) << name;
     EXPECT_GE(world.path.size(), 10u) << name;
+    // The path starts inside a room and every waypoint lies in one (rooms of any shape).
+    for (const Eigen::Vector2d& p : world.path) {
+      EXPECT_TRUE(std::any_of(world.rooms.begin(), world.rooms.end(),
+                              [&](const WorldRoom& r) { return PolygonContains(r.polygon, p); }))
+          << name << ": " << p.transpose();
+    }
   }
+}
+
+TEST(World, TheWorldsMadeToBreakRectangularRoomsHaveWhatTheyAreFor) {
+  // home: an L-shaped room (six corners) and a room with a diagonal wall; a 2 x 2 m room.
+  const World home = ParseWorld(std::string(BundledAsset("worlds/home.json")), "home.json");
+  std::vector<std::size_t> corners;
+  double smallest = 1e9;
+  for (const WorldRoom& r : home.rooms) corners.push_back(r.polygon.size()), smallest = std::min(smallest, PolygonArea(r.polygon));
+  EXPECT_NE(std::find(corners.begin(), corners.end(), 6u), corners.end());
+  EXPECT_NE(std::find(corners.begin(), corners.end(), 5u), corners.end());
+  EXPECT_NEAR(smallest, 4.0, 1e-9);
+  // open_plan: a 12 x 8 m room; corridor40: a 40 m corridor.
+  const World open = ParseWorld(std::string(BundledAsset("worlds/open_plan.json")), "open_plan.json");
+  EXPECT_NEAR(PolygonArea(open.rooms[0].polygon), 96.0, 1e-9);
+  const World corridor = ParseWorld(std::string(BundledAsset("worlds/corridor40.json")), "corridor40.json");
+  EXPECT_NEAR(PolygonArea(corridor.rooms[0].polygon), 80.0, 1e-9);
 }
 
 }  // namespace

@@ -59,6 +59,58 @@ TEST(RoomGraph, WallsCorrectDriftingOdometry) {
   EXPECT_EQ(measured.edges, summary.edges);
 }
 
+// A room seen on a first visit (keyframes 0 to 2 facing the walls x = 3 and y = 2), left for 4 m
+// of a square and entered again (keyframes 8 to 10) with odometry that says the robot is back
+// where it began; the second visit's measurements of the old walls are taken `offset` metres
+// nearer to the wall x = 3 than odometry allows.
+SlamMap LoopMap(double offset, GraphSelection* selection) {
+  SlamMap map;
+  const int east = map.AddWall({3.0, 0.0}, true), north = map.AddWall({2.0, M_PI / 2}, true);
+  const std::vector<Pose2> truth{{0, 0, 0},    {0.2, 0, 0},  {0.4, 0, 0},  {1.0, 0, 0},
+                                 {1.0, -1, 0}, {0.0, -1, 0}, {-0.6, -1, 0}, {-0.6, 0, 0},
+                                 {0.0, 0, 0},  {0.2, 0, 0},  {0.4, 0, 0}};
+  for (std::size_t k = 0; k < truth.size(); ++k) {
+    Keyframe kf;
+    kf.id = static_cast<int>(k);
+    kf.odometry = kf.pose = truth[k];
+    kf.entry = k == 0 || k == 8;
+    kf.entry_prior = truth[k];
+    if (k <= 2 || k >= 8) {
+      const Pose2 seen_from = k >= 8 ? Pose2(truth[k].x() + offset, truth[k].y(), 0.0) : truth[k];
+      for (const int w : {east, north}) {
+        const WallLine seen = WallInRobotFrame(map.walls[w].line, seen_from);
+        kf.walls.push_back({w, seen.Canonical(), seen.rho >= 0 ? 1 : -1});
+        map.walls[w].observers.push_back(kf.id);
+      }
+    }
+    map.keyframes.push_back(kf);
+    selection->keyframes.push_back(kf.id);
+  }
+  selection->walls = {east, north};
+  selection->fixed_keyframes = {0};
+  return map;
+}
+
+TEST(RoomGraph, ALoopThatFitsIsKeptAndOneThatDoesNotIsPutBack) {
+  const GraphOptions options = SlamOptions{}.graph();
+  GraphSelection selection;
+  SlamMap map = LoopMap(0.0, &selection);
+  LoopCheck check = CheckLoop(&map, selection, 8, options, 0.999);
+  EXPECT_TRUE(check.kept);
+  EXPECT_EQ(check.dof, 2 * 2 * 3);  // three keyframes measuring two old walls
+  EXPECT_NEAR(check.bound, ChiSquareQuantile(0.999, 12), 1e-9);
+  EXPECT_LT(check.chi2, 1.0);
+  EXPECT_NEAR(map.keyframes[10].pose.x(), 0.4, 1e-3);
+
+  // 0.5 m off where 5 m of odometry put the robot: the loop's measurements cannot be explained.
+  map = LoopMap(0.5, &(selection = {}));
+  const Pose2 before = map.keyframes[10].pose;
+  check = CheckLoop(&map, selection, 8, options, 0.999);
+  EXPECT_FALSE(check.kept);
+  EXPECT_GT(check.chi2, check.bound);
+  EXPECT_EQ(map.keyframes[10].pose.translation(), before.translation());  // put back as it was
+}
+
 TEST(RoomGraph, OdometrySigmaFollowsTheMotionModel) {
   MotionOptions options;
   const Eigen::Vector3d still = OdometrySigma(Pose2(), options);

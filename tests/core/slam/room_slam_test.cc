@@ -9,6 +9,7 @@
 #include "core/frontend/object_detector.h"
 #include "core/pipeline/run.h"
 #include "core/sim/simulator.h"
+#include "core/slam/room_graph.h"
 #include "core/slam/slam_map.h"
 #include "tests/sim_util.h"
 #include "tests/test_util.h"
@@ -89,7 +90,22 @@ TEST_F(RoomSlamTest, ReenteringAKnownRoomClosesALoop) {
   }
   EXPECT_GE(loops, 1);
   EXPECT_GE(entries_before_first_loop, 1);  // a loop needs a room seen before
-  EXPECT_EQ(slam_->Snapshot().loop_closures.size(), static_cast<std::size_t>(loops));
+  const MapSnapshot snapshot = slam_->Snapshot();
+  EXPECT_EQ(snapshot.loop_closures.size(), static_cast<std::size_t>(loops));
+  // Each was checked: the re-observed landmarks' measurements within their chi-square bound.
+  for (const LoopClosureSnapshot& l : snapshot.loop_closures) {
+    EXPECT_GT(l.dof, 0) << l.frame;
+    EXPECT_LE(l.chi2, l.bound) << l.frame;
+    EXPECT_NEAR(l.bound, ChiSquareQuantile(0.999, l.dof), 1e-9);
+  }
+  EXPECT_TRUE(snapshot.rejected_loops.empty());
+}
+
+TEST(ChiSquareQuantile, MatchesTables) {
+  EXPECT_NEAR(ChiSquareQuantile(0.95, 2), 5.991, 1e-3);
+  EXPECT_NEAR(ChiSquareQuantile(0.999, 2), 13.816, 1e-3);
+  EXPECT_NEAR(ChiSquareQuantile(0.999, 6), 22.458, 1e-3);
+  EXPECT_NEAR(ChiSquareQuantile(0.5, 10), 9.342, 1e-3);
 }
 
 TEST_F(RoomSlamTest, ALeftRoomsVisitRetiresIntoLandmarkPriors) {

@@ -97,6 +97,175 @@ TEST(Corridor, TwoRealParallelWallsCloseTogether) {
   EXPECT_FALSE(CorridorWalls(map, map.rooms[corridor], LoopClosureOptions{}));
 }
 
+TEST(Wall, SeenPartGrowsAlongTheLine) {
+  Wall wall;
+  wall.line = {2.0, 0.0};  // x = 2
+  EXPECT_EQ(wall.BeyondSeen({2.0, 10.0}), 0.0);  // nothing seen: no bound
+  wall.ExtendSeen({2.1, 1.0}, {1.9, 3.0});      // feet on the line: (2, 1) to (2, 3)
+  EXPECT_NEAR(wall.SeenLength(), 2.0, 1e-9);
+  wall.ExtendSeen({2.0, 2.5}, {2.0, -1.0});
+  EXPECT_NEAR(wall.SeenLength(), 4.0, 1e-9);
+  EXPECT_NEAR(wall.BeyondSeen({0.0, 2.0}), 0.0, 1e-9);
+  EXPECT_NEAR(wall.BeyondSeen({2.0, 4.5}), 1.5, 1e-9);
+  EXPECT_NEAR(wall.BeyondSeen({5.0, -1.5}), 0.5, 1e-9);
+}
+
+// A seen real wall along the line from a to b.
+int SeenWall(SlamMap* map, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d n = Eigen::Vector2d(a.y() - b.y(), b.x() - a.x()).normalized();
+  const int id = map->AddWall({n.dot(a), std::atan2(n.y(), n.x())}, true);
+  map->walls[id].ExtendSeen(a, b);
+  return id;
+}
+
+TEST(DominantDirection, IsTheLengthWeightedDirectionModuloNinetyDegrees) {
+  SlamMap map;
+  EXPECT_FALSE(map.DominantDirection());
+  const double turn = 0.3;
+  const Eigen::Vector2d along(std::cos(turn), std::sin(turn)), across(-std::sin(turn), std::cos(turn));
+  SeenWall(&map, {0, 0}, 5.0 * along);
+  SeenWall(&map, {0, 0}, 3.0 * across);
+  SeenWall(&map, {1, 1}, Eigen::Vector2d(1, 1) + 1.5 * Eigen::Vector2d(1, 1).normalized());  // diagonal
+  const auto dominant = map.DominantDirection();
+  ASSERT_TRUE(dominant);
+  // Walls at 0.3 and 0.3 + 90 degrees outweigh the one at 45 degrees (mod 90, 45 is 0.785 - 0.3 off).
+  EXPECT_LT(std::fabs(*dominant - turn), 0.15);
+}
+
+TEST(CreateRoom, ADiagonalWallDoesNotTurnTheRoom) {
+  SlamMap map;
+  SeenWall(&map, {-5, -2}, {5, -2});  // the building runs along x and y
+  SeenWall(&map, {-5, -2}, {-5, 3});
+  const Pose2 robot(0.0, 0.0, 0.2);
+  // Crossed into the new room: a wall at 45 degrees, 0.3 m behind the robot.
+  const Eigen::Vector2d n = Eigen::Vector2d(-1, -1).normalized();
+  const int diagonal = map.AddWall({0.3, std::atan2(n.y(), n.x())}, true);
+  const Room& room = map.rooms[CreateRoom(&map, robot, diagonal, RoomOptions{})];
+  ASSERT_EQ(room.free_walls.size(), 1u);
+  EXPECT_EQ(room.free_walls[0], diagonal);
+  for (const int w : room.walls) {
+    EXPECT_FALSE(map.walls[w].real);
+    const double theta = map.walls[w].line.theta;
+    EXPECT_LT(std::fabs(std::remainder(theta, M_PI / 2)), 1e-9) << theta;  // along the axes
+  }
+  // The side towards the diagonal wall stands where the wall's foot is.
+  EXPECT_NEAR(map.InsideMargin(room, robot.translation()), 0.3, 1e-9);
+  EXPECT_TRUE(map.Contains(room, robot.translation()));
+}
+
+TEST(DetectRoom, WalkingPastTheEndOfASeenWallSetsItAside) {
+  SlamMap map;
+  const Pose2 robot;
+  // A real wall 1 m ahead, seen only from y = -0.5 to 0.5 (a half wall, a cupboard's face).
+  const int wall = SeenWall(&map, {1.0, -0.5}, {1.0, 0.5});
+  const int room = CreateRoom(&map, robot, wall, RoomOptions{});
+  RoomOptions options;  // doorway_m 1
+  // Crossing its line 0.8 m past the seen part is a doorway at its end: the robot leaves.
+  SlamMap copy = map;
+  EXPECT_EQ(DetectRoom(&copy, room, Pose2(0.95, 1.3, 0), Pose2(1.05, 1.3, 0), options).kind,
+            RoomChange::Kind::kCreatedRoom);
+  // 1.5 m past it, the line was not the room's boundary: set aside, the side turns virtual.
+  const RoomChange change = DetectRoom(&map, room, Pose2(0.95, 2.0, 0), Pose2(1.05, 2.0, 0), options);
+  EXPECT_EQ(change.kind, RoomChange::Kind::kSetAsideWall);
+  EXPECT_EQ(change.room, room);
+  const Room& r = map.rooms[room];
+  EXPECT_EQ(r.free_walls, std::vector<int>{wall});
+  EXPECT_FALSE(map.walls[r.walls[0]].real);
+  EXPECT_NEAR(map.InwardDistance(r, 0, {1.05, 2.0}), options.virtual_push_m, 1e-9);
+}
+
+TEST(RoomParts, AnInnerCornerOfTwoFreeWallsSplitsARoomInTwo) {
+  // A 6 x 5.5 rectangle (x 0..6, y 0..5.5) holding an L: the walls x = 3.5 (y 3..5.5) and
+  // y = 3 (x 3.5..6) cut off its top right quarter.
+  SlamMap map;
+  const int south = SeenWall(&map, {0, 0}, {6, 0}), east = SeenWall(&map, {6, 0}, {6, 5.5});
+  const int north = SeenWall(&map, {6, 5.5}, {0, 5.5}), west = SeenWall(&map, {0, 5.5}, {0, 0});
+  const int room_id = map.AddRoom({south, east, north, west});
+  Room& room = map.rooms[room_id];
+  EXPECT_EQ(map.Parts(room).size(), 1u);
+  const int upright = SeenWall(&map, {3.5, 3.1}, {3.5, 5.4});
+  const int across = SeenWall(&map, {3.6, 3.0}, {5.9, 3.0});
+  room.free_walls = {upright, across};
+  const auto parts = map.Parts(room);
+  ASSERT_EQ(parts.size(), 2u);
+  double area = 0.0;
+  std::vector<std::vector<Eigen::Vector2d>> polygons;
+  for (const auto& part : parts) {
+    const auto c = map.Corners(part);
+    polygons.push_back({c.begin(), c.end()});
+    double twice = 0.0;
+    for (int i = 0; i < 4; ++i) twice += c[i].x() * c[(i + 1) % 4].y() - c[(i + 1) % 4].x() * c[i].y();
+    area += 0.5 * std::fabs(twice);
+  }
+  EXPECT_NEAR(area, 6 * 5.5 - 2.5 * 2.5, 1e-9);  // the quadrant beyond the corner is gone
+  // The corner's quadrant is outside the room; the rest is inside.
+  EXPECT_LT(map.InsideMargin(room, {5.0, 4.5}), 0.0);
+  EXPECT_NEAR(map.InsideMargin(room, {1.0, 4.5}), 1.0, 1e-9);
+  EXPECT_NEAR(map.InsideMargin(room, {5.0, 1.0}), 1.0, 1e-9);
+  // The snapshot draws two parts of one room; the cut is virtual in the part it bounds.
+  const MapSnapshot snapshot = map.Snapshot(room_id, "test");
+  ASSERT_EQ(snapshot.rooms.size(), 2u);
+  EXPECT_EQ(snapshot.rooms[1].id, room_id);
+  EXPECT_EQ(snapshot.rooms[1].part, 1);
+  EXPECT_EQ(snapshot.free_walls.size(), 2u);
+  int cuts = 0;
+  for (const auto& r : snapshot.rooms) {
+    for (const auto& w : r.walls) cuts += !w.real;
+  }
+  EXPECT_EQ(cuts, 3);  // x = 3.5 bounds both parts, y = 3 one
+
+  // Two walls that stop short of the room's sides (a cupboard's corner) make no inner corner.
+  map.walls[across].seen_to = {4.5, 3.0};
+  EXPECT_EQ(map.Parts(room).size(), 1u);
+}
+
+TEST(SplitOffVisit, AVisitOfTheWrongRoomGetsARoomOfItsOwn) {
+  SlamMap map;
+  const int wall = SeenWall(&map, {2, -3}, {2, 3});
+  const int room = CreateRoom(&map, Pose2(), wall, RoomOptions{});
+  auto add = [&](int k, bool object_first_seen_here) {
+    Keyframe kf;
+    kf.id = k;
+    kf.room = room;
+    kf.walls.push_back({wall, {2.0, 0.0}, 1});
+    map.walls[wall].observers.push_back(k);
+    if (object_first_seen_here) {
+      Object object;
+      object.id = static_cast<int>(map.objects.size());
+      object.room = room;
+      map.objects.push_back(object);
+      map.rooms[room].objects.push_back(object.id);
+    }
+    const int o = static_cast<int>(map.objects.size()) - 1;
+    kf.objects.push_back({o});
+    map.objects[o].observers.push_back(k);
+    map.keyframes.push_back(kf);
+    map.rooms[room].keyframes.push_back(k);
+  };
+  add(0, true);  // the first visit, with an object
+  add(1, false);
+  map.rooms[room].active_from = 2;  // retired
+  add(2, false);  // the visit that was not this room: the old wall and object, and a new object
+  add(3, true);
+  map.rooms[room].visits = 2;
+  const int fresh = SplitOffVisit(&map, room, 2, Pose2(0.5, 0.0, 0.0), RoomOptions{});
+  EXPECT_NE(fresh, room);
+  EXPECT_EQ(map.rooms[room].keyframes, (std::vector<int>{0, 1}));
+  EXPECT_EQ(map.rooms[fresh].keyframes, (std::vector<int>{2, 3}));
+  EXPECT_EQ(map.rooms[room].active_from, 2u);
+  EXPECT_EQ(map.rooms[room].visits, 1);
+  for (const int k : {2, 3}) {
+    EXPECT_EQ(map.keyframes[k].room, fresh);
+    EXPECT_TRUE(map.keyframes[k].walls.empty()) << k;  // the old wall's measurements are gone
+  }
+  EXPECT_TRUE(map.keyframes[2].objects.empty());
+  ASSERT_EQ(map.keyframes[3].objects.size(), 1u);  // the object first seen there stays, and moves
+  EXPECT_EQ(map.objects[1].room, fresh);
+  EXPECT_EQ(map.rooms[fresh].objects, std::vector<int>{1});
+  EXPECT_EQ(map.rooms[room].objects, std::vector<int>{0});
+  EXPECT_TRUE(map.Contains(map.rooms[fresh], {0.5, 0.0}));
+}
+
 TEST(MapSnapshot, LeavesOutObjectsSeenTooFewTimes) {
   SlamMap map;
   const Pose2 robot(1.0, 1.0, 0.0);
