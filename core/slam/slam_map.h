@@ -163,7 +163,7 @@ class SlamMap {
     return object.room >= 0 && object.observations >= min_object_observations;
   }
 
-  // The building's dominant wall direction modulo 90 degrees, in [-pi/4, pi/4): the
+  // The building's dominant wall direction modulo 90 degrees, in (-pi/4, pi/4]: the
   // seen-length-weighted circular mean of 4 theta over the real walls. nullopt before any wall
   // was seen.
   std::optional<double> DominantDirection() const;

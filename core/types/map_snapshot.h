@@ -45,8 +45,9 @@ struct ObjectSnapshot {
   int observations = 0;
 };
 
-// A loop closure, kept or rejected: the chi2 of the re-observed landmarks' measurements after
-// its optimisation, their scalar residuals and the chi-square bound it was held to.
+// A loop closure, kept or rejected: what the new visit's measurements of the room's old
+// landmarks add to the loop graph's optimal chi2, their scalar residuals, and the chi-square
+// bound it was held to (CheckLoop).
 struct LoopClosureSnapshot {
   int frame = 0;
   int from_room = -1, to_room = -1;
