@@ -206,7 +206,12 @@ double RoomSlam::Impl::MergeKnownCorridor(const SequenceFrame& frame) {
   const int from = current_room;
   const int start_kf = PreviousVisitEnd(*known, map.rooms[from].keyframes.front());
   pending_loop.reset();
-  if (start_kf < 0) return 0.0;
+  if (start_kf < 0) {  // nothing of the known corridor before this room: a merge, no loop
+    MergeInto(from, *known);
+    current_room = *known;
+    info.room_event = "merged";
+    return 0.0;
+  }
   // A merge is undone as a whole if its loop does not hold: the map as it was before.
   ApplyFinished(/*wait=*/true);
   SlamMap before = map;
