@@ -33,6 +33,28 @@ double Overlap(const Detection& a, const Detection& b) {
   return w > 0.0 && h > 0.0 && area > 0.0 ? w * h / area : 0.0;
 }
 
+// The farthest reading (on the floor plane) of every column a degree apart, read every fifth of
+// a degree down the column.
+std::vector<Eigen::Vector2d> FarPoints(const frontend_internal::Frame& frame, const CameraIntrinsics& camera) {
+  const int width = static_cast<int>(frame.cloud.width), height = static_cast<int>(frame.cloud.height);
+  const int column_step = std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(kDegree))));
+  const int row_step = std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(0.2 * kDegree))));
+  std::vector<Eigen::Vector2d> points;
+  for (int u = column_step / 2; u < width; u += column_step) {
+    double farthest = -1.0;
+    Eigen::Vector2d far = Eigen::Vector2d::Zero();
+    for (int v = 0; v < height; v += row_step) {
+      const std::size_t i = static_cast<std::size_t>(v) * width + u;
+      if (frame.depth_m[i] <= 0.0f) continue;
+      const auto& p = frame.cloud.points[i];
+      const double d = static_cast<double>(p.x) * p.x + static_cast<double>(p.y) * p.y;
+      if (d > farthest) farthest = d, far = {p.x, p.y};
+    }
+    if (farthest > 0.0) points.push_back(far);
+  }
+  return points;
+}
+
 // The class keys of a comma-separated list of class names.
 std::set<std::string> ClassKeys(const std::string& list) {
   std::set<std::string> keys;
@@ -85,6 +107,7 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
     }
   }
   out.walls = frontend_internal::DetectWalls(s.frame, s.mask, s.sensor.camera, s.options.walls);
+  out.far_points = FarPoints(s.frame, s.sensor.camera);
   // A wall that reaches past another wall's line (a corner is where a wall should end) or is
   // seen through a gap in it bounds another room.
   for (WallMeasurement& w : out.walls) {
@@ -119,12 +142,15 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
       }
     }
   }
-  for (const auto& candidate : candidates) {
+  for (auto& candidate : candidates) {
     if (!candidate.measurable) continue;
-    std::vector<const frontend_internal::ObjectCandidate*> occluders;
+    std::vector<const frontend_internal::ObjectCandidate*> occluders, others;
     for (const auto& other : candidates) {
-      if (&other != &candidate && other.front < candidate.front - 0.1) occluders.push_back(&other);
+      if (&other == &candidate) continue;
+      others.push_back(&other);
+      if (other.front < candidate.front - 0.1) occluders.push_back(&other);
     }
+    candidate.hidden_beside_m = frontend_internal::HiddenBeside(s.frame, candidate, others);
     if (auto m = frontend_internal::MeasureObject(s.frame, candidate, occluders,
                                                   s.sensor, s.options.objects)) {
       for (const WallMeasurement& w : out.walls) m->beyond_wall = m->beyond_wall || SeenThrough(w, m->position);

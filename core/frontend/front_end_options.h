@@ -48,6 +48,8 @@ struct ObjectMeasurementOptions {       // paper, Section III-C
   // any image size (a detector's boxes are only known to some fraction of the image).
   double border_margin_deg = 0.9;       // boxes this close to the left or right border: skipped
   double cut_box_sigma_scale = 10.0;    // boxes cut at the top or bottom: their sigma times this
+  double hidden_beside_sigma_scale = 1.0;  // half of what a box beside it may hide, times this,
+                                        // adds to an object's sigma (not in the paper)
   double min_box_deg = 1.75;            // narrower or lower boxes are skipped
   double max_distance_m = 4.0;          // objects whose front is farther are skipped
   int min_points = 25;

@@ -23,8 +23,54 @@ bool InBox(const Detection& box, int u, int v) {
   return u >= box.x_min && u <= box.x_max && v >= box.y_min && v <= box.y_max;
 }
 
+// The median depth of the readings in columns [u_from, u_to] and rows [v_from, v_to] that lie
+// within `candidate`'s cuboid; 0 if there are none.
+double DepthInColumns(const Frame& frame, const ObjectCandidate& candidate, int u_from, int u_to, int v_from,
+                      int v_to) {
+  const int width = static_cast<int>(frame.cloud.width), height = static_cast<int>(frame.cloud.height);
+  std::vector<double> depths;
+  for (int v = std::max(0, v_from); v <= std::min(height - 1, v_to); ++v) {
+    for (int u = std::max(0, u_from); u <= std::min(width - 1, u_to); ++u) {
+      const float z = frame.depth_m[static_cast<std::size_t>(v) * width + u];
+      if (z >= candidate.front - 0.05 && z <= candidate.front + candidate.depth_m) depths.push_back(z);
+    }
+  }
+  return depths.empty() ? 0.0 : Percentile(std::move(depths), 0.5);
+}
 
 }  // namespace
+
+double HiddenBeside(const Frame& frame, const ObjectCandidate& candidate,
+                    const std::vector<const ObjectCandidate*>& others) {
+  const Detection& box = candidate.box;
+  const double box_width = box.x_max - box.x_min, box_height = box.y_max - box.y_min;
+  if (box_width <= 0.0 || box_height <= 0.0) return 0.0;
+  const double metres_per_pixel = candidate.width_m / box_width;
+  const int probe = std::max(3, static_cast<int>(frame.cloud.width) / 60);
+  const int border = static_cast<int>(std::ceil(candidate.border_px));
+  double hidden_px = 0.0;
+  for (const int side : {-1, 1}) {
+    const int edge = static_cast<int>(std::lround(side < 0 ? box.x_min : box.x_max));
+    const double outside = edge + side * border;
+    double widest = 0.0;
+    for (const ObjectCandidate* other : others) {
+      const Detection& o = other->box;
+      const int v_from = static_cast<int>(std::ceil(std::max(o.y_min, box.y_min)));
+      const int v_to = static_cast<int>(std::floor(std::min(o.y_max, box.y_max)));
+      if (o.x_min > outside || o.x_max < outside || v_to - v_from < 0.3 * box_height) continue;
+      // Where the two boxes meet, the other object hides this one unless it lies clearly behind.
+      const int inner = edge - side * border, outer = edge + side * border;
+      const double own = DepthInColumns(frame, candidate, std::min(inner, inner - side * probe),
+                                        std::max(inner, inner - side * probe), v_from, v_to);
+      const double beside = DepthInColumns(frame, *other, std::min(outer, outer + side * probe),
+                                           std::max(outer, outer + side * probe), v_from, v_to);
+      if (own <= 0.0 || beside <= 0.0 || beside > own + 0.1) continue;
+      widest = std::max(widest, side < 0 ? box.x_min - o.x_min : o.x_max - box.x_max);
+    }
+    hidden_px += widest;
+  }
+  return hidden_px * metres_per_pixel;
+}
 
 std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Detection& box,
                                                    const CameraIntrinsics& camera,
@@ -275,6 +321,11 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   if (candidate.top_cut || candidate.bottom_cut) {
     m.point_covariance *= options.cut_box_sigma_scale * options.cut_box_sigma_scale;
   }
+  // What a box beside the object may hide moves the centre by up to half of it, either way: the
+  // measurement weighs less in the optimisation, but is associated as any other (a wider gate
+  // would take in the next chair along a table).
+  m.point_covariance += std::pow(0.5 * options.hidden_beside_sigma_scale * candidate.hidden_beside_m, 2) *
+                        Eigen::Matrix2d::Identity();
   return m;
 }
 

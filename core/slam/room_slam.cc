@@ -125,6 +125,7 @@ StepResult RoomSlam::Impl::Step(const FrameInput& input) {
     CreateFirstRoom(measured);
     info.room_event = "created";
   } else {
+    NoteSightLines(measured.far_points);
     entry = ChangeRooms(frame, &backend_ms);
   }
   int anchor = map.keyframes.empty() ? -1 : map.keyframes.back().id;
@@ -138,6 +139,15 @@ StepResult RoomSlam::Impl::Step(const FrameInput& input) {
   result.edges = room_graph.edges;
   result.backend_ms = backend_ms;
   return result;
+}
+
+void RoomSlam::Impl::NoteSightLines(const std::vector<Eigen::Vector2d>& far_points) {
+  const Eigen::Vector2d camera = pose * sensor.camera_in_base.translation().head<2>();
+  for (const int id : map.rooms[current_room].walls) {
+    Wall& wall = map.walls[id];
+    if (!wall.real) continue;
+    for (const Eigen::Vector2d& p : far_points) wall.NoteSightLine(camera, pose * p);
+  }
 }
 
 bool RoomSlam::Impl::ChangeRooms(const SequenceFrame& frame, double* backend_ms) {

@@ -157,9 +157,14 @@ void RoomSlam::Impl::AssociateFreeWall(Keyframe* kf, const WallMeasurement& m, c
                                        std::vector<int>* matched) {
   Room& room = map.rooms[current_room];
   const WallGates wide{2.0 * gates.rho_m, gates.theta_rad};
+  // A line near a real side that overlaps the part of it that was seen is the side, measured
+  // once more; one that lies mostly beyond that part is another wall (a wall behind the face of
+  // a cupboard that was taken for the side).
+  const Eigen::Vector2d from = pose * m.from, to = pose * m.to;
   for (const int side : room.walls) {
     const Wall& wall = map.walls[side];
-    if (wall.real && WallGateCost(WallInRobotFrame(wall.line, pose).Canonical(), m.line, wide)) return;
+    if (!wall.real || !WallGateCost(WallInRobotFrame(wall.line, pose).Canonical(), m.line, wide)) continue;
+    if (!wall.seen || wall.SeenOverlap(from, to) >= 0.5 * (to - from).norm()) return;
   }
   const WallLine world = WallInWorldFrame(m.line, pose);
   const auto id = MatchFreeWall(m, room, gates);

@@ -9,6 +9,10 @@ namespace roomslam {
 namespace {
 
 constexpr double kHalfPi = std::numbers::pi / 2;
+// A side set aside is replaced by a free wall at most this far ahead of the robot and at most
+// this far from parallel to it.
+constexpr double kFreeWallAheadM = 3.0;
+constexpr double kParallelRad = 10.0 * std::numbers::pi / 180.0;
 
 // A new virtual wall at distance `rho` from the robot, with robot-frame direction `theta`.
 int AddVirtualWall(SlamMap* map, const Pose2& robot, double rho, double theta) {
@@ -71,12 +75,30 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
     if (wall.real) {
       const double da = wall.line.SignedDistance(a), db = wall.line.SignedDistance(b);
       const Eigen::Vector2d crossing = a + (b - a) * (da / (da - db));
-      if (wall.BeyondSeen(crossing) > options.doorway_m) {
-        // Not the room's boundary here: the wall stays in the room as a free wall, and the
-        // side becomes a virtual wall parallel to it, virtual_push_m beyond the robot.
-        const WallLine pushed{wall.line.rho + db + std::copysign(options.virtual_push_m, db), wall.line.theta};
+      if (wall.BeyondSeen(crossing) > options.doorway_m && wall.OpenSpan(crossing) > options.open_span_m) {
+        // Not the room's boundary here (the camera saw through the line over more than a
+        // doorway's width): the wall stays in the room as a free wall. The side becomes the
+        // nearest free wall parallel to it just ahead of the robot (the wall behind a
+        // cupboard's face that was taken for it), else a virtual wall parallel to it,
+        // virtual_push_m beyond the robot.
+        const Eigen::Vector2d outward = std::copysign(1.0, db) * wall.line.normal();
+        std::optional<int> ahead;
+        double nearest = kFreeWallAheadM;
+        for (const int id : room.free_walls) {
+          const Wall& free = map->walls[id];
+          const double facing = free.line.normal().dot(outward);
+          if (!free.real || std::fabs(facing) < std::cos(kParallelRad)) continue;
+          const double distance = -free.line.SignedDistance(b) / facing;  // from b along outward
+          if (distance > 0.0 && distance < nearest) nearest = distance, ahead = id;
+        }
         room.free_walls.push_back(wall.id);
-        room.walls[k] = map->AddWall(pushed, false);
+        if (ahead) {
+          std::erase(room.free_walls, *ahead);
+          room.walls[k] = *ahead;
+        } else {
+          const WallLine pushed{wall.line.rho + db + std::copysign(options.virtual_push_m, db), wall.line.theta};
+          room.walls[k] = map->AddWall(pushed, false);
+        }
         change.kind = RoomChange::Kind::kSetAsideWall;
         return change;
       }

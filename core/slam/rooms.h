@@ -32,8 +32,10 @@ struct RoomChange {
 // walls. Crossing a virtual wall pushes it outward and the robot stays; crossing a real wall
 // leaves the room, into a known room whose polygon contains the pose (preferring the room on the
 // far side of the same wall), else into a new room made with that wall. Crossing a real wall's
-// line more than doorway_m beyond the part of it that was seen is not leaving: the wall is set
-// aside as a free wall and the side turns virtual just beyond the robot (not in the paper).
+// line more than doorway_m beyond the part of it that was seen, where the camera saw through the
+// line over more than open_span_m, is not leaving: the wall is set aside as a free wall, and the
+// side becomes the nearest parallel free wall up to 3 m ahead of the robot, else a virtual wall
+// just beyond it (not in the paper).
 RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, const Pose2& pose,
                       const RoomOptions& options);
 

@@ -200,6 +200,37 @@ double Wall::BeyondSeen(const Eigen::Vector2d& point) const {
   return std::max({0.0, std::min(a, b) - s, s - std::max(a, b)});
 }
 
+double Wall::SeenOverlap(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
+  if (!seen) return 0.0;
+  const Eigen::Vector2d t = Along(line);
+  const double low = std::max(std::min(t.dot(a), t.dot(b)), std::min(t.dot(seen_from), t.dot(seen_to)));
+  const double high = std::min(std::max(t.dot(a), t.dot(b)), std::max(t.dot(seen_from), t.dot(seen_to)));
+  return std::max(0.0, high - low);
+}
+
+void Wall::NoteSightLine(const Eigen::Vector2d& camera, const Eigen::Vector2d& reading) {
+  // Beyond the line by more than depth noise and a wall's thickness; the camera clearly off it.
+  const double dc = line.SignedDistance(camera), dr = line.SignedDistance(reading);
+  if (dc * dr >= 0.0 || std::fabs(dr) < 0.25 || std::fabs(dc) < 0.1) return;
+  const Eigen::Vector2d crossing = camera + (reading - camera) * (dc / (dc - dr));
+  ++open_bins[static_cast<int>(std::floor(Along(line).dot(crossing) / kOpenBinM))];
+}
+
+double Wall::OpenSpan(const Eigen::Vector2d& point) const {
+  auto open = [this](int bin) {
+    const auto it = open_bins.find(bin);
+    return it != open_bins.end() && it->second >= 2;
+  };
+  const int at = static_cast<int>(std::floor(Along(line).dot(point) / kOpenBinM));
+  int start = at;
+  if (!open(start)) start = open(at - 1) ? at - 1 : open(at + 1) ? at + 1 : at;
+  if (!open(start)) return 0.0;
+  int low = start, high = start;
+  while (open(low - 1) || open(low - 2)) low -= open(low - 1) ? 1 : 2;
+  while (open(high + 1) || open(high + 2)) high += open(high + 1) ? 1 : 2;
+  return (high - low + 1) * kOpenBinM;
+}
+
 std::optional<double> SlamMap::DominantDirection() const {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (const Wall& wall : walls) {

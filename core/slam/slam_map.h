@@ -39,6 +39,17 @@ struct Wall {
   // How far along the line a point's foot lies outside the seen part (0 within; 0 if unseen).
   double BeyondSeen(const Eigen::Vector2d& point) const;
   double SeenLength() const { return seen ? (seen_to - seen_from).norm() : 0.0; }
+  // How much of the segment a-b, its ends' feet on the line, lies within the seen part.
+  double SeenOverlap(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
+  // Where the camera saw through the line (a reading beyond it, the sight line crossing it):
+  // counts per kOpenBinM of the line, keyed by the bin's place along it. Not in the paper.
+  static constexpr double kOpenBinM = 0.2;
+  std::map<int, int> open_bins;
+  // Counts a sight line from `camera` to `reading` (world frame) if it crosses the line.
+  void NoteSightLine(const Eigen::Vector2d& camera, const Eigen::Vector2d& reading);
+  // The length of the stretch of the line around `point`'s foot that was seen through (bins
+  // seen through at least twice, a single bin's gap bridged); 0 if it was not seen through there.
+  double OpenSpan(const Eigen::Vector2d& point) const;
 };
 
 struct Object {

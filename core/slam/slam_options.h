@@ -35,8 +35,10 @@ struct RoomOptions {                    // paper, Section III-F
   // Not in the paper: the path may cross a real wall's line this far beyond the part of it that
   // was seen (a doorway at the end of a wall); crossing further out means the line was not the
   // room's boundary there (a half wall, a cupboard's face), so it is set aside as a free wall
-  // and the side turns virtual again.
+  // and the side turns virtual again, if the camera saw through the line there over more than
+  // open_span_m (a part of the wall the camera did not see, looking along it, is not a gap).
   double doorway_m = 1.0;
+  double open_span_m = 2.0;
   // Not in the paper: a room is built along the building's dominant wall directions; a wall
   // more than this off them (a diagonal wall) does not turn a new room but is kept as a free
   // wall of it.

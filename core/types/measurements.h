@@ -48,6 +48,9 @@ struct CloudPoints {
 struct FrontEndOutput {
   std::vector<WallMeasurement> walls;
   std::vector<ObjectMeasurement> objects;
+  // The farthest reading of each of a fan of image columns (one a degree), on the floor plane in
+  // the base frame: the camera saw free space all the way there. Not in the paper.
+  std::vector<Eigen::Vector2d> far_points;
   CloudPoints cloud;
 };
 

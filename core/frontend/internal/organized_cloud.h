@@ -56,6 +56,9 @@ struct ObjectCandidate {
   bool measurable = true;
   bool top_cut = false;                // the box reaches the image's top: the top is not seen
   bool bottom_cut = false;             // the box reaches the image's bottom
+  // How much of the object another detected box beside it, not behind it, may hide (metres at
+  // the front, both sides summed): see HiddenBeside.
+  double hidden_beside_m = 0.0;
   // Whether a pixel at `depth` lies in this candidate's box and cuboid.
   bool Claims(std::size_t pixel, int width, float depth) const;
 };
@@ -64,6 +67,16 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
                                                    const std::vector<WallMeasurement>& walls,
                                                    const std::vector<const Detection*>& others,
                                                    const ObjectMeasurementOptions& options);
+
+// How much of `candidate` the boxes of `others` beside it may hide, in metres at its front: a
+// box reaching past a side of the candidate's box (and overlapping it in height) whose object
+// is not clearly behind the candidate where the two boxes meet. A detector's box of a partly
+// hidden object covers what is visible, so a chair standing against a table cuts the table's
+// box at the chair: its middle, and so the table's centre, moves away from the chair. Where the
+// two touch, depth cannot tell which one hides the other, so both are taken as possibly hidden.
+// Not in the paper.
+double HiddenBeside(const Frame& frame, const ObjectCandidate& candidate,
+                    const std::vector<const ObjectCandidate*>& others);
 
 // Then the measurement: the points inside the cuboid not claimed by a nearer candidate
 // (`occluders`), projected to the floor; the point and rigid-body covariances.

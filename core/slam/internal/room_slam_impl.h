@@ -76,6 +76,8 @@ struct RoomSlam::Impl {
 
   // A step (room_slam.cc).
   StepResult Step(const FrameInput& input);
+  // Counts where the camera saw through the current room's real walls (Wall::open_bins).
+  void NoteSightLines(const std::vector<Eigen::Vector2d>& far_points);
   // The room change DetectRoom finds at this frame; true when the robot entered another room.
   bool ChangeRooms(const SequenceFrame& frame, double* backend_ms);
   // A new graph pose: associations, corridors, loops, the room's window and optimisation.

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
 
 #include "core/frontend/internal/organized_cloud.h"
 #include "core/sim/raycaster.h"
@@ -85,18 +87,41 @@ TEST(WallDetector, IsRepeatable) {
   for (std::size_t i = 0; i < wa.size(); ++i) EXPECT_EQ(wa[i].line.rho, wb[i].line.rho);
 }
 
-// The box of the chair's pixels, as the simulator's detector gives it.
-Detection ChairBox(const Rendered& r) {
-  Detection box{"chair", 0.9, 1e9, 1e9, -1e9, -1e9};
+TEST(FrontEnd, FarPointsShowHowFarTheCameraSawFreeSpace) {
+  const World world = Room();
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(1.5, 2.0, 0.0);
+  const Rendered r = Render(world, sensor, pose);
+  FrontEnd front_end(FrontEndOptions{}, sensor);
+  const FrontEndOutput out = front_end.Process(r.depth, r.color, {});
+  // One a degree over the 63 degree view; each the far end of a sight line, within the room.
+  EXPECT_GE(out.far_points.size(), 60u);
+  EXPECT_LE(out.far_points.size(), 65u);
+  int at_east_wall = 0;
+  for (const Eigen::Vector2d& p : out.far_points) {
+    const Eigen::Vector2d world_point = pose * p;
+    EXPECT_LT(world_point.x(), 6.05);
+    EXPECT_GT(world_point.y(), -0.05);
+    EXPECT_LT(world_point.y(), 4.05);
+    at_east_wall += world_point.x() > 5.9;
+  }
+  EXPECT_GT(at_east_wall, 30);  // the columns that look at the east wall reach it
+}
+
+// The box of an object's pixels, as the simulator's detector gives it: of what is visible.
+Detection BoxOf(const Rendered& r, int object, const std::string& class_name) {
+  Detection box{class_name, 0.9, 1e9, 1e9, -1e9, -1e9};
   for (int v = 0; v < r.truth.height; ++v) {
     for (int u = 0; u < r.truth.width; ++u) {
-      if (r.truth.object[v * r.truth.width + u] != 0) continue;
+      if (r.truth.object[v * r.truth.width + u] != object) continue;
       box.x_min = std::min<double>(box.x_min, u), box.x_max = std::max<double>(box.x_max, u);
       box.y_min = std::min<double>(box.y_min, v), box.y_max = std::max<double>(box.y_max, v);
     }
   }
   return box;
 }
+
+Detection ChairBox(const Rendered& r) { return BoxOf(r, 0, "chair"); }
 
 TEST(ObjectMeasurement, PlacesTheChairNearItsCentreWithBothCovariances) {
   const World world = Room();
@@ -154,6 +179,71 @@ TEST(ObjectMeasurement, MeasuresANearChairWhoseFootLeavesTheView) {
   ASSERT_EQ(out.objects.size(), 1u);
   const Eigen::Vector2d truth = pose.inverse() * Eigen::Vector2d(3.5, 1.2);
   EXPECT_LT((out.objects[0].position - truth).norm(), 0.1) << out.objects[0].position.transpose();
+}
+
+// A 6 m x 4 m room with a 2 m table across the view and a chair at `chair_x` beside its left end.
+World TableAndChair(double chair_x) {
+  return ParseWorld(R"({"format": "roomslam-world/1", "name": "table",
+      "walls": [{"from": [0, 0], "to": [6, 0]}, {"from": [6, 0], "to": [6, 4]},
+                {"from": [6, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]}],
+      "objects": [{"class": "dining table", "position": [4.5, 2.0], "size": [1.0, 2.0, 0.75]},
+                  {"class": "chair", "position": [)" + std::to_string(chair_x) + R"(, 3.25], "size": [0.5, 0.5, 0.9]}],
+      "path": [[0.6, 2.0], [1.0, 2.0]]})",
+                    "table.json");
+}
+
+struct TwoCandidates {
+  frontend_internal::Frame frame;
+  Detection table, chair;
+  std::optional<frontend_internal::ObjectCandidate> table_points, chair_points;
+};
+
+TwoCandidates Candidates(const Rendered& r, const SensorSetup& sensor) {
+  TwoCandidates c;
+  c.table = BoxOf(r, 0, "dining table"), c.chair = BoxOf(r, 1, "chair");
+  frontend_internal::CloudBuilder(sensor, CloudOptions{}).Build(r.depth, r.color, &c.frame);
+  const ObjectMeasurementOptions options;
+  c.table_points = frontend_internal::CollectObjectPoints(c.frame, c.table, sensor.camera, {}, {&c.chair}, options);
+  c.chair_points = frontend_internal::CollectObjectPoints(c.frame, c.chair, sensor.camera, {}, {&c.table}, options);
+  return c;
+}
+
+TEST(ObjectMeasurement, AnObjectWhoseBoxMeetsAnotherNotBehindItIsPlacedLessSurely) {
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(0.6, 2.0, 0.0);
+  // The chair stands beside the table's end, as deep: the boxes meet, and depth cannot tell
+  // whether one hides the other, so each may be hidden in part.
+  const Rendered r = Render(TableAndChair(4.25), sensor, pose);
+  TwoCandidates c = Candidates(r, sensor);
+  ASSERT_LT(c.chair.x_min, c.table.x_min - 20);
+  ASSERT_GE(c.chair.x_max, c.table.x_min - 2);
+  ASSERT_TRUE(c.table_points && c.chair_points);
+  const double hidden = frontend_internal::HiddenBeside(c.frame, *c.table_points, {&*c.chair_points});
+  EXPECT_GT(hidden, 0.2);  // up to the chair's width at the table's depth
+  EXPECT_LT(hidden, 0.8);
+  EXPECT_GT(frontend_internal::HiddenBeside(c.frame, *c.chair_points, {&*c.table_points}), 0.2);
+  // The front end weighs the table's measurement less: its point variance grows by the square of
+  // half of that (hidden_beside_sigma_scale 1), against the same measurement with the scale 0.
+  FrontEndOptions unweighted;
+  unweighted.objects.hidden_beside_sigma_scale = 0.0;
+  auto table_of = [&](const FrontEndOptions& options) {
+    for (const ObjectMeasurement& m : FrontEnd(options, sensor).Process(r.depth, r.color, {c.table, c.chair}).objects) {
+      if (m.class_name == "dining table") return m;
+    }
+    ADD_FAILURE() << "no table measured";
+    return ObjectMeasurement{};
+  };
+  const ObjectMeasurement weighted = table_of(FrontEndOptions{}), plain = table_of(unweighted);
+  EXPECT_NEAR(weighted.point_covariance(0, 0) - plain.point_covariance(0, 0), std::pow(0.5 * hidden, 2), 1e-9);
+  EXPECT_NEAR(weighted.point_covariance(1, 1) - plain.point_covariance(1, 1), std::pow(0.5 * hidden, 2), 1e-9);
+  // Association keeps its gate: the rigid-body covariance does not grow.
+  EXPECT_NEAR(weighted.rigid_covariance(0, 0), plain.rigid_covariance(0, 0), 1e-9);
+
+  // A chair a metre nearer is not hidden by the table behind it.
+  const Rendered nearer = Render(TableAndChair(3.0), sensor, pose);
+  TwoCandidates n = Candidates(nearer, sensor);
+  ASSERT_TRUE(n.table_points && n.chair_points);
+  EXPECT_EQ(frontend_internal::HiddenBeside(n.frame, *n.chair_points, {&*n.table_points}), 0.0);
 }
 
 }  // namespace

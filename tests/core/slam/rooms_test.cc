@@ -159,12 +159,21 @@ TEST(DetectRoom, WalkingPastTheEndOfASeenWallSetsItAside) {
   // A real wall 1 m ahead, seen only from y = -0.5 to 0.5 (a half wall, a cupboard's face).
   const int wall = SeenWall(&map, {1.0, -0.5}, {1.0, 0.5});
   const int room = CreateRoom(&map, robot, wall, RoomOptions{});
-  RoomOptions options;  // doorway_m 1
+  RoomOptions options;  // doorway_m 1, open_span_m 2
+  // Not seen through yet: the line past the seen part may be wall the camera did not see.
+  SlamMap unseen = map;
+  EXPECT_EQ(DetectRoom(&unseen, room, Pose2(0.95, 2.0, 0), Pose2(1.05, 2.0, 0), options).kind,
+            RoomChange::Kind::kCreatedRoom);
+  // The camera at the origin saw the floor beyond the line from y = 0.6 to 3.
+  for (double y = 0.6; y <= 3.0; y += 0.05) {
+    for (int twice = 0; twice < 2; ++twice) map.walls[wall].NoteSightLine({0.0, 0.0}, {2.0, 2.0 * y});
+  }
   // Crossing its line 0.8 m past the seen part is a doorway at its end: the robot leaves.
   SlamMap copy = map;
   EXPECT_EQ(DetectRoom(&copy, room, Pose2(0.95, 1.3, 0), Pose2(1.05, 1.3, 0), options).kind,
             RoomChange::Kind::kCreatedRoom);
-  // 1.5 m past it, the line was not the room's boundary: set aside, the side turns virtual.
+  // 1.5 m past it, where the camera saw through the line: not the room's boundary, set aside,
+  // the side turns virtual.
   const RoomChange change = DetectRoom(&map, room, Pose2(0.95, 2.0, 0), Pose2(1.05, 2.0, 0), options);
   EXPECT_EQ(change.kind, RoomChange::Kind::kSetAsideWall);
   EXPECT_EQ(change.room, room);
@@ -172,6 +181,59 @@ TEST(DetectRoom, WalkingPastTheEndOfASeenWallSetsItAside) {
   EXPECT_EQ(r.free_walls, std::vector<int>{wall});
   EXPECT_FALSE(map.walls[r.walls[0]].real);
   EXPECT_NEAR(map.InwardDistance(r, 0, {1.05, 2.0}), options.virtual_push_m, 1e-9);
+}
+
+TEST(DetectRoom, ASetAsideSideBecomesTheFreeWallAheadOfTheRobot) {
+  SlamMap map;
+  const Pose2 robot;
+  // A cupboard's face 1 m ahead taken for the side; the wall 0.4 m behind it kept as a free wall.
+  const int face = SeenWall(&map, {1.0, -0.5}, {1.0, 0.5});
+  const int room_id = CreateRoom(&map, robot, face, RoomOptions{});
+  const int behind = SeenWall(&map, {1.4, -1.0}, {1.4, 3.0});
+  const int far = SeenWall(&map, {5.0, -1.0}, {5.0, 3.0});  // more than 3 m ahead: not taken
+  map.rooms[room_id].free_walls = {far, behind};
+  for (double y = 0.6; y <= 3.0; y += 0.05) {
+    for (int twice = 0; twice < 2; ++twice) map.walls[face].NoteSightLine({0.0, 0.0}, {1.3, 1.3 * y});
+  }
+  const RoomChange change = DetectRoom(&map, room_id, Pose2(0.95, 2.0, 0), Pose2(1.05, 2.0, 0), RoomOptions{});
+  EXPECT_EQ(change.kind, RoomChange::Kind::kSetAsideWall);
+  const Room& room = map.rooms[room_id];
+  EXPECT_EQ(room.walls[0], behind);
+  EXPECT_EQ(room.free_walls, (std::vector<int>{far, face}));
+}
+
+TEST(Wall, CountsWhereTheCameraSawThroughIt) {
+  SlamMap map;
+  Wall& wall = map.walls[SeenWall(&map, {0.0, 0.0}, {10.0, 0.0})];  // the line y = 0
+  const Eigen::Vector2d camera(0.0, -2.0);
+  // A doorway from x = 4 to 5: readings beyond the line through it, twice each.
+  for (double x = 4.05; x < 5.0; x += 0.05) {
+    for (int twice = 0; twice < 2; ++twice) wall.NoteSightLine(camera, {x * 1.5, 1.0});
+  }
+  EXPECT_GT(wall.OpenSpan({4.5, 0.0}), 0.7);
+  EXPECT_LT(wall.OpenSpan({4.5, 0.0}), 1.3);
+  EXPECT_EQ(wall.OpenSpan({2.0, 0.0}), 0.0);
+  // Readings on the wall itself, or short of it, do not count; a reading seen once is noise.
+  const auto bins = wall.open_bins;
+  wall.NoteSightLine(camera, {2.0, 0.1});
+  wall.NoteSightLine(camera, {2.0, -0.5});
+  EXPECT_EQ(wall.open_bins, bins);
+  wall.NoteSightLine(camera, {3.0, 2.0});
+  EXPECT_EQ(wall.OpenSpan({1.5, 0.0}), 0.0);
+  // Past the wall's end, from x = 10 to 14: one open stretch, a bin without readings bridged.
+  for (double x = 10.0; x < 14.0; x += 0.1) {
+    if (x > 12.0 && x < 12.2) continue;
+    for (int twice = 0; twice < 2; ++twice) wall.NoteSightLine(camera, {x * 1.5, 1.0});
+  }
+  EXPECT_NEAR(wall.OpenSpan({11.0, 0.0}), 4.0, 0.25);
+}
+
+TEST(Wall, SeenOverlapIsTheSharedStretchAlongTheLine) {
+  SlamMap map;
+  const Wall& wall = map.walls[SeenWall(&map, {0.0, 0.0}, {4.0, 0.0})];
+  EXPECT_NEAR(wall.SeenOverlap({3.0, 0.3}, {6.0, 0.3}), 1.0, 1e-9);
+  EXPECT_NEAR(wall.SeenOverlap({6.0, 0.0}, {-1.0, 0.0}), 4.0, 1e-9);
+  EXPECT_EQ(wall.SeenOverlap({5.0, 0.0}, {6.0, 0.0}), 0.0);
 }
 
 TEST(RoomParts, AnInnerCornerOfTwoFreeWallsSplitsARoomInTwo) {
