@@ -92,9 +92,11 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
   std::vector<const WallMeasurement*> unplaced;  // taken by no side: free walls
   for (const WallMeasurement& m : walls) {
     if (m.beyond_wall) continue;
-    // A wall seen beyond a real wall of this room belongs to another room.
+    // A wall seen beyond a real wall of this room belongs to another room, unless the camera saw
+    // it past that wall's end.
     const Eigen::Vector2d middle = pose * (0.5 * (m.from + m.to));
-    if (!map.InsideRealWalls(room, middle, options.rooms.outside_margin_m)) continue;
+    const Eigen::Vector2d eye = pose * sensor.camera_in_base.translation().head<2>();
+    if (!map.SeenInsideRealWalls(room, eye, middle, options.rooms.outside_margin_m, options.rooms.doorway_m)) continue;
     const auto k = AssociateWall(map, room, pose, m, gates);
     if (!k) {
       unplaced.push_back(&m);
@@ -192,6 +194,18 @@ void RoomSlam::Impl::AssociateFreeWall(Keyframe* kf, const WallMeasurement& m, c
     if (!ConfirmVirtualWall(&wall, world)) {
       wall.line = wall.candidate;
       return;
+    }
+    // Confirmed: a long wall beyond a side seen only as a face takes the side.
+    const Eigen::Vector2d middle = 0.5 * (from + to);
+    for (int k = 0; k < 4; ++k) {
+      Wall& side = map.walls[room.walls[k]];
+      if (!side.real || side.SeenLength() >= SlamMap::kFaceM || (to - from).norm() < SlamMap::kFaceM) continue;
+      if (std::fabs(side.line.normal().dot(wall.line.normal())) < std::cos(10.0 * kDegree)) continue;
+      if (map.InwardDistance(room, k, middle) >= -options.rooms.outside_margin_m) continue;
+      std::erase(room.free_walls, *id);
+      room.free_walls.push_back(side.id);
+      room.walls[k] = *id;
+      break;
     }
   }
   AddWallObservation(kf, *id, m);

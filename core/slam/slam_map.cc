@@ -166,6 +166,21 @@ bool SlamMap::InsideRealWalls(const Room& room, const Eigen::Vector2d& point, do
   return true;
 }
 
+bool SlamMap::SeenInsideRealWalls(const Room& room, const Eigen::Vector2d& eye, const Eigen::Vector2d& point,
+                                  double margin, double beyond_seen) const {
+  for (int k = 0; k < 4; ++k) {
+    const Wall& wall = walls[room.walls[k]];
+    if (!wall.real || InwardDistance(room, k, point) >= -margin) continue;
+    const double de = wall.line.SignedDistance(eye), dp = wall.line.SignedDistance(point);
+    if (wall.seen && wall.SeenLength() < kFaceM && de * dp < 0.0 &&
+        wall.BeyondSeen(eye + (point - eye) * (de / (de - dp))) > beyond_seen) {
+      continue;
+    }
+    return false;
+  }
+  return true;
+}
+
 double SlamMap::Area(const Room& room) const {
   const auto c = Corners(room);
   double twice = 0.0;

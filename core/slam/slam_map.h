@@ -158,6 +158,13 @@ class SlamMap {
   double Area(const Room& room) const;
   // Whether the point lies on the inner side of every real wall of the room, within `margin`.
   bool InsideRealWalls(const Room& room, const Eigen::Vector2d& point, double margin) const;
+  // The same for a point seen from `eye`, except that a real wall seen over less than kFaceM
+  // (it may be a face: a cupboard's taken for a side) whose line the sight line crosses more than
+  // `beyond_seen` past the part of it that was seen does not count: the camera saw past its end,
+  // to the wall behind it. Not in the paper.
+  static constexpr double kFaceM = 1.5;
+  bool SeenInsideRealWalls(const Room& room, const Eigen::Vector2d& eye, const Eigen::Vector2d& point,
+                           double margin, double beyond_seen) const;
   // The signed distance of a point from wall k, positive towards the room's inside.
   double InwardDistance(const Room& room, int k, const Eigen::Vector2d& point) const;
 

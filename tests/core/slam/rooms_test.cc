@@ -202,6 +202,25 @@ TEST(DetectRoom, ASetAsideSideBecomesTheFreeWallAheadOfTheRobot) {
   EXPECT_EQ(room.free_walls, (std::vector<int>{far, face}));
 }
 
+TEST(SlamMap, AWallSeenPastTheEndOfAFaceIsInsideTheRoom) {
+  SlamMap map;
+  // A side 1 m ahead seen only from y = -0.5 to 0.5 (a cupboard's face taken for it).
+  const int face = SeenWall(&map, {1.0, -0.5}, {1.0, 0.5});
+  const Room& room = map.rooms[CreateRoom(&map, Pose2(), face, RoomOptions{})];
+  const Eigen::Vector2d eye(0.0, 0.0), past_the_end(1.5, 3.0), behind_the_face(1.5, 0.3);
+  EXPECT_FALSE(map.InsideRealWalls(room, past_the_end, 0.3));
+  EXPECT_FALSE(map.InsideRealWalls(room, behind_the_face, 0.3));
+  // The sight line to the first crosses the face's line at y = 2, 1.5 m past its seen end: the
+  // camera saw past the face (seen over less than kFaceM). The second lies behind the face.
+  EXPECT_TRUE(map.SeenInsideRealWalls(room, eye, past_the_end, 0.3, 1.0));
+  EXPECT_FALSE(map.SeenInsideRealWalls(room, eye, behind_the_face, 0.3, 1.0));
+  EXPECT_FALSE(map.SeenInsideRealWalls(room, eye, past_the_end, 0.3, 2.0));  // within 2 m of it
+  EXPECT_TRUE(map.SeenInsideRealWalls(room, eye, {0.8, 3.0}, 0.3, 1.0));     // on the inner side
+  // A side seen over kFaceM or more is a wall, not a face: what lies beyond it is another room's.
+  map.walls[face].ExtendSeen({1.0, -1.5}, {1.0, 0.5});
+  EXPECT_FALSE(map.SeenInsideRealWalls(room, eye, past_the_end, 0.3, 1.0));
+}
+
 TEST(Wall, CountsWhereTheCameraSawThroughIt) {
   SlamMap map;
   Wall& wall = map.walls[SeenWall(&map, {0.0, 0.0}, {10.0, 0.0})];  // the line y = 0
