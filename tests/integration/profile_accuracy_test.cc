@@ -38,10 +38,11 @@ constexpr Bounds kDefaultTargets{0.10, 0.25, 0.10, 0.25, 0.15, 0.8, 0};
 constexpr Bounds kNewWorldsGuard{0.12, 0.35, 0.10, 0.25, 0.25, 0.8, 1};
 // What the method holds on the realistic profile today, with some room (measured worst over
 // the ten worlds and three seeds: ATE 0.21 m, 62 % of the odometry's, median object error
-// 0.37 m, 2 of 5 objects unmatched, a room 72 % covered (one mapped too narrow, most likely a
-// furniture face taken for its wall), and two rooms overlapping by 62 % where a corridor wall
-// seen only in part was walked past and set aside, `rooms.doorway_m`): a guard, not the target.
-constexpr Bounds kRealisticGuard{0.25, 0.75, 0.65, 0.40, 0.45, 0.7, 1};
+// 0.37 m, 2 of 5 objects unmatched, a room 74 % covered (one mapped too narrow, most likely a
+// furniture face taken for its wall), and two rooms overlapping by 25 % where a furniture face
+// was taken for a room's side; 62 % before a wall seen past a face's end could take its side):
+// a guard, not the target.
+constexpr Bounds kRealisticGuard{0.25, 0.75, 0.30, 0.40, 0.45, 0.7, 1};
 
 bool NewWorld(const std::string& world) { return world == "home" || world == "open_plan" || world == "corridor40"; }
 
