@@ -39,7 +39,7 @@ Command AddImportCommand(CLI::App& parent) {
     std::printf("imported %zu frames (%d colour images dropped: no depth image or odometry) -> %s\n",
                 sequence.frames().size(), sequence.dropped_frames(), s->output.c_str());
     std::printf("camera: %s\n", sequence.sensor().description.c_str());
-  }};
+  }, true};
 }
 
 }  // namespace roomslam::app

@@ -13,6 +13,12 @@
 #include "render/trajectory_plot.h"
 
 namespace roomslam::app {
+namespace {
+
+// A frame number, graph size or time in stats.csv beyond this is not one a run wrote.
+constexpr double kMaxStat = 1e12;
+
+}  // namespace
 
 Command AddEvalCommand(CLI::App& parent) {
   auto* command = parent.add_subcommand("eval", "trajectory error of an estimate (ATE as TUM's evaluate_ate.py, RPE)");
@@ -89,11 +95,11 @@ Command AddPlotStatsCommand(CLI::App& parent) {
               std::istringstream line(rows[k].fields.size() == 1 ? rows[k].fields[0] : "");
               while (std::getline(line, field, ',')) split.fields.push_back(field);
               ExpectFieldCount(s->stats, split, 7, "frame,timestamp,room,nodes,edges,frontend_ms,backend_ms");
-              frame.push_back(ParseFiniteDouble(s->stats, split, 0, "frame"));
-              nodes.push_back(ParseFiniteDouble(s->stats, split, 3, "nodes"));
-              edges.push_back(ParseFiniteDouble(s->stats, split, 4, "edges"));
-              frontend.push_back(ParseFiniteDouble(s->stats, split, 5, "frontend_ms"));
-              backend.push_back(ParseFiniteDouble(s->stats, split, 6, "backend_ms"));
+              frame.push_back(ParseFiniteDouble(s->stats, split, 0, "frame", 0.0, kMaxStat));
+              nodes.push_back(ParseFiniteDouble(s->stats, split, 3, "nodes", 0.0, kMaxStat));
+              edges.push_back(ParseFiniteDouble(s->stats, split, 4, "edges", 0.0, kMaxStat));
+              frontend.push_back(ParseFiniteDouble(s->stats, split, 5, "frontend_ms", 0.0, kMaxStat));
+              backend.push_back(ParseFiniteDouble(s->stats, split, 6, "backend_ms", 0.0, kMaxStat));
             }
             const Drawing chart = BuildLineChart(
                 "current room's graph and optimisation time (" + s->stats + ")", "frame", frame,

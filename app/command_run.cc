@@ -1,10 +1,14 @@
+#include <signal.h>
+
 #include <cstdio>
 #include <string>
 
 #include "app/commands.h"
 #include "app/run_job.h"
 #include "core/common/assets.h"
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/interrupt.h"
 #include "core/io/bag_topics.h"
 #include "core/io/world.h"
 #include "core/sim/simulator.h"
@@ -44,12 +48,20 @@ void AddSequenceOptions(CLI::App* command, RunJob* job) {
                       "write a rendered 3D view every N frames into OUT/snapshots/");
 }
 
+// Prints what a run did; an interrupted run then throws Interrupted, for main()'s exit status.
 void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
+  if (summary.interrupted_by) {
+    std::printf("interrupted by %s: stopped after %d of %d frames; the outputs are partial (map.json says "
+                "\"partial\": true)\n",
+                summary.interrupted_by == SIGINT ? "SIGINT" : "SIGTERM", summary.frames, summary.sequence_frames);
+  }
   std::printf("processed %d frames: %d rooms, %d objects\n", summary.frames, summary.rooms,
               summary.objects);
   if (summary.dropped_frames > 0) {
-    std::printf("dropped %d colour images: no depth image within the tolerance, or outside the odometry\n",
-                summary.dropped_frames);
+    std::printf("dropped %d colour images: %d with no depth image within the tolerance, %d with no odometry "
+                "reading near their time\n",
+                summary.dropped_frames, summary.dropped_frames - summary.dropped_without_odometry,
+                summary.dropped_without_odometry);
   }
   if (summary.calibration) std::printf("camera calibrated from the floor: %s\n", summary.calibration->Describe().c_str());
   if (summary.ate_rmse_m) {
@@ -67,6 +79,8 @@ void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
   const std::string out = job.output.string();
   std::printf("floor plan: %s/floorplan.png and %s/floorplan.svg\n", out.c_str(), out.c_str());
   std::printf("also written: %s/trajectory.txt, map.json, stats.csv\n", out.c_str());
+  std::fflush(stdout);
+  if (summary.interrupted_by) throw Interrupted{summary.interrupted_by};
 }
 
 // A flag parsed by a core function that throws InputError: CLI11 reports the error as its own.
@@ -116,7 +130,7 @@ Command AddRunCommand(CLI::App& parent) {
   command->add_option("-o,--output", job->output, "output folder")->required();
   AddSequenceOptions(command, job.get());
   command->add_option("--g2o", job->g2o, "also write the whole graph in g2o's text format");
-  return {command, [job] { PrintSummary(*job, ExecuteRunJob(*job)); }};
+  return {command, [job] { PrintSummary(*job, ExecuteRunJob(*job)); }, true};
 }
 
 Command AddDemoCommand(CLI::App& parent) {
@@ -143,12 +157,16 @@ Command AddDemoCommand(CLI::App& parent) {
             RunJob job = s->job;
             job.sequence = std::filesystem::path(s->output) / "sequence";
             job.output = s->output;
+            job.keep = {"sequence"};
             job.title = "roomslam demo: world '" + world.name + "'";
+            std::vector<std::string> replaceable = RunOutputEntries();
+            replaceable.push_back("sequence");
+            StagingFolder::CheckReplaceable(job.output, replaceable);  // before simulating into it
             const SimulationSummary simulated = Simulate(world, job.sequence, s->simulator);
             std::printf("simulated %d frames of world '%s' -> %s\n", simulated.frames,
                         world.name.c_str(), job.sequence.c_str());
             PrintSummary(job, ExecuteRunJob(job));
-          }};
+          }, true};
 }
 
 }  // namespace roomslam::app

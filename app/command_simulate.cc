@@ -81,7 +81,7 @@ Command AddSimulateCommand(CLI::App& parent) {
       WriteSequenceBag(Sequence::Open(s->output, {}), s->bag, options);
       std::printf("bag: %s, its detections: %s\n", s->bag.c_str(), options.detections_file.c_str());
     }
-  }};
+  }, true};
 }
 
 }  // namespace roomslam::app

@@ -2,6 +2,7 @@
 
 #include "app/commands.h"
 #include "core/common/error.h"
+#include "core/common/interrupt.h"
 #include "ui/viewer.h"
 
 namespace roomslam::app {
@@ -20,7 +21,12 @@ Command AddViewCommand(CLI::App& parent) {
                    "find the camera's height, pitch and roll from the floor before mapping (see calibrate)");
   command->add_option("--width", options->width, "window width, pixels")->capture_default_str();
   command->add_option("--height", options->height, "window height, pixels")->capture_default_str();
-  return {command, [options] { RunViewer(*options); }};
+  return {command,
+          [options] {
+            RunViewer(*options);
+            if (InterruptRequested()) throw Interrupted{InterruptSignal()};
+          },
+          true};
 }
 
 }  // namespace roomslam::app

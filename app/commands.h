@@ -11,9 +11,13 @@ namespace roomslam::app {
 // Each subcommand registers its options on `parent` and returns itself with the action to run
 // when it is chosen.
 // Actions throw InputError for bad input (exit 2) and std::exception for other failures (exit 1).
+// An interruptible action stops on the first SIGINT or SIGTERM at its next step (writing what
+// it has, or removing what it half-wrote) and main() exits with 128 + the signal; a second
+// signal ends the process at once. Other actions keep the signals' default.
 struct Command {
   CLI::App* app = nullptr;
   std::function<void()> action;
+  bool interruptible = false;
 };
 
 // The flags of `run`, `demo` and `view` that say how to read a sequence and the method's

@@ -1,5 +1,9 @@
 // roomslam: a thin main. It parses the command line, runs the chosen subcommand and maps errors
-// to exit codes: 0 success, 2 bad usage or bad input, 1 any other failure.
+// to exit codes: 0 success, 2 bad usage or bad input, 1 any other failure, 128 + the signal when
+// SIGINT (130) or SIGTERM (143) stopped it.
+
+#include <signal.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <exception>
@@ -8,6 +12,24 @@
 
 #include "app/commands.h"
 #include "core/common/error.h"
+#include "core/common/interrupt.h"
+
+namespace {
+
+// The first signal asks the running action to stop; the second ends the process at once
+// (async-signal-safe: an atomic store and _exit).
+void OnInterrupt(int signal) {
+  if (roomslam::RequestInterrupt(signal) >= 2) ::_exit(128 + signal);
+}
+
+void HandleInterrupts() {
+  struct sigaction action = {};
+  action.sa_handler = OnInterrupt;
+  sigemptyset(&action.sa_mask);
+  for (const int signal : {SIGINT, SIGTERM}) ::sigaction(signal, &action, nullptr);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"roomslam: RoomSLAM mapping of objects, walls and rooms from RGB-D and odometry"};
@@ -36,8 +58,13 @@ int main(int argc, char** argv) {
 
   try {
     for (const Command& command : commands) {
-      if (command.app->parsed()) command.action();
+      if (!command.app->parsed()) continue;
+      if (command.interruptible) HandleInterrupts();
+      command.action();
     }
+  } catch (const roomslam::Interrupted& interrupted) {
+    std::fprintf(stderr, "roomslam: interrupted by %s\n", interrupted.signal == SIGINT ? "SIGINT" : "SIGTERM");
+    return 128 + interrupted.signal;
   } catch (const roomslam::InputError& error) {
     std::fprintf(stderr, "roomslam: %s\n", error.what());
     return 2;

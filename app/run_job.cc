@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/eval/map_evaluation.h"
 #include "core/eval/trajectory_error.h"
@@ -49,10 +50,32 @@ std::optional<Alignment> AlignToGroundTruth(const Sequence& sequence, const RunR
   return alignment;
 }
 
+// `path` relative to the output folder if it lies inside it (--g2o OUT/graph.g2o), else empty.
+fs::path InsideOutput(const fs::path& path, const fs::path& output) {
+  if (path.empty()) return {};
+  const fs::path relative = NormalOutputPath(path).lexically_relative(NormalOutputPath(output));
+  if (relative.empty() || *relative.begin() == ".." || relative == ".") return {};
+  return relative;
+}
+
+std::vector<std::string> Replaceable(const RunJob& job) {
+  std::vector<std::string> own = RunOutputEntries();
+  own.insert(own.end(), job.keep.begin(), job.keep.end());
+  if (const fs::path g2o = InsideOutput(job.g2o, job.output); !g2o.empty()) own.push_back(g2o.begin()->string());
+  return own;
+}
+
 }  // namespace
+
+const std::vector<std::string>& RunOutputEntries() {
+  static const std::vector<std::string> entries = {"trajectory.txt", "map.json",      "stats.csv",
+                                                   "floorplan.png",  "floorplan.svg", "snapshots"};
+  return entries;
+}
 
 RunJobSummary ExecuteRunJob(const RunJob& job) {
   if (job.snapshot_every < 0) throw InputError("--snapshot-every", 0, "must be >= 0");
+  StagingFolder::CheckReplaceable(job.output, Replaceable(job));  // before any work
   Sequence sequence = Sequence::Open(job.sequence, job.sequence_options);
   std::optional<FloorCalibration> calibration;
   if (job.calibrate_floor) calibration = ApplyFloorCalibration(&sequence);
@@ -61,14 +84,16 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   if (!job.g2o.empty() && job.estimator != EstimatorKind::kRoomSlam) {
     throw InputError("--g2o", 0, "only the roomslam estimator has a graph to export");
   }
-  fs::create_directories(job.output);
+  StagingFolder staging(job.output, Replaceable(job));
+  for (const std::string& name : job.keep) staging.Keep(name);
+  const fs::path out = staging.path();
 
   // With --snapshot-every N, the 3D view of every N-th frame, rendered headless.
   StepObserver observer;
   std::unique_ptr<SceneRecorder> recorder;
   std::unique_ptr<SceneRenderer> renderer;
   if (job.snapshot_every > 0) {
-    fs::create_directories(job.output / "snapshots");
+    fs::create_directories(out / "snapshots");
     recorder = std::make_unique<SceneRecorder>(sequence);
     renderer = std::make_unique<SceneRenderer>();
     renderer->SetView(SceneView::kPerspective);
@@ -78,17 +103,24 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
       renderer->Show(recorder->Current(current), SceneLayers{});
       char name[64];
       std::snprintf(name, sizeof(name), "frame_%06d.png", record.frame);
-      renderer->WritePng(job.output / "snapshots" / name, 960, 720);
+      renderer->WritePng(out / "snapshots" / name, 960, 720);
     };
   }
   const RunResult result = RunEstimator(sequence, estimator.get(), observer);
-  WriteRunOutputs(job.output, result, sequence, job.trajectory_frame);
-  if (!job.g2o.empty()) WriteG2o(job.g2o, static_cast<const RoomSlam&>(*estimator).map(), options.graph());
+  WriteRunOutputs(out, result, sequence, job.trajectory_frame);
+  if (!job.g2o.empty()) {
+    // A graph file inside the output folder is part of the set, so it goes into the staging folder.
+    const fs::path inside = InsideOutput(job.g2o, job.output);
+    const fs::path g2o = inside.empty() ? job.g2o : out / inside;
+    fs::create_directories(g2o.parent_path());
+    WriteG2o(g2o, static_cast<const RoomSlam&>(*estimator).map(), options.graph());
+  }
 
   FloorPlanInput plan;
   plan.map = result.map;
   plan.title = job.title.empty() ? job.sequence.filename().string() : job.title;
-  const std::vector<Pose2> dead_reckoning = DeadReckoning(sequence);
+  std::vector<Pose2> dead_reckoning = DeadReckoning(sequence);
+  dead_reckoning.resize(result.frames.size());  // the frames processed, when interrupted
   for (std::size_t i = 0; i < result.frames.size(); ++i) {
     plan.estimate.push_back(result.frames[i].pose.translation());
     plan.odometry.push_back(dead_reckoning[i].translation());
@@ -98,11 +130,14 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
     const Eigen::Matrix3d world_to_map = alignment->map_to_world.inverse();
     for (const auto& p : alignment->truth) plan.groundtruth.push_back((world_to_map * p.homogeneous()).head<2>());
   }
-  WriteFloorPlan(job.output / "floorplan.png", job.output / "floorplan.svg", plan);
+  WriteFloorPlan(out / "floorplan.png", out / "floorplan.svg", plan);
 
   RunJobSummary summary;
   summary.frames = static_cast<int>(result.frames.size());
+  summary.sequence_frames = static_cast<int>(sequence.frames().size());
+  summary.interrupted_by = result.interrupted_by;
   summary.dropped_frames = sequence.dropped_frames();
+  summary.dropped_without_odometry = sequence.dropped_without_odometry();
   summary.calibration = calibration;
   summary.rooms = static_cast<int>(result.map.rooms.size());
   summary.objects = static_cast<int>(result.map.objects.size());
@@ -119,6 +154,7 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
     summary.map_evaluation =
         EvaluateMap(result.map, LoadWorld(job.sequence / "world.json"), alignment->map_to_world);
   }
+  staging.Commit();
   return summary;
 }
 

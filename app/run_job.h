@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/eval/map_evaluation.h"
 #include "core/frontend/floor_calibration.h"
@@ -23,17 +24,29 @@ struct RunJob {
   TrajectoryFrame trajectory_frame = TrajectoryFrame::kBase;
   bool calibrate_floor = false;  // find the camera's height, pitch and roll from the floor first
   std::string title;
+  // Entries of the output folder that are not this run's but are carried into the new set
+  // (the demo's sequence, which it simulates inside its output).
+  std::vector<std::string> keep;
 };
+
+// The entries a run writes into its output folder: an existing folder holding anything else
+// (hidden files and `RunJob::keep` aside) is not replaced.
+const std::vector<std::string>& RunOutputEntries();
 
 struct RunJobSummary {
   int frames = 0;
+  int sequence_frames = 0;  // the sequence's usable frames, all processed unless interrupted
+  int interrupted_by = 0;   // the signal that stopped the run early, or 0
   int dropped_frames = 0;  // colour images with no depth partner or outside the odometry
+  int dropped_without_odometry = 0;  // of those, the ones outside the odometry
   std::optional<FloorCalibration> calibration;  // with --calibrate-floor
   int rooms = 0, objects = 0;
   std::optional<double> ate_rmse_m, odometry_ate_rmse_m;
   std::optional<MapEvaluation> map_evaluation;  // when the sequence has its world.json
 };
 
+// Writes the outputs into a staging folder and swaps it in at the end (StagingFolder), so that
+// `output` holds one whole run; interrupted, the outputs of the frames processed so far.
 RunJobSummary ExecuteRunJob(const RunJob& job);
 
 }  // namespace roomslam::app

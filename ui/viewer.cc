@@ -23,6 +23,7 @@
 #include <stdexcept>
 
 #include "core/common/atomic_file.h"
+#include "core/common/interrupt.h"
 #include "ui/viewer_controller.h"
 #include "ui/viewer_session.h"
 
@@ -134,6 +135,10 @@ class Viewer {
   }
 
   void OnTimer() {
+    if (InterruptRequested()) {  // SIGINT or SIGTERM: close the window and return from Run
+      interactor_->TerminateApp();
+      return;
+    }
     const auto now = Clock::now();
     const double elapsed = std::chrono::duration<double>(now - last_tick_).count();
     last_tick_ = now;

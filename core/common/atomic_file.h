@@ -1,8 +1,12 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "core/common/output_lock.h"
 
 namespace roomslam {
 
@@ -27,22 +31,37 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// An output folder that appears whole or not at all: its content goes to a hidden folder beside
-// it, which MoveTo() renames into place (replacing what was there). Destroyed before, it removes
-// the hidden folder.
+// An output folder that appears whole or not at all, written by one process at a time. The
+// constructor locks `output` (OutputLock: a second process fails naming the first), checks that
+// an existing `output` may be replaced, removes what killed writers left beside it, and creates
+// a hidden staging folder beside it for the content. Commit() swaps the staging folder and
+// `output` in one step (renameat2's RENAME_EXCHANGE), then removes the old set; until then
+// `output` holds the previous set, whole. Destroyed before, it removes the staging folder.
 class StagingFolder {
  public:
-  explicit StagingFolder(const std::filesystem::path& output);
+  // `own` lists the entries a complete set may hold: an existing `output` is replaced only if it
+  // is a folder and every entry in it (hidden ones aside) is one of these, so that a mistyped -o
+  // never removes somebody's files. Otherwise, or when another process holds `output`, the
+  // constructor throws InputError and touches nothing.
+  StagingFolder(const std::filesystem::path& output, std::vector<std::string> own);
   ~StagingFolder();
   StagingFolder(const StagingFolder&) = delete;
   StagingFolder& operator=(const StagingFolder&) = delete;
 
+  // Throws the constructor's InputError if `output` exists and may not be replaced.
+  static void CheckReplaceable(const std::filesystem::path& output, const std::vector<std::string>& own);
+
   const std::filesystem::path& path() const { return path_; }
-  void MoveTo(const std::filesystem::path& output);
+  const std::filesystem::path& output() const { return output_; }
+  // Carries the entry `name` of the current output (the demo's sequence) over into the new set.
+  void Keep(const std::string& name);
+  void Commit();
 
  private:
-  std::filesystem::path path_;
-  bool moved_ = false;
+  std::unique_ptr<OutputLock> lock_;
+  std::filesystem::path output_, path_;
+  std::vector<std::string> own_, keep_;
+  bool committed_ = false;
 };
 
 // Writes `content` to `path` atomically; throws std::runtime_error on an I/O failure.

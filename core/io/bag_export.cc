@@ -8,10 +8,12 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/interrupt.h"
 #include "core/common/progress.h"
 #include "core/io/bag.h"
 #include "core/io/detections_file.h"
 #include "core/io/rosbag/ros_bag.h"
+#include "core/io/sequence.h"
 #include "core/io/tum_trajectory.h"
 
 namespace roomslam {
@@ -74,7 +76,7 @@ rosbag_io::Image DepthMessage(const DepthImage& depth, double depth_factor, BagW
 }  // namespace
 
 void WriteSequenceFolder(const Sequence& sequence, const fs::path& output) {
-  StagingFolder staging(output);
+  StagingFolder staging(output, SequenceFolderEntries());
   fs::create_directories(staging.path() / "rgb");
   fs::create_directories(staging.path() / "depth");
   std::string rgb_txt = "# color images\n# imported by roomslam from " + sequence.folder().filename().string() +
@@ -95,6 +97,7 @@ void WriteSequenceFolder(const Sequence& sequence, const fs::path& output) {
     odometry.push_back({std::stod(FormatTimestamp(frame.depth_timestamp)), ToIsometry(frame.odometry)});
     for (const Detection& d : frame.detections) detections_txt += FormatDetectionLine({frame.timestamp, d});
     progress.Update(frame.index + 1);
+    if (InterruptRequested()) throw Interrupted{InterruptSignal()};  // the staging folder goes
   }
   WriteFileAtomically(staging.path() / "rgb.txt", rgb_txt);
   WriteFileAtomically(staging.path() / "depth.txt", depth_txt);
@@ -102,7 +105,7 @@ void WriteSequenceFolder(const Sequence& sequence, const fs::path& output) {
   WriteTumTrajectory(staging.path() / "odometry.txt", odometry,
                      {"wheel odometry of the robot base, at every frame's depth image", "timestamp tx ty tz qx qy qz qw"});
   WriteSensorSetup(staging.path() / "sequence.json", sequence.sensor(), "{}");
-  staging.MoveTo(output);
+  staging.Commit();
 }
 
 void WriteSequenceBag(const Sequence& sequence, const fs::path& bag, const BagWriteOptions& options) {

@@ -7,6 +7,12 @@
 #include "core/io/text_table.h"
 
 namespace roomslam {
+namespace {
+
+// Box corners in pixels: a box may reach past the image, but not this far.
+constexpr double kMaxPixel = 1e5;
+
+}  // namespace
 
 std::vector<StampedDetection> ReadDetectionsFile(const std::filesystem::path& path) {
   const std::string file = path.string();
@@ -14,17 +20,14 @@ std::vector<StampedDetection> ReadDetectionsFile(const std::filesystem::path& pa
   for (const TextRow& row : ReadTextTable(path)) {
     ExpectFieldCount(file, row, 7, "timestamp class score x_min y_min x_max y_max");
     StampedDetection d;
-    d.timestamp = ParseFiniteDouble(file, row, 0, "timestamp");
+    d.timestamp = ParseTimestamp(file, row, 0);
     d.detection.class_name = row.fields[1];
     std::replace(d.detection.class_name.begin(), d.detection.class_name.end(), '_', ' ');
-    d.detection.score = ParseFiniteDouble(file, row, 2, "score");
-    if (d.detection.score < 0.0 || d.detection.score > 1.0) {
-      throw InputError(file, row.line, "the score must lie in [0, 1]");
-    }
-    d.detection.x_min = ParseFiniteDouble(file, row, 3, "x_min");
-    d.detection.y_min = ParseFiniteDouble(file, row, 4, "y_min");
-    d.detection.x_max = ParseFiniteDouble(file, row, 5, "x_max");
-    d.detection.y_max = ParseFiniteDouble(file, row, 6, "y_max");
+    d.detection.score = ParseFiniteDouble(file, row, 2, "score", 0.0, 1.0);
+    d.detection.x_min = ParseFiniteDouble(file, row, 3, "x_min", -kMaxPixel, kMaxPixel);
+    d.detection.y_min = ParseFiniteDouble(file, row, 4, "y_min", -kMaxPixel, kMaxPixel);
+    d.detection.x_max = ParseFiniteDouble(file, row, 5, "x_max", -kMaxPixel, kMaxPixel);
+    d.detection.y_max = ParseFiniteDouble(file, row, 6, "y_max", -kMaxPixel, kMaxPixel);
     if (d.detection.x_max < d.detection.x_min || d.detection.y_max < d.detection.y_min) {
       throw InputError(file, row.line, "the box has x_max < x_min or y_max < y_min");
     }

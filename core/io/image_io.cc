@@ -1,6 +1,9 @@
+#include <cstring>
+#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -21,8 +24,52 @@ std::string Describe(const cv::Mat& image) {
   return std::string(bits) + " with " + std::to_string(image.channels()) + " channel(s)";
 }
 
+std::uint32_t BigEndian(const unsigned char* bytes, int count) {
+  std::uint32_t value = 0;
+  for (int i = 0; i < count; ++i) value = (value << 8) | bytes[i];
+  return value;
+}
+
+// The width and height a PNG or JPEG header declares, or nothing for another format (which
+// OpenCV's own limit then bounds) or a header too short to say.
+std::optional<std::pair<std::uint32_t, std::uint32_t>> DeclaredSize(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char head[24] = {};
+  in.read(reinterpret_cast<char*>(head), sizeof(head));
+  if (in.gcount() == sizeof(head) && std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0) {
+    return std::pair{BigEndian(head + 16, 4), BigEndian(head + 20, 4)};  // IHDR comes first
+  }
+  if (in.gcount() < 4 || head[0] != 0xFF || head[1] != 0xD8) return std::nullopt;
+  // JPEG: walk the marker segments to the first start-of-frame (SOF0 to SOF15 but DHT, JPG, DAC).
+  in.clear();
+  in.seekg(2);
+  for (int segments = 0; segments < 1000; ++segments) {
+    unsigned char marker[4];
+    if (!in.read(reinterpret_cast<char*>(marker), 4) || marker[0] != 0xFF) return std::nullopt;
+    const int type = marker[1];
+    const std::uint32_t length = BigEndian(marker + 2, 2);
+    if (type >= 0xC0 && type <= 0xCF && type != 0xC4 && type != 0xC8 && type != 0xCC) {
+      unsigned char frame[5];
+      if (!in.read(reinterpret_cast<char*>(frame), 5)) return std::nullopt;
+      return std::pair{BigEndian(frame + 3, 2), BigEndian(frame + 1, 2)};
+    }
+    if (length < 2) return std::nullopt;
+    in.seekg(length - 2, std::ios::cur);
+  }
+  return std::nullopt;
+}
+
 cv::Mat Decode(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path.string(), 0, "no such file");
+  if (const auto size = DeclaredSize(path)) {
+    const auto [width, height] = *size;
+    if (static_cast<std::int64_t>(width) * height > kMaxImagePixels) {
+      throw InputError(path.string(), 0,
+                       "the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                           " pixels, more than the " + std::to_string(kMaxImagePixels) +
+                           " an input image may have; not decoded");
+    }
+  }
   cv::Mat image;
   try {
     image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);

@@ -1,10 +1,12 @@
 #include "core/io/json_util.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/io/text_table.h"
 
 namespace roomslam::json_util {
 
@@ -12,17 +14,40 @@ JsonNode::JsonNode(std::shared_ptr<const Json> root, const Json* value,
                    std::shared_ptr<const std::string> file, std::string path)
     : root_(std::move(root)), value_(value), file_(std::move(file)), path_(std::move(path)) {}
 
+namespace {
+
+// The 1-based line of the first occurrence of `token` in `text`, or 0.
+int LineOf(const std::string& text, const std::string& token) {
+  const auto at = token.empty() ? std::string::npos : text.find(token);
+  if (at == std::string::npos) return 0;
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+}
+
+// nlohmann's message without its "[json.exception.parse_error.101] " prefix.
+std::string WithoutPrefix(const std::string& message) {
+  const auto end = message.find("] ");
+  return message.rfind("[json.exception.", 0) == 0 && end != std::string::npos ? message.substr(end + 2)
+                                                                                : message;
+}
+
+}  // namespace
+
 JsonNode JsonNode::Parse(const std::string& text, const std::string& file) {
   auto root = std::make_shared<Json>();
   try {
     *root = Json::parse(text);
   } catch (const Json::parse_error& error) {
-    // nlohmann's message reads "[json.exception.parse_error.101] parse error at line 3, ...".
-    std::string message = error.what();
-    if (const auto at = message.find("parse error"); at != std::string::npos) {
-      message = message.substr(at);
-    }
-    throw InputError(file, 0, "not valid JSON: " + message);
+    // "parse error at line 3, column 7: syntax error while parsing value - ..."
+    throw InputError(file, 0, "not valid JSON: " + WithoutPrefix(error.what()));
+  } catch (const Json::out_of_range& error) {
+    // A number too large for a double: "number overflow parsing '1e999'".
+    const std::string message = WithoutPrefix(error.what());
+    const auto open = message.find('\''), close = message.rfind('\'');
+    const std::string token =
+        open != std::string::npos && close > open ? message.substr(open + 1, close - open - 1) : "";
+    throw InputError(file, LineOf(text, token), "a number out of range: " + message);
+  } catch (const Json::exception& error) {
+    throw InputError(file, 0, "not valid JSON: " + WithoutPrefix(error.what()));
   }
   const Json* value = root.get();
   return JsonNode(std::move(root), value, std::make_shared<const std::string>(file), "");
@@ -89,6 +114,14 @@ double JsonNode::Number() const {
   return value;
 }
 
+double JsonNode::NumberIn(double min, double max) const {
+  const double value = Number();
+  if (value < min || value > max) {
+    Fail("expected a number in [" + Json(min).dump() + ", " + Json(max).dump() + "], got " + Json(value).dump());
+  }
+  return value;
+}
+
 double JsonNode::PositiveNumber() const {
   const double value = Number();
   Expect(value > 0.0, "a positive number");
@@ -120,7 +153,7 @@ std::string JsonNode::String() const {
 
 Eigen::Vector2d JsonNode::Vector2() const {
   Expect(value_->is_array() && value_->size() == 2, "an array of 2 numbers");
-  return {at(0).Number(), at(1).Number()};
+  return {at(0).NumberIn(-kMaxPositionM, kMaxPositionM), at(1).NumberIn(-kMaxPositionM, kMaxPositionM)};
 }
 
 Eigen::Vector3d JsonNode::Vector3() const {

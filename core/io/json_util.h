@@ -38,11 +38,13 @@ class JsonNode {
   JsonNode at(std::size_t index) const;
 
   double Number() const;  // a finite number
+  double NumberIn(double min, double max) const;
   double PositiveNumber() const;
   double NonNegativeNumber() const;
   int Integer() const;
   bool Bool() const;
   std::string String() const;
+  // A position in metres [x, y], each within kMaxPositionM (100 km).
   Eigen::Vector2d Vector2() const;
   Eigen::Vector3d Vector3() const;
 

@@ -49,7 +49,8 @@ std::string MapToJson(const MapSnapshot& map) {
                      {"current_room", map.current_room}, {"rooms", rooms},
                      {"free_walls", free_walls}, {"objects", objects},
                      {"loop_closures", loops_json(map.loop_closures)},
-                     {"rejected_loops", loops_json(map.rejected_loops)}};
+                     {"rejected_loops", loops_json(map.rejected_loops)},
+                     {"partial", map.partial}};
   return root.dump(2) + "\n";
 }
 
@@ -66,6 +67,7 @@ MapSnapshot ReadMapJson(const std::filesystem::path& path) {
   MapSnapshot map;
   if (const auto method = root.Find("method")) map.method = method->String();
   if (const auto current = root.Find("current_room")) map.current_room = current->Integer();
+  map.partial = root.BoolOr("partial", false);
   const JsonNode rooms = root["rooms"];
   for (std::size_t i = 0; i < rooms.size(); ++i) {
     const JsonNode node = rooms.at(i);

@@ -7,6 +7,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/pose2.h"
+#include "core/io/image.h"
 #include "core/io/json_util.h"
 
 namespace roomslam {
@@ -95,20 +96,26 @@ SensorSetup ReadSensorSetup(const std::filesystem::path& path) {
   setup.description = path.string();
   const JsonNode camera = root["camera"];
   CameraIntrinsics& c = setup.camera;
-  c.fx = camera["fx"].PositiveNumber();
-  c.fy = camera["fy"].PositiveNumber();
-  c.cx = camera["cx"].Number();
-  c.cy = camera["cy"].Number();
+  // Bounds that no real camera comes near, so that every later product stays finite.
+  constexpr double kMaxFocalPx = 1e6, kMaxCentrePx = 1e5, kMaxMountingM = 1e3, kMaxAngleRad = 1e3;
+  c.fx = camera["fx"].NumberIn(1e-3, kMaxFocalPx);
+  c.fy = camera["fy"].NumberIn(1e-3, kMaxFocalPx);
+  c.cx = camera["cx"].NumberIn(-kMaxCentrePx, kMaxCentrePx);
+  c.cy = camera["cy"].NumberIn(-kMaxCentrePx, kMaxCentrePx);
   c.width = camera["width"].Integer();
   c.height = camera["height"].Integer();
   if (c.width <= 0 || c.width > 16384) camera["width"].Fail("expected 1 to 16384 pixels");
   if (c.height <= 0 || c.height > 16384) camera["height"].Fail("expected 1 to 16384 pixels");
-  c.depth_factor = camera.Find("depth_factor") ? camera["depth_factor"].PositiveNumber() : 5000.0;
+  if (static_cast<std::int64_t>(c.width) * c.height > kMaxImagePixels) {
+    camera.Fail("width x height is more than the " + std::to_string(kMaxImagePixels) + " pixels an image may have");
+  }
+  c.depth_factor = camera.Find("depth_factor") ? camera["depth_factor"].NumberIn(1e-6, 1e9) : 5000.0;
   if (const auto pose = root.Find("camera_pose")) {
     const JsonNode& p = *pose;
-    setup.camera_in_base = PoseFromXyzRpy(p["x"].Number(), p["y"].Number(), p["z"].Number(),
-                                          p["roll"].Number(), p["pitch"].Number(),
-                                          p["yaw"].Number());
+    const auto metres = [&](const char* key) { return p[key].NumberIn(-kMaxMountingM, kMaxMountingM); };
+    const auto radians = [&](const char* key) { return p[key].NumberIn(-kMaxAngleRad, kMaxAngleRad); };
+    setup.camera_in_base = PoseFromXyzRpy(metres("x"), metres("y"), metres("z"), radians("roll"),
+                                          radians("pitch"), radians("yaw"));
   } else {
     setup.camera_in_base = LevelForwardCamera(0.0, kPresetCameraHeight);
   }

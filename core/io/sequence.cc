@@ -23,6 +23,15 @@ Eigen::Isometry3d InterpolateIsometry(const Eigen::Isometry3d& a, const Eigen::I
   return result;
 }
 
+// Whether a path written in a sequence's index names a file inside the sequence's folder: it is
+// relative, and no ".." takes it above the folder (checked on the text, before any file is opened).
+bool StaysInside(const std::string& relative) {
+  const fs::path path(relative);
+  if (path.has_root_path()) return false;
+  const fs::path normal = path.lexically_normal();
+  return normal.empty() || *normal.begin() != "..";
+}
+
 SensorSetup LoadSensor(const fs::path& folder, const SequenceOptions& options) {
   const fs::path json = folder / "sequence.json";
   if (fs::exists(json)) return ReadSensorSetup(json);
@@ -38,12 +47,24 @@ SensorSetup LoadSensor(const fs::path& folder, const SequenceOptions& options) {
 
 }  // namespace
 
+const std::vector<std::string>& SequenceFolderEntries() {
+  static const std::vector<std::string> entries = {"rgb",         "depth",           "rgb.txt",
+                                                   "depth.txt",   "detections.txt", "groundtruth.txt",
+                                                   "odometry.txt", "world.json",     "sequence.json"};
+  return entries;
+}
+
 std::vector<ImageIndexEntry> ReadImageIndex(const fs::path& path) {
   const std::string file = path.string();
   std::vector<ImageIndexEntry> entries;
   for (const TextRow& row : ReadTextTable(path)) {
     ExpectFieldCount(file, row, 2, "timestamp path");
-    ImageIndexEntry entry{ParseFiniteDouble(file, row, 0, "timestamp"), row.fields[1], row.line};
+    ImageIndexEntry entry{ParseTimestamp(file, row, 0), row.fields[1], row.line};
+    if (!StaysInside(entry.path)) {
+      throw InputError(file, row.line,
+                       "the image path '" + QuoteStart(entry.path) +
+                           "' leaves the sequence folder (paths are relative to it, without '..' above it)");
+    }
     if (!entries.empty() && entry.timestamp <= entries.back().timestamp) {
       throw InputError(file, row.line,
                        "timestamps must increase: " + row.fields[0] + " is not after line " +
@@ -140,7 +161,10 @@ std::vector<std::pair<std::size_t, std::size_t>> Sequence::AddFrames(const std::
     // At the depth image's time: the depth is what places the walls and objects.
     const auto odom = PoseAtTime(odometry, depth_times[j], options.association_tolerance_s,
                                  options.interpolation_max_gap_s);
-    if (!odom) continue;
+    if (!odom) {
+      ++dropped_without_odometry_;
+      continue;
+    }
     SequenceFrame frame;
     frame.index = static_cast<int>(frames_.size());
     frame.timestamp = rgb_times[i];

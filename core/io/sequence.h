@@ -62,6 +62,8 @@ class Sequence {
   bool has_detections() const { return has_detections_; }
   // Number of colour images dropped: no depth within the tolerance, or outside the odometry.
   int dropped_frames() const { return dropped_frames_; }
+  // Of those, the ones with a depth partner but no odometry reading near their time.
+  int dropped_without_odometry() const { return dropped_without_odometry_; }
 
   // Replaces the camera's mounting on the base (calibrated from the floor, say); `source` says
   // where it came from, for messages and file headers.
@@ -88,6 +90,7 @@ class Sequence {
   std::vector<StampedPose> groundtruth_;
   bool has_detections_ = false;
   int dropped_frames_ = 0;
+  int dropped_without_odometry_ = 0;
 };
 
 // One `timestamp path` line of rgb.txt or depth.txt.
@@ -96,7 +99,12 @@ struct ImageIndexEntry {
   std::string path;
   int line = 0;
 };
-// Reads rgb.txt or depth.txt; timestamps must increase.
+// The entries of a sequence folder that roomslam writes (simulate, import): an existing folder
+// holding anything else is not replaced.
+const std::vector<std::string>& SequenceFolderEntries();
+
+// Reads rgb.txt or depth.txt; timestamps must increase, and image paths must stay inside the
+// folder.
 std::vector<ImageIndexEntry> ReadImageIndex(const std::filesystem::path& path);
 
 // TUM's associate.py: pairs (first index, second index) whose timestamps differ by less than

@@ -2,23 +2,59 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "core/common/error.h"
 
 namespace roomslam {
+namespace {
+
+std::string FormatBound(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
+// Reads one line of at most kMaxLineLength characters into `line` (without the newline);
+// false at the end of the input. A longer line throws, quoting its start, before it is all read.
+bool ReadBoundedLine(std::streambuf* in, const std::string& file, int number, std::string* line) {
+  line->clear();
+  for (int c = in->sbumpc(); c != std::char_traits<char>::eof(); c = in->sbumpc()) {
+    if (c == '\n') return true;
+    if (c == '\0') throw InputError(file, number, "holds a NUL byte: not a text file");
+    if (line->size() == kMaxLineLength) {
+      throw InputError(file, number,
+                       "line longer than " + std::to_string(kMaxLineLength) + " characters: '" +
+                           QuoteStart(*line) + "'");
+    }
+    line->push_back(static_cast<char>(c));
+  }
+  return !line->empty();
+}
+
+}  // namespace
+
+std::string QuoteStart(std::string_view text) {
+  constexpr std::size_t kQuoted = 80;
+  if (text.size() <= kQuoted) return std::string(text);
+  return std::string(text.substr(0, kQuoted)) + "...";
+}
 
 std::vector<TextRow> ReadTextTable(const std::filesystem::path& path) {
-  std::ifstream in(path);
+  const std::string file = path.string();
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw InputError(file, 0, "is a folder, not a file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw InputError(path.string(), 0,
-                     std::filesystem::exists(path) ? "cannot be read" : "no such file");
+    throw InputError(file, 0, std::filesystem::exists(path) ? "cannot be read" : "no such file");
   }
   std::vector<TextRow> rows;
   int number = 0;
-  for (std::string line; std::getline(in, line);) {
+  for (std::string line; ReadBoundedLine(in.rdbuf(), file, number + 1, &line);) {
     ++number;
+    if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a byte order mark
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') continue;
@@ -27,22 +63,40 @@ std::vector<TextRow> ReadTextTable(const std::filesystem::path& path) {
     for (std::string field; fields >> field;) row.fields.push_back(std::move(field));
     rows.push_back(std::move(row));
   }
-  if (in.bad()) throw InputError(path.string(), number, "read error");
+  if (in.bad()) throw InputError(file, number, "read error");
   return rows;
 }
 
 double ParseFiniteDouble(const std::string& file, const TextRow& row, std::size_t field,
-                         std::string_view what) {
+                         std::string_view what, double min, double max) {
   const std::string& text = row.fields.at(field);
   double value = 0.0;
   const char* end = text.data() + text.size();
   const auto [ptr, error] = std::from_chars(text.data(), end, value);
+  if (error == std::errc::result_out_of_range) {
+    throw InputError(file, row.line,
+                     "the " + std::string(what) + " '" + QuoteStart(text) + "' is out of range");
+  }
   if (error != std::errc() || ptr != end || !std::isfinite(value)) {
     throw InputError(file, row.line,
-                     "expected a finite number for the " + std::string(what) + ", got '" + text +
-                         "'");
+                     "expected a finite number for the " + std::string(what) + ", got '" +
+                         QuoteStart(text) + "'");
+  }
+  if (value < min || value > max) {
+    throw InputError(file, row.line,
+                     "the " + std::string(what) + " " + QuoteStart(text) + " is outside [" +
+                         FormatBound(min) + ", " + FormatBound(max) + "]");
   }
   return value;
+}
+
+double ParseTimestamp(const std::string& file, const TextRow& row, std::size_t field) {
+  return ParseFiniteDouble(file, row, field, "timestamp", -kMaxTimestampS, kMaxTimestampS);
+}
+
+double ParsePosition(const std::string& file, const TextRow& row, std::size_t field,
+                     std::string_view what) {
+  return ParseFiniteDouble(file, row, field, std::string(what) + " (m)", -kMaxPositionM, kMaxPositionM);
 }
 
 void ExpectFieldCount(const std::string& file, const TextRow& row, std::size_t count,

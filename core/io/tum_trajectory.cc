@@ -9,6 +9,14 @@
 #include "core/io/text_table.h"
 
 namespace roomslam {
+namespace {
+
+// A quaternion's components are normalised on reading, but only a roughly unit one is a
+// rotation someone wrote down; an angle in radians beyond this is no heading.
+constexpr double kMaxQuaternion = 1e3;
+constexpr double kMaxAngleRad = 1e3;
+
+}  // namespace
 
 std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path) {
   const std::string file = path.string();
@@ -18,7 +26,9 @@ std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path) {
     double v[8];
     static constexpr const char* kNames[8] = {"timestamp", "tx", "ty", "tz",
                                               "qx",        "qy", "qz", "qw"};
-    for (int i = 0; i < 8; ++i) v[i] = ParseFiniteDouble(file, row, i, kNames[i]);
+    v[0] = ParseTimestamp(file, row, 0);
+    for (int i = 1; i < 4; ++i) v[i] = ParsePosition(file, row, i, kNames[i]);
+    for (int i = 4; i < 8; ++i) v[i] = ParseFiniteDouble(file, row, i, kNames[i], -kMaxQuaternion, kMaxQuaternion);
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (q.norm() < 1e-9) throw InputError(file, row.line, "the quaternion is zero");
     if (!poses.empty() && v[0] <= poses.back().timestamp) {
@@ -48,7 +58,9 @@ std::vector<StampedPose> ReadStataPoses(const std::filesystem::path& path) {
     ExpectFieldCount(file, values, 4, "t_us,x,y,theta");
     double v[4];
     static constexpr const char* kNames[4] = {"t_us", "x", "y", "theta"};
-    for (int i = 0; i < 4; ++i) v[i] = ParseFiniteDouble(file, values, i, kNames[i]);
+    v[0] = ParseFiniteDouble(file, values, 0, kNames[0], -kMaxTimestampS * 1e6, kMaxTimestampS * 1e6);
+    for (int i = 1; i < 3; ++i) v[i] = ParsePosition(file, values, i, kNames[i]);
+    v[3] = ParseFiniteDouble(file, values, 3, kNames[3], -kMaxAngleRad, kMaxAngleRad);
     StampedPose pose;
     pose.timestamp = v[0] * 1e-6;
     if (!poses.empty() && pose.timestamp <= poses.back().timestamp) {

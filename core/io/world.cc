@@ -14,13 +14,21 @@ using json_util::JsonNode;
 namespace {
 
 constexpr char kFormat[] = "roomslam-world/1";
+constexpr double kMaxSizeM = 1000.0;     // a wall's height, an object's extent
+constexpr double kMaxAngleRad = 1000.0;  // an object's yaw
+
+double PositiveAtMost(const JsonNode& node, double max) {
+  const double value = node.PositiveNumber();
+  if (value > max) node.Fail("expected at most " + Json(max).dump());
+  return value;
+}
 
 WorldWall ParseWall(const JsonNode& node) {
   WorldWall wall;
   wall.from = node["from"].Vector2();
   wall.to = node["to"].Vector2();
   if ((wall.to - wall.from).norm() < 1e-6) node.Fail("a wall needs two distinct end points");
-  if (const auto height = node.Find("height")) wall.height = height->PositiveNumber();
+  if (const auto height = node.Find("height")) wall.height = PositiveAtMost(*height, kMaxSizeM);
   wall.glass = node.BoolOr("glass", false);
   return wall;
 }
@@ -37,8 +45,10 @@ WorldObject ParseObject(const JsonNode& node) {
   object.position = node["position"].Vector2();
   const JsonNode size = node["size"];
   object.size = size.Vector3();
-  if (object.size.minCoeff() <= 0.0) size.Fail("expected positive width, depth and height");
-  object.yaw = node.NumberOr("yaw", 0.0);
+  if (object.size.minCoeff() <= 0.0 || object.size.maxCoeff() > kMaxSizeM) {
+    size.Fail("expected positive width, depth and height of at most " + Json(kMaxSizeM).dump() + " m");
+  }
+  if (const auto yaw = node.Find("yaw")) object.yaw = yaw->NumberIn(-kMaxAngleRad, kMaxAngleRad);
   return object;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/common/atomic_file.h"
+#include "core/common/interrupt.h"
 #include "core/common/progress.h"
 #include "core/io/map_json.h"
 
@@ -22,6 +23,10 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
   DepthImage depth;
   ColorImage color;
   for (const SequenceFrame& frame : frames) {
+    if (InterruptRequested()) {
+      result.interrupted_by = InterruptSignal();
+      break;
+    }
     // Every frame's images are decoded and checked, whatever the estimator reads of them, so
     // that a bad image is reported (exit 2) before any output is written.
     depth = sequence.ReadDepth(frame);
@@ -40,6 +45,7 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
     result.frames[i].pose = trajectory[i];
   }
   result.map = estimator->Snapshot();
+  result.map.partial = result.interrupted_by != 0;
   return result;
 }
 

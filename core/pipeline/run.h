@@ -26,13 +26,16 @@ FrameRecord MakeFrameRecord(const SequenceFrame& frame, const StepResult& step);
 struct RunResult {
   std::string method;
   std::vector<FrameRecord> frames;
-  MapSnapshot map;
+  MapSnapshot map;  // map.partial: stopped early
+  int interrupted_by = 0;  // the signal that stopped the run before its last frame, or 0
 };
 
 // Called after every frame with the frame's record, its input and the estimator (snapshots).
 using StepObserver = std::function<void(const FrameRecord&, const FrameInput&, const Estimator&)>;
 
-// Drives `estimator` over every frame of `sequence`. Bad images throw InputError.
+// Drives `estimator` over every frame of `sequence`. Bad images throw InputError. An interrupt
+// request (core/common/interrupt.h) stops it before the next frame: the result then holds the
+// frames processed so far, finished and optimised as at the end, marked partial.
 RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
                        const StepObserver& observer = {});
 

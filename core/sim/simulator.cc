@@ -9,10 +9,12 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/interrupt.h"
 #include "core/common/progress.h"
 #include "core/io/detections_file.h"
 #include "core/io/image.h"
 #include "core/io/sensor.h"
+#include "core/io/sequence.h"
 #include "core/io/tum_trajectory.h"
 #include "core/sim/raycaster.h"
 #include "core/sim/robot_path.h"
@@ -26,18 +28,8 @@ namespace fs = std::filesystem;
 // The depth noise's random stream; the other models keep theirs in sensor_models.cc.
 constexpr std::uint64_t kDepthStream = 0x64657074ULL;
 
-bool LooksLikeSequence(const fs::path& folder) {
-  return fs::exists(folder / "sequence.json") || fs::exists(folder / "rgb.txt") ||
-         fs::is_empty(folder);
-}
-
-void CheckReplaceable(const fs::path& output) {
-  if (!fs::exists(output)) return;
-  if (!fs::is_directory(output) || !LooksLikeSequence(output)) {
-    throw InputError(output.string(), 0,
-                     "exists and is not a sequence folder; refusing to overwrite it");
-  }
-}
+// 2 million frames are 18 hours of driving at 30 Hz; a path longer than that is a mistake.
+constexpr long kMaxSimulatedFrames = 2'000'000;
 
 SensorSetup SimulatedSensor(const SimulatorOptions& options) {
   SensorSetup sensor;
@@ -137,7 +129,7 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
                            const SimulatorOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError("simulate", 0, error);
-  CheckReplaceable(output);
+  StagingFolder::CheckReplaceable(output, SequenceFolderEntries());
   const auto start = std::chrono::steady_clock::now();
 
   const SensorSetup sensor = SimulatedSensor(options);
@@ -148,6 +140,14 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   const Raycaster raycaster(scene, sensor);
   const RobotMotion motion{options.speed_m_per_s, options.turn_rate_rad_per_s, options.rate_hz};
   const RobotPath robot(world.path, motion);
+  const double frames = std::floor(robot.Duration() * options.rate_hz) + 2.0;
+  if (frames > kMaxSimulatedFrames) {
+    throw InputError("world '" + world.name + "'", 0,
+                     "its path takes " + std::to_string(static_cast<long long>(robot.Duration())) +
+                         " s to drive, more than the " + std::to_string(kMaxSimulatedFrames) +
+                         " frames a simulated sequence may have at the frame rate chosen (shorten the "
+                         "path, or lower --rate)");
+  }
   const std::vector<Pose2> truth = SampleRobotPath(world.path, motion);
   std::vector<double> times;
   for (std::size_t i = 0; i < truth.size(); ++i) times.push_back(static_cast<double>(i) / options.rate_hz);
@@ -156,7 +156,7 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   const Crowd crowd(profile.scene, world.path, options.seed);
   DetectionSimulator detector(profile.detections, options.detection_noise, sensor.camera.fx, options.seed);
 
-  StagingFolder staging(output);
+  StagingFolder staging(output, SequenceFolderEntries());
   fs::create_directories(staging.path() / "rgb");
   fs::create_directories(staging.path() / "depth");
   Random depth_random(options.seed ^ kDepthStream);
@@ -197,6 +197,7 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
       ++summary.detections;
     }
     progress.Update(static_cast<long>(i + 1));
+    if (InterruptRequested()) throw Interrupted{InterruptSignal()};  // the staging folder goes
   }
   summary.frames = static_cast<int>(truth.size());
 
@@ -211,8 +212,7 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   WriteSensorSetup(staging.path() / "sequence.json", sensor,
                    SimulatorSettingsJson(world, options, odometry, summary.clutter));
 
-  CheckReplaceable(output);
-  staging.MoveTo(output);
+  staging.Commit();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

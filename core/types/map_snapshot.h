@@ -65,6 +65,8 @@ struct MapSnapshot {
   int current_room = -1;
   // What produced the map, written into map.json so the file says what it holds.
   std::string method;
+  // The run was interrupted: the map of the frames processed until then.
+  bool partial = false;
 };
 
 }  // namespace roomslam

@@ -102,6 +102,57 @@ TEST(ImageIndex, RejectsUnsortedAndUnparsableLines) {
             std::string::npos);
 }
 
+TEST(TextTable, AcceptsAByteOrderMarkAndCrLfLineEnds) {
+  TempDir dir;
+  WriteText(dir / "rgb.txt", "\xEF\xBB\xBF# color images\r\n1.0 rgb/1.png\r\n2.0 rgb/2.png\r\n");
+  const auto entries = ReadImageIndex(dir / "rgb.txt");
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_EQ(entries[1].path, "rgb/2.png");
+  EXPECT_EQ(entries[1].line, 3);
+}
+
+TEST(TextTable, ALineTooLongIsQuotedByItsStartOnly) {
+  TempDir dir;
+  WriteText(dir / "rgb.txt", "1.0 rgb/1.png\n2.0 " + std::string(10'000'000, 'a') + "\n");
+  const std::string error = ErrorOf([&] { ReadImageIndex(dir / "rgb.txt"); });
+  EXPECT_NE(error.find("rgb.txt:2: line longer than 4096 characters: '2.0 aaa"), std::string::npos) << error;
+  EXPECT_LT(error.size(), 200u);
+  WriteText(dir / "nul.txt", std::string("1.0 rgb/1.png\n2.0 a\0b\n", 23));
+  EXPECT_NE(ErrorOf([&] { ReadImageIndex(dir / "nul.txt"); }).find("nul.txt:2: holds a NUL byte"), std::string::npos);
+  EXPECT_NE(ErrorOf([&] { ReadImageIndex(dir.path()); }).find("is a folder"), std::string::npos);
+}
+
+TEST(TextTable, NumbersMustBeFiniteAndInTheirRange) {
+  TempDir dir;
+  const auto error_of = [&](const std::string& line) {
+    WriteText(dir / "odometry.txt", "0 0 0 0 0 0 0 1\n" + line + "\n");
+    return ErrorOf([&] { ReadTumTrajectory(dir / "odometry.txt"); });
+  };
+  EXPECT_NE(error_of("1 1e308 0 0 0 0 0 1").find("odometry.txt:2: the tx (m) 1e308 is outside [-100000, 100000]"),
+            std::string::npos);
+  EXPECT_NE(error_of("1 0 1e999 0 0 0 0 1").find("odometry.txt:2: the ty (m) '1e999' is out of range"), std::string::npos)
+      << error_of("1 0 1e999 0 0 0 0 1");
+  EXPECT_NE(error_of("1 0 0 nan 0 0 0 1").find("expected a finite number for the tz"), std::string::npos);
+  EXPECT_NE(error_of("1 0 0 0 0 0 0 -inf").find("expected a finite number for the qw"), std::string::npos);
+  EXPECT_NE(error_of("1e12 0 0 0 0 0 0 1").find("the timestamp 1e12 is outside"), std::string::npos);
+  EXPECT_NE(error_of("1 0 0 0 0 0 1e300 1").find("the qz 1e300 is outside"), std::string::npos);
+  EXPECT_EQ(error_of("1 99999.5 -99999.5 0 0 0 0.7 0.7"), "");
+  WriteText(dir / "d.txt", "1.0 chair 0.9 1e9 0 10 10\n");
+  EXPECT_NE(ErrorOf([&] { ReadDetectionsFile(dir / "d.txt"); }).find("d.txt:1: the x_min 1e9 is outside"),
+            std::string::npos);
+}
+
+TEST(ImageIndex, APathThatLeavesTheSequenceFolderIsRefused) {
+  TempDir dir;
+  for (const char* path : {"../../etc/passwd", "/etc/passwd", "rgb/../../x.png"}) {
+    WriteText(dir / "rgb.txt", std::string("1.0 ") + path + "\n");
+    EXPECT_NE(ErrorOf([&] { ReadImageIndex(dir / "rgb.txt"); }).find("rgb.txt:1: the image path"), std::string::npos)
+        << path;
+  }
+  WriteText(dir / "rgb.txt", "1.0 rgb/../rgb/1.png\n2.0 ./2.png\n");
+  EXPECT_EQ(ReadImageIndex(dir / "rgb.txt").size(), 2u);
+}
+
 TEST(AssociateTimestamps, PairsClosestFirstAndEachOnce) {
   // 1.00 could pair with 0.99 or 1.015; 1.01 is closest to 1.015 and takes it.
   const auto pairs = AssociateTimestamps({1.00, 1.01, 2.0}, {0.99, 1.015, 2.5}, 0.02);

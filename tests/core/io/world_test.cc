@@ -86,6 +86,25 @@ TEST(World, NamesTheKeyOfEveryMistake) {
               {"'path[0][1]'", "number"});
 }
 
+// Numbers a double cannot hold, and positions and sizes beyond what a building has.
+TEST(World, NumbersOutOfRangeNameTheLineOrKey) {
+  ExpectError("{\"format\": \"roomslam-world/1\",\n \"walls\": [],\n \"path\": [[0, 1e999], [1, 0]]}",
+              {"w.json:3: a number out of range", "1e999"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [], "path": [[0,0],[1e9,0]]})",
+              {"'path[1][0]'", "[-100000.0, 100000.0]"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [{"from": [0,0], "to": [1,0], "height": 1e9}],
+                  "path": [[0,0],[1,0]]})",
+              {"'walls[0].height'", "at most 1000"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [],
+                  "objects": [{"class": "chair", "position": [0,0], "size": [1,1e6,1]}],
+                  "path": [[0,0],[1,0]]})",
+              {"'objects[0].size'", "at most 1000"});
+  ExpectError(R"({"format": "roomslam-world/1", "walls": [],
+                  "objects": [{"class": "chair", "position": [0,0], "size": [1,1,1], "yaw": 1e300}],
+                  "path": [[0,0],[1,0]]})",
+              {"'objects[0].yaw'"});
+}
+
 TEST(World, MissingFileIsAnInputError) {
   EXPECT_THROW(LoadWorld("/nonexistent/world.json"), InputError);
 }

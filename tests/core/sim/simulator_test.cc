@@ -87,10 +87,11 @@ TEST(Simulator, ReplacesASequenceButNotOtherFolders) {
   testing::WriteText(dir / "precious" / "thesis.tex", "...");
   EXPECT_THROW(Simulate(world, dir / "precious", Small()), InputError);
   EXPECT_TRUE(fs::exists(dir / "precious" / "thesis.tex"));
-  // No staging folder is left behind.
-  int entries = 0;
-  for (const auto& e : fs::directory_iterator(dir.path())) entries += !!e.exists();
-  EXPECT_EQ(entries, 2);
+  // No staging folder is left behind: beside the two folders, only the lock file of seq.
+  std::vector<std::string> entries;
+  for (const auto& e : fs::directory_iterator(dir.path())) entries.push_back(e.path().filename().string());
+  std::sort(entries.begin(), entries.end());
+  EXPECT_EQ(entries, (std::vector<std::string>{".seq.lock", "precious", "seq"}));
 }
 
 TEST(Simulator, RejectsBadOptions) {
