@@ -52,6 +52,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& version) {
     return app.exit(version);
   } catch (const CLI::ParseError& error) {
+    // A first word that is no command, rather than CLI11's "A subcommand is required".
+    bool known = false;
+    std::string names;
+    for (const Command& command : commands) {
+      known = known || (argc > 1 && command.app->get_name() == argv[1]);
+      names += (names.empty() ? "" : ", ") + command.app->get_name();
+    }
+    if (argc > 1 && argv[1][0] != '-' && !known) {
+      std::fprintf(stderr, "roomslam: unknown command '%s' (commands: %s; see --help)\n", argv[1], names.c_str());
+      return 2;
+    }
     app.exit(error);
     return 2;
   }

@@ -57,6 +57,15 @@ roomslam_add_test(cli_test LABEL integration
   SOURCES integration/cli_test.cc
   LIBS roomslam::core ${OpenCV_LIBS})
 add_dependencies(cli_test roomslam)
+# The list of bad inputs and faults, one test each.
+roomslam_add_test(bad_input_test LABEL integration
+  SOURCES integration/bad_input_test.cc)
+add_dependencies(bad_input_test roomslam)
+# Signals, a second process on one output, a killed run.
+roomslam_add_test(fault_test LABEL integration
+  SOURCES integration/fault_test.cc
+  LIBS roomslam::core)
+add_dependencies(fault_test roomslam)
 
 # The layering check on the tree, and on a fixture with an upward include and a use of another
 # layer's internals, which it must report.

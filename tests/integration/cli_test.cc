@@ -1,7 +1,6 @@
 // Runs the roomslam executable the way a user or an outside script would, with no X display.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <cmath>
@@ -13,6 +12,7 @@
 #include "core/io/map_json.h"
 #include "core/io/sensor.h"
 #include "core/io/tum_trajectory.h"
+#include "tests/integration/cli_util.h"
 #include "tests/test_util.h"
 
 namespace roomslam {
@@ -22,25 +22,9 @@ namespace fs = std::filesystem;
 using testing::TempDir;
 using testing::WriteText;
 
-struct Outcome {
-  int status = -1;
-  std::string output;  // stdout and stderr
-};
-
-Outcome RunRoomslam(const std::string& arguments) {
-  const std::string command = "env -u DISPLAY " + std::string(ROOMSLAM_BINARY) + " " + arguments + " 2>&1";
-  Outcome outcome;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  char buffer[4096];
-  while (const std::size_t n = std::fread(buffer, 1, sizeof(buffer), pipe)) outcome.output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  outcome.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return outcome;
-}
-
-bool Contains(const Outcome& outcome, const std::string& text) {
-  return outcome.output.find(text) != std::string::npos;
-}
+using testing::Contains;
+using testing::Outcome;
+using testing::RunRoomslam;
 
 TEST(Cli, HelpAndUsage) {
   EXPECT_EQ(RunRoomslam("--help").status, 0);
