@@ -1,7 +1,42 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything and runs the whole test suite with CTest.
+#   scripts/test.sh [CTEST ARGS...]             the Release build in build/
+#   scripts/test.sh --sanitize [CTEST ARGS...]  clang-14 with AddressSanitizer and
+#                                               UndefinedBehaviorSanitizer, in build-sanitize/:
+#                                               the whole suite
+#   scripts/test.sh --sanitize-unit [ARGS...]   the same on the unit tests only (label core),
+#                                               building only what they need (CI)
+#   scripts/test.sh --thread [CTEST ARGS...]    ThreadSanitizer, in build-tsan/, on the test of
+#                                               the background optimiser (the one other thread)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+mode="${1:-}"
 "$root/scripts/setup.sh"
-"$root/scripts/build.sh" -DROOMSLAM_BUILD_TESTS=ON
-ctest --test-dir "$root/build" --output-on-failure --parallel "$(nproc)" "$@"
+case "$mode" in
+  --sanitize)
+    shift
+    # Everything the suite runs, the executable its integration tests call included.
+    "$root/scripts/sanitize_build.sh" all
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+    ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$(nproc)" "$@"
+    ;;
+  --sanitize-unit)
+    shift
+    "$root/scripts/sanitize_build.sh" core_common_test core_types_test core_io_test core_sim_test core_eval_test \
+      core_frontend_test core_slam_test
+    export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+    export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+    ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$(nproc)" -L core "$@"
+    ;;
+  --thread)
+    shift
+    "$root/scripts/sanitize_build.sh" --thread slam_accuracy_test
+    export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1"
+    ctest --test-dir "$root/build-tsan" --output-on-failure --parallel "$(nproc)" -R 'SlamBackground' "$@"
+    ;;
+  *)
+    "$root/scripts/build.sh" -DROOMSLAM_BUILD_TESTS=ON
+    ctest --test-dir "$root/build" --output-on-failure --parallel "$(nproc)" "$@"
+    ;;
+esac

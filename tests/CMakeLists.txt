@@ -86,3 +86,8 @@ roomslam_add_test(ui_test LABEL ui
   SOURCES ui/viewer_test.cc
   LIBS roomslam::ui)
 add_dependencies(ui_test roomslam)
+
+# libFuzzer targets, one per parser (scripts/fuzz.sh runs them on the seed corpora in fuzz/corpus).
+if(ROOMSLAM_FUZZ)
+  add_subdirectory(fuzz)
+endif()

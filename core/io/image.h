@@ -18,13 +18,15 @@ struct ColorImage {
   std::vector<std::uint8_t> rgb;  // 3 bytes per pixel, R G B
 };
 
-// The most pixels an input image may have (8192 x 8192), checked from the file's header before
-// it is decoded, so that a crafted header cannot make the decoder allocate gigabytes.
-inline constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 26;
+// The most pixels an input image may have (4096 x 4096, 50 times a Kinect's), checked from the
+// file's header before it is decoded, so that a crafted header cannot make the decoder allocate
+// gigabytes.
+inline constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 24;
 
 // Reading checks what the sequence format requires and throws InputError naming the file:
-// a file that does not decode (missing, truncated, not an image), one above kMaxImagePixels, a
-// depth image that is not 16-bit single-channel, a colour image that is not 8-bit.
+// a file that is not a PNG or JPEG image or does not decode (missing, truncated), one above
+// kMaxImagePixels, a depth image that is not 16-bit single-channel, a colour image that is not
+// 8-bit.
 DepthImage ReadDepthPng(const std::filesystem::path& path);
 ColorImage ReadColorImage(const std::filesystem::path& path);
 

@@ -30,8 +30,8 @@ std::uint32_t BigEndian(const unsigned char* bytes, int count) {
   return value;
 }
 
-// The width and height a PNG or JPEG header declares, or nothing for another format (which
-// OpenCV's own limit then bounds) or a header too short to say.
+// The width and height a PNG or JPEG header declares, or nothing for another format or a header
+// too short to say.
 std::optional<std::pair<std::uint32_t, std::uint32_t>> DeclaredSize(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   unsigned char head[24] = {};
@@ -61,9 +61,13 @@ std::optional<std::pair<std::uint32_t, std::uint32_t>> DeclaredSize(const std::f
 
 cv::Mat Decode(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path.string(), 0, "no such file");
-  if (const auto size = DeclaredSize(path)) {
+  // Only PNG and JPEG reach a decoder, and only once their header's size is within the limit:
+  // OpenCV would otherwise try every format it knows on whatever the file holds.
+  const auto size = DeclaredSize(path);
+  if (!size) throw InputError(path.string(), 0, "not a PNG or JPEG image (or its header is cut short)");
+  {
     const auto [width, height] = *size;
-    if (static_cast<std::int64_t>(width) * height > kMaxImagePixels) {
+    if (static_cast<std::uint64_t>(width) * height > static_cast<std::uint64_t>(kMaxImagePixels)) {
       throw InputError(path.string(), 0,
                        "the image is " + std::to_string(width) + "x" + std::to_string(height) +
                            " pixels, more than the " + std::to_string(kMaxImagePixels) +

@@ -71,12 +71,6 @@ void Replace(const fs::path& file, const std::string& from, const std::string& t
   WriteText(file, content.replace(at, from.size(), to));
 }
 void Append(const fs::path& file, const std::string& text) { WriteText(file, ReadText(file) + text); }
-void KeepFirstLines(const fs::path& file, int count) {
-  const std::string content = ReadText(file);
-  std::size_t at = 0;
-  for (int i = 0; i < count && at != std::string::npos; ++i) at = content.find('\n', at) + 1;
-  WriteText(file, content.substr(0, at));
-}
 // The n-th image listed in rgb.txt or depth.txt (1-based among the data lines).
 fs::path ListedImage(const fs::path& seq, const std::string& index, int n) {
   const std::string content = ReadText(seq / index);
@@ -223,14 +217,16 @@ std::vector<Case> Cases() {
        [](auto& s, auto&) { const fs::path p = ListedImage(s, "depth.txt", 4); WriteText(p, ReadText(p).substr(0, 60)); },
        kRun, 2, {"depth/1.500000.png: cannot decode image"}},
       {"DepthImageEmptyFile", [](auto& s, auto&) { WriteText(ListedImage(s, "depth.txt", 4), ""); }, kRun, 2,
-       {"depth/1.500000.png: cannot decode image"}},
-      {"DepthImageIsText", [](auto& s, auto&) { WriteText(ListedImage(s, "depth.txt", 4), "not a png\n"); }, kRun, 2,
-       {"depth/1.500000.png: cannot decode image"}},
+       {"depth/1.500000.png: not a PNG or JPEG image"}},
+      {"DepthImageIsText", [](auto& s, auto&) { WriteText(ListedImage(s, "depth.txt", 4), "not a png, but long enough\n"); },
+       kRun, 2, {"depth/1.500000.png: not a PNG or JPEG image"}},
+      {"DepthImageInAnotherFormat", [](auto& s, auto&) { WriteText(ListedImage(s, "depth.txt", 4), "P5\n64 48\n65535\n" + std::string(6144, '\1')); },
+       kRun, 2, {"depth/1.500000.png: not a PNG or JPEG image"}},
       {"DepthImageOfTheWrongSize",
        [](auto& s, auto&) { fs::copy_file(ListedImage(s, "depth.txt", 1), s / "small.png"); Replace(s / "sequence.json", "\"width\": 64", "\"width\": 80"); },
        kRun, 2, {"depth/0.000000.png: is 64x48 but the camera", "is 80x48"}},
       {"DepthImageDeclaresAGigapixel", [](auto& s, auto&) { WriteText(ListedImage(s, "depth.txt", 2), PngHeader(40000, 40000)); },
-       kRun, 2, {"depth/0.500000.png: the image is 40000x40000 pixels, more than the 67108864", "not decoded"}},
+       kRun, 2, {"depth/0.500000.png: the image is 40000x40000 pixels, more than the 16777216", "not decoded"}},
       {"ColourImageDeclaresAGigapixel", [](auto& s, auto&) { WriteText(ListedImage(s, "rgb.txt", 2), PngHeader(100000, 20000)); },
        kRun, 2, {"rgb/0.500000.png: the image is 100000x20000 pixels"}},
       {"ColourImageMissingOnDisk", [](auto& s, auto&) { fs::remove(ListedImage(s, "rgb.txt", 3)); }, kRun, 2,
@@ -488,7 +484,7 @@ TEST_P(BadInput, ExitsWithItsStatusNamesTheProblemAndLeavesOutAsItWas) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, BadInput, ::testing::ValuesIn(Cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
 
 }  // namespace
 }  // namespace roomslam

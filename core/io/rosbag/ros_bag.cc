@@ -10,7 +10,11 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
 #include <map>
+#include <string_view>
 
 namespace roomslam::rosbag_io {
 namespace {
@@ -34,6 +38,70 @@ void CopyPose(const RosPose& p, Pose* pose) {
   pose->orientation = {p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w};
 }
 
+std::uint32_t LittleEndian32(const unsigned char* bytes) {
+  return std::uint32_t{bytes[0]} | std::uint32_t{bytes[1]} << 8 | std::uint32_t{bytes[2]} << 16 |
+         std::uint32_t{bytes[3]} << 24;
+}
+
+// rosbag reads a record's header and data into buffers of the lengths the file states, and a
+// chunk into a buffer of its stated uncompressed size, before checking either against anything:
+// one damaged length asks for gigabytes. So every top-level record of a version 2.0 bag is
+// walked first (headers read, data skipped), its lengths held to what the file holds and a
+// chunk's size to kMaxChunkBytes. A file that is not a version 2.0 bag is left to rosbag.
+void CheckRecordLengths(const std::string& path) {
+  constexpr std::uint64_t kMaxHeaderBytes = 16u << 20;  // the longest message definition is KBs
+  constexpr std::uint64_t kMaxChunkBytes = 256u << 20;  // 4 times a 4096 x 4096 float image
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;
+  in.seekg(0, std::ios::end);
+  const auto file_size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  char version[13];
+  if (!in.read(version, sizeof(version)) || std::memcmp(version, "#ROSBAG V2.0\n", 13) != 0) return;
+  std::uint64_t position = 13;
+  std::string header;
+  const auto damaged = [&](const std::string& what) {
+    return BagError("not a readable ROS1 bag (truncated or damaged?): the record at byte " +
+                    std::to_string(position) + " " + what);
+  };
+  while (position < file_size) {
+    unsigned char length[4];
+    if (file_size - position < 8 || !in.read(reinterpret_cast<char*>(length), 4)) throw damaged("is cut short");
+    const std::uint64_t header_length = LittleEndian32(length);
+    if (header_length > kMaxHeaderBytes || header_length + 8 > file_size - position) {
+      throw damaged("states a header of " + std::to_string(header_length) + " bytes, more than the file holds");
+    }
+    header.resize(header_length);
+    if (!in.read(header.data(), static_cast<std::streamsize>(header_length)) ||
+        !in.read(reinterpret_cast<char*>(length), 4)) {
+      throw damaged("is cut short");
+    }
+    const std::uint64_t data_length = LittleEndian32(length);
+    if (data_length > file_size - position - 8 - header_length) {
+      throw damaged("states " + std::to_string(data_length) + " bytes of data, more than the file holds");
+    }
+    // The header's fields: a 4-byte length, then name=value. A chunk (op 0x05) states its size.
+    bool chunk = false;
+    std::uint64_t chunk_size = 0;
+    for (std::size_t at = 0; at + 4 <= header.size();) {
+      const std::uint64_t field = LittleEndian32(reinterpret_cast<const unsigned char*>(&header[at]));
+      if (field > header.size() - at - 4) throw damaged("has a header field longer than its header");
+      const std::string_view text(&header[at + 4], field);
+      if (text.size() == 4 && text.substr(0, 3) == "op=") chunk = text[3] == '\x05';
+      if (text.size() == 9 && text.substr(0, 5) == "size=") {
+        chunk_size = LittleEndian32(reinterpret_cast<const unsigned char*>(text.data() + 5));
+      }
+      at += 4 + field;
+    }
+    if (chunk && chunk_size > kMaxChunkBytes) {
+      throw damaged("is a chunk of " + std::to_string(chunk_size) + " bytes uncompressed, more than the " +
+                    std::to_string(kMaxChunkBytes) + " roomslam reads");
+    }
+    position += 8 + header_length + data_length;
+    in.seekg(static_cast<std::streamoff>(position));
+  }
+}
+
 }  // namespace
 
 Stamp Stamp::FromSeconds(double seconds) {
@@ -49,6 +117,7 @@ struct BagReader::Impl {
 };
 
 BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  CheckRecordLengths(path);
   try {
     impl_->bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {
