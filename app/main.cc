@@ -22,11 +22,17 @@ void OnInterrupt(int signal) {
   if (roomslam::RequestInterrupt(signal) >= 2) ::_exit(128 + signal);
 }
 
+// A signal the process was started with ignored (SIGINT of a background job, nohup) stays
+// ignored, as shells expect.
 void HandleInterrupts() {
   struct sigaction action = {};
   action.sa_handler = OnInterrupt;
   sigemptyset(&action.sa_mask);
-  for (const int signal : {SIGINT, SIGTERM}) ::sigaction(signal, &action, nullptr);
+  for (const int signal : {SIGINT, SIGTERM}) {
+    struct sigaction previous = {};
+    ::sigaction(signal, nullptr, &previous);
+    if (previous.sa_handler != SIG_IGN) ::sigaction(signal, &action, nullptr);
+  }
 }
 
 }  // namespace

@@ -151,8 +151,11 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   }
   // A simulated sequence keeps its world: the map can be checked against it.
   if (alignment && fs::exists(job.sequence / "world.json")) {
-    summary.map_evaluation =
-        EvaluateMap(result.map, LoadWorld(job.sequence / "world.json"), alignment->map_to_world);
+    World world = LoadWorld(job.sequence / "world.json");
+    // Interrupted, the rooms to cover are those the robot entered by then: the processed frames'
+    // ground truth stands in for the world's path.
+    if (result.interrupted_by) world.path = alignment->truth;
+    summary.map_evaluation = EvaluateMap(result.map, world, alignment->map_to_world);
   }
   staging.Commit();
   return summary;

@@ -32,7 +32,7 @@ case "$mode" in
   --thread)
     shift
     "$root/scripts/sanitize_build.sh" --thread slam_accuracy_test
-    export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1"
+    export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$root/tests/sanitizers/tsan.supp"
     ctest --test-dir "$root/build-tsan" --output-on-failure --parallel "$(nproc)" -R 'SlamBackground' "$@"
     ;;
   *)

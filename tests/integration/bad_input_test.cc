@@ -415,9 +415,21 @@ std::vector<Case> Cases() {
        "run {dir}/x.bag -o {out}", 2, {"x.bag"}},
       {"BagEmptyFile", [](auto&, auto& d) { WriteText(d / "x.bag", ""); }, "run {dir}/x.bag -o {out}", 2, {"x.bag"}},
       {"BagInfoOfAMissingBag", none, "info {dir}/none.bag", 2, {"none.bag"}, Left::kNoOutput},
-      {"BagImportIntoAFolderOfOtherFiles",
-       [](auto&, auto& d) { WriteText(d / "x.bag", "#ROSBAG V2.0\n"); WriteText(d / "mine" / "notes.txt", "x"); },
-       "import {dir}/x.bag -o {dir}/mine", 2, {"x.bag"}, Left::kNoOutput},
+      {"BagImportIntoAFolderOfOtherFiles", [](auto&, auto& d) { WriteText(d / "mine" / "notes.txt", "x"); },
+       "import {dir}/seq.bag -o {dir}/mine", 2, {"mine: exists and holds 'notes.txt'"}, Left::kNoOutput},
+      {"BagCutShort", [](auto&, auto& d) { WriteText(d / "seq.bag", ReadText(d / "seq.bag").substr(0, 20000)); },
+       "run {dir}/seq.bag -o {out}", 2, {"seq.bag: not a readable ROS1 bag (truncated or damaged?)"}},
+      {"BagInfoOfABagCutShort", [](auto&, auto& d) { WriteText(d / "seq.bag", ReadText(d / "seq.bag").substr(0, 20000)); },
+       "info {dir}/seq.bag", 2, {"seq.bag: not a readable ROS1 bag"}, Left::kNoOutput},
+      {"BagRecordStatesGigabytes",
+       [](auto&, auto& d) { std::string bag = ReadText(d / "seq.bag"); bag.replace(13, 4, "\xff\xff\xff\x7f"); WriteText(d / "seq.bag", bag); },
+       "run {dir}/seq.bag -o {out}", 2, {"seq.bag: not a readable ROS1 bag", "states a header of 2147483647 bytes"}},
+      {"BagTopicThatIsNotThere", none, "run {dir}/seq.bag -o {out} --topics rgb=/nothing", 2,
+       {"seq.bag: no topic /nothing (--topics rgb=/nothing)"}},
+      {"BagCalibrateWrite", none, "calibrate {dir}/seq.bag --write", 2, {"seq.bag: --write stores the mounting"},
+       Left::kNoOutput},
+      {"BagDetectionsMalformed", [](auto&, auto& d) { WriteText(d / "d.txt", "1.0 chair 0.9 1 2 3\n"); },
+       "run {dir}/seq.bag -o {out} --detections {dir}/d.txt", 2, {"d.txt:1: expected 7 fields"}},
   };
 }
 
@@ -427,7 +439,8 @@ class BadInput : public ::testing::TestWithParam<Case> {
     dir_ = new TempDir;
     WriteText(*dir_ / "box.json", testing::kBoxWorldJson);
     const Outcome sim = RunRoomslam("simulate " + (*dir_ / "box.json").string() + " -o " +
-                                    (*dir_ / "seq").string() + " --width 64 --height 48 --rate 2");
+                                    (*dir_ / "seq").string() + " --width 64 --height 48 --rate 2 --bag " +
+                                    (*dir_ / "seq.bag").string());
     ASSERT_EQ(sim.status, 0) << sim.output;
     const Outcome run = RunRoomslam("run " + (*dir_ / "seq").string() + " -o " + (*dir_ / "previous").string());
     ASSERT_EQ(run.status, 0) << run.output;
@@ -456,6 +469,7 @@ TEST_P(BadInput, ExitsWithItsStatusNamesTheProblemAndLeavesOutAsItWas) {
   const fs::path seq = dir / "seq", out = dir / "out";
   fs::copy(*dir_ / "seq", seq, fs::copy_options::recursive);
   fs::copy(*dir_ / "previous", out, fs::copy_options::recursive);
+  fs::copy_file(*dir_ / "seq.bag", dir / "seq.bag");
   const auto previous = Contents(out);
   c.setup(seq, dir.path());
   if (HasFailure()) return;
