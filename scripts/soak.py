@@ -2,7 +2,7 @@
 """The soak run of the reliability issue: a long generated sequence through many rooms, mapped
 while the resident memory is sampled.
 
-    scripts/soak.py [--frames 100000] [--work DIR] [--binary build/bin/roomslam]
+    scripts/soak.py [--frames 100000] [--work DIR] [--binary build/bin/roomslam] [--keep-sequence]
 
 1. Writes a world: a straight corridor with square rooms off both sides, split every five room
    pairs by a cross wall with a doorway, a chair and a table in every room, and a path that enters
@@ -47,7 +47,8 @@ def make_world(frames):
     walls, objects, rooms, path = [], [], [], [(0.5, 0.0)]
     width, depth, door = 4.0, 4.0, 1.0
     pair = 0
-    while path_seconds(path) * RATE < frames:
+    # The simulator's turns take a little less than this estimate: 6 % to spare.
+    while path_seconds(path) * RATE < 1.06 * frames:
         x0 = pair * width
         for side in (1, -1):
             y_near, y_far = side * 1.0, side * (1.0 + depth)
@@ -145,6 +146,8 @@ def main():
     parser.add_argument("--frames", type=int, default=100000)
     parser.add_argument("--work", default="build/soak")
     parser.add_argument("--binary", default="build/bin/roomslam")
+    parser.add_argument("--keep-sequence", action="store_true",
+                        help="keep WORK/seq (gigabytes) and map it again next time without simulating")
     args = parser.parse_args()
     binary = os.path.abspath(args.binary)
     os.makedirs(args.work, exist_ok=True)
@@ -153,10 +156,13 @@ def main():
     with open(world_path, "w") as f:
         json.dump(world, f)
     seq, out = os.path.join(args.work, "seq"), os.path.join(args.work, "out")
-    print(f"soak: {world['name']}, {len(world['path'])} waypoints; simulating", flush=True)
     t0 = time.time()
-    subprocess.run([binary, "simulate", world_path, "-o", seq, "--width", "160", "--height", "120",
-                    "--rate", str(RATE)], check=True, stdout=subprocess.DEVNULL)
+    if args.keep_sequence and os.path.exists(os.path.join(seq, "rgb.txt")):
+        print(f"soak: {world['name']}: mapping the kept sequence again", flush=True)
+    else:
+        print(f"soak: {world['name']}, {len(world['path'])} waypoints; simulating", flush=True)
+        subprocess.run([binary, "simulate", world_path, "-o", seq, "--width", "160", "--height", "120",
+                        "--rate", str(RATE)], check=True, stdout=subprocess.DEVNULL)
     simulate_s = time.time() - t0
     print(f"soak: simulated in {simulate_s:.0f} s; mapping", flush=True)
     samples = run_sampled([binary, "run", seq, "-o", out], os.path.join(args.work, "run.log"))
@@ -209,7 +215,8 @@ def main():
         for s in samples:
             f.write(f"{s[0]:.1f},{s[1]},{s[2]:.1f}\n")
     print(report, end="")
-    shutil.rmtree(seq, ignore_errors=True)  # gigabytes of images
+    if not args.keep_sequence:
+        shutil.rmtree(seq, ignore_errors=True)  # gigabytes of images
 
 
 if __name__ == "__main__":
