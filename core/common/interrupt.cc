@@ -19,9 +19,4 @@ int RequestInterrupt(int signal) {
   return g_requests.fetch_add(1, std::memory_order_relaxed) + 1;
 }
 
-void ClearInterrupt() {
-  g_signal.store(0, std::memory_order_relaxed);
-  g_requests.store(0, std::memory_order_relaxed);
-}
-
 }  // namespace roomslam

@@ -10,8 +10,6 @@ int InterruptSignal();
 inline bool InterruptRequested() { return InterruptSignal() != 0; }
 // Records `signal`; returns how many requests there have been, this one included.
 int RequestInterrupt(int signal);
-// Forgets earlier requests (tests).
-void ClearInterrupt();
 
 // Thrown by a loop that stops on a request without a result to keep (the simulator): main()
 // exits with 128 + signal after the destructors have removed what was half-written.

@@ -6,6 +6,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/common/error.h"
+#include "core/io/image.h"
 #include "core/io/world.h"
 #include "core/sim/simulator.h"
 #include "tests/sim_util.h"
@@ -129,6 +130,35 @@ TEST_F(SequenceTest, TruncatedPng) {
     FAIL();
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("cannot decode"), std::string::npos) << error.what();
+  }
+}
+
+// Images are PNG or JPEG, their size read from the header before decoding: a JPEG decodes, one
+// whose frame header declares 60000 x 60000 pixels is refused undecoded, another format is refused.
+TEST(ImageFiles, AJpegIsReadAndHeadersAboveThePixelLimitAreNot) {
+  TempDir dir;
+  cv::Mat image(12, 20, CV_8UC3, cv::Scalar(10, 200, 30));
+  ASSERT_TRUE(cv::imwrite((dir / "c.jpg").string(), image));
+  const ColorImage color = ReadColorImage(dir / "c.jpg");
+  EXPECT_EQ(color.width, 20);
+  EXPECT_EQ(color.height, 12);
+  std::string jpeg = testing::ReadText(dir / "c.jpg");
+  const auto sof = jpeg.find("\xFF\xC0");  // baseline start of frame: length, precision, height, width
+  ASSERT_NE(sof, std::string::npos);
+  jpeg.replace(sof + 5, 4, "\xEA\x60\xEA\x60");
+  WriteText(dir / "huge.jpg", jpeg);
+  try {
+    ReadColorImage(dir / "huge.jpg");
+    FAIL() << "decoded a 60000 x 60000 JPEG";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("the image is 60000x60000 pixels"), std::string::npos) << error.what();
+  }
+  ASSERT_TRUE(cv::imwrite((dir / "c.bmp").string(), image));
+  try {
+    ReadColorImage(dir / "c.bmp");
+    FAIL() << "read a BMP";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("not a PNG or JPEG image"), std::string::npos) << error.what();
   }
 }
 
