@@ -52,7 +52,6 @@ class StagingFolder {
   static void CheckReplaceable(const std::filesystem::path& output, const std::vector<std::string>& own);
 
   const std::filesystem::path& path() const { return path_; }
-  const std::filesystem::path& output() const { return output_; }
   // Carries the entry `name` of the current output (the demo's sequence) over into the new set.
   void Keep(const std::string& name);
   void Commit();
