@@ -5,11 +5,13 @@ add_executable(roomslam
   command_bench.cc
   command_config.cc
   command_eval.cc
+  command_export.cc
   command_floorplan.cc
   command_run.cc
   command_simulate.cc
   command_view.cc
   main.cc
+  map_exports.cc
   run_job.cc)
 target_link_libraries(roomslam PRIVATE roomslam::core roomslam::render roomslam::ui nlohmann_json::nlohmann_json
                       CLI11::CLI11 roomslam_warnings)

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/map_exports.h"
 #include "app/run_job.h"
 #include "core/common/assets.h"
 #include "core/common/atomic_file.h"
@@ -46,6 +47,11 @@ void AddSequenceOptions(CLI::App* command, RunJob* job) {
                    "and yaw stay as sequence.json, the bag's tf or --extrinsics give them");
   command->add_option("--snapshot-every", job->snapshot_every,
                       "write a rendered 3D view every N frames into OUT/snapshots/");
+  command->add_option("--video", job->video,
+                      "write the 3D view (960x720, as the snapshots) as an Ogg Theora video, FILE.ogv");
+  command->add_option("--video-every", job->video_every, "the video shows every N-th frame")->capture_default_str();
+  command->add_option("--video-fps", job->video_fps, "the video's frames a second")->capture_default_str();
+  AddExportFlags(command, &job->exports);
 }
 
 // Prints what a run did; an interrupted run then throws Interrupted, for main()'s exit status.
@@ -79,6 +85,8 @@ void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
   const std::string out = job.output.string();
   std::printf("floor plan: %s/floorplan.png and %s/floorplan.svg\n", out.c_str(), out.c_str());
   std::printf("also written: %s/trajectory.txt, map.json, stats.csv\n", out.c_str());
+  for (const auto& file : job.exports.Files()) std::printf("exported: %s\n", file.c_str());
+  if (!job.video.empty()) std::printf("video: %s\n", job.video.c_str());
   std::fflush(stdout);
   if (summary.interrupted_by) throw Interrupted{summary.interrupted_by};
 }

@@ -38,5 +38,6 @@ Command AddBenchCommand(CLI::App& parent);
 Command AddInfoCommand(CLI::App& parent);
 Command AddImportCommand(CLI::App& parent);
 Command AddCalibrateCommand(CLI::App& parent);
+Command AddExportCommand(CLI::App& parent);
 
 }  // namespace roomslam::app

@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
                                          AddEvalCommand(app), AddConfigCommand(app),
                                          AddFloorPlanCommand(app), AddPlotStatsCommand(app),
                                          AddBenchCommand(app), AddInfoCommand(app),
-                                         AddImportCommand(app), AddCalibrateCommand(app)};
+                                         AddImportCommand(app), AddCalibrateCommand(app),
+                                         AddExportCommand(app)};
 
   try {
     app.parse(argc, argv);

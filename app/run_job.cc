@@ -58,10 +58,20 @@ fs::path InsideOutput(const fs::path& path, const fs::path& output) {
   return relative;
 }
 
+// The files besides the fixed outputs that the run writes: --g2o and the exports.
+std::vector<fs::path> ExtraFiles(const RunJob& job) {
+  std::vector<fs::path> files = job.exports.Files();
+  if (!job.g2o.empty()) files.push_back(job.g2o);
+  if (!job.video.empty()) files.push_back(job.video);
+  return files;
+}
+
 std::vector<std::string> Replaceable(const RunJob& job) {
   std::vector<std::string> own = RunOutputEntries();
   own.insert(own.end(), job.keep.begin(), job.keep.end());
-  if (const fs::path g2o = InsideOutput(job.g2o, job.output); !g2o.empty()) own.push_back(g2o.begin()->string());
+  for (const fs::path& file : ExtraFiles(job)) {
+    if (const fs::path inside = InsideOutput(file, job.output); !inside.empty()) own.push_back(inside.begin()->string());
+  }
   return own;
 }
 
@@ -75,6 +85,12 @@ const std::vector<std::string>& RunOutputEntries() {
 
 RunJobSummary ExecuteRunJob(const RunJob& job) {
   if (job.snapshot_every < 0) throw InputError("--snapshot-every", 0, "must be >= 0");
+  if (job.video_every < 1) throw InputError("--video-every", 0, "must be >= 1");
+  if (job.video_fps < 1 || job.video_fps > 120) throw InputError("--video-fps", 0, "must be between 1 and 120");
+  if (!job.video.empty() && job.video.extension() != ".ogv") {
+    throw InputError("--video", 0, "'" + job.video.string() + "': the video is written as Ogg Theora, FILE.ogv");
+  }
+  job.exports.Check();
   StagingFolder::CheckReplaceable(job.output, Replaceable(job));  // before any work
   Sequence sequence = Sequence::Open(job.sequence, job.sequence_options);
   std::optional<FloorCalibration> calibration;
@@ -88,33 +104,55 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   for (const std::string& name : job.keep) staging.Keep(name);
   const fs::path out = staging.path();
 
-  // With --snapshot-every N, the 3D view of every N-th frame, rendered headless.
+  // A file inside the output folder is part of the set, so it goes into the staging folder.
+  const auto place = [&](const fs::path& path) {
+    const fs::path inside = InsideOutput(path, job.output);
+    return inside.empty() ? path : out / inside;
+  };
+
+  // With --snapshot-every N, the 3D view of every N-th frame, rendered headless; with --video,
+  // the same view of every video_every-th frame into a video.
   StepObserver observer;
   std::unique_ptr<SceneRecorder> recorder;
   std::unique_ptr<SceneRenderer> renderer;
-  if (job.snapshot_every > 0) {
-    fs::create_directories(out / "snapshots");
+  if (job.snapshot_every > 0 || !job.video.empty()) {
+    if (job.snapshot_every > 0) fs::create_directories(out / "snapshots");
     recorder = std::make_unique<SceneRecorder>(sequence);
     renderer = std::make_unique<SceneRenderer>();
     renderer->SetView(SceneView::kPerspective);
+    if (!job.video.empty()) {
+      const fs::path video = place(job.video);
+      if (video.has_parent_path()) fs::create_directories(video.parent_path());
+      renderer->OpenVideo(video, 960, 720, job.video_fps);
+    }
     observer = [&](const FrameRecord& record, const FrameInput& input, const Estimator& current) {
       recorder->Record(record, input, current);
-      if (record.frame % job.snapshot_every != 0) return;
+      const bool snapshot = job.snapshot_every > 0 && record.frame % job.snapshot_every == 0;
+      const bool video = !job.video.empty() && record.frame % job.video_every == 0;
+      if (!snapshot && !video) return;
       renderer->Show(recorder->Current(current), SceneLayers{});
+      if (video) renderer->AddVideoFrame();
+      if (!snapshot) return;
       char name[64];
       std::snprintf(name, sizeof(name), "frame_%06d.png", record.frame);
       renderer->WritePng(out / "snapshots" / name, 960, 720);
     };
   }
-  const RunResult result = RunEstimator(sequence, estimator.get(), observer);
+  RunResult result = RunEstimator(sequence, estimator.get(), observer);
+  if (renderer) renderer->CloseVideo();
+  result.map.source_sequence = fs::absolute(job.sequence).lexically_normal().string();
+  result.map.source_trajectory_frame = std::string(kTrajectoryFrames.Name(job.trajectory_frame));
   WriteRunOutputs(out, result, sequence, job.trajectory_frame);
   if (!job.g2o.empty()) {
-    // A graph file inside the output folder is part of the set, so it goes into the staging folder.
-    const fs::path inside = InsideOutput(job.g2o, job.output);
-    const fs::path g2o = inside.empty() ? job.g2o : out / inside;
-    fs::create_directories(g2o.parent_path());
+    const fs::path g2o = place(job.g2o);
+    if (g2o.has_parent_path()) fs::create_directories(g2o.parent_path());
     WriteG2o(g2o, static_cast<const RoomSlam&>(*estimator).map(), options.graph());
   }
+  WriteMapExports(job.exports, result.map, [&] {
+    std::vector<Pose2> poses;
+    for (const FrameRecord& record : result.frames) poses.push_back(record.pose);
+    return BuildMapCloud(sequence, poses, job.exports.cloud_options);
+  }, place);
 
   FloorPlanInput plan;
   plan.map = result.map;

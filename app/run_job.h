@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "app/map_exports.h"
 #include "core/eval/map_evaluation.h"
 #include "core/frontend/floor_calibration.h"
 #include "core/io/sequence.h"
@@ -20,7 +21,11 @@ struct RunJob {
   EstimatorKind estimator = EstimatorKind::kRoomSlam;
   std::filesystem::path config;  // empty: the defaults (assets/config/default.json)
   int snapshot_every = 0;
+  std::filesystem::path video;   // with a path, the 3D view as an Ogg Theora video
+  int video_every = 2;           // of every N-th frame
+  int video_fps = 15;
   std::filesystem::path g2o;     // with a path, the whole graph in g2o's format
+  MapExports exports;            // --cloud, --grid, --geojson
   TrajectoryFrame trajectory_frame = TrajectoryFrame::kBase;
   bool calibrate_floor = false;  // find the camera's height, pitch and roll from the floor first
   std::string title;

@@ -80,6 +80,7 @@ target_link_libraries(roomslam_rosbag PRIVATE ${rosbag_libraries} roomslam_warni
 
 roomslam_layer(io
   SOURCES io/bag.cc io/bag_export.cc io/bag_frames.cc io/detections_file.cc io/image_io.cc io/json_util.cc
+          io/map_export.cc
           io/map_json.cc io/sensor.cc io/sequence.cc io/text_table.cc io/tum_trajectory.cc io/world.cc
   LAYERS roomslam::types roomslam::common nlohmann_json::nlohmann_json
   PRIVATE ${OpenCV_LIBS} roomslam_rosbag)
@@ -105,7 +106,7 @@ roomslam_layer(slam
   LAYERS roomslam::frontend roomslam::io roomslam::types roomslam::common
   PRIVATE Ceres::ceres Threads::Threads)
 roomslam_layer(pipeline
-  SOURCES pipeline/run.cc
+  SOURCES pipeline/map_cloud.cc pipeline/run.cc
   LAYERS roomslam::slam roomslam::io roomslam::types roomslam::common)
 
 # All of the core, for the programs and tests that use several layers.

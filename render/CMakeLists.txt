@@ -4,7 +4,7 @@ find_package(MPI COMPONENTS C)  # VTK's imported targets name MPI::MPI_C (docs/h
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2 RenderingFreeType
   RenderingContext2D RenderingContextOpenGL2 IOImage InteractionStyle InteractionWidgets
-  FiltersSources)
+  FiltersSources IOMovie IOOggTheora)
 find_package(OpenGL REQUIRED COMPONENTS EGL)
 find_package(GLEW REQUIRED)
 

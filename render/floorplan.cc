@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 
 #include "core/common/object_class.h"
+#include "core/eval/map_evaluation.h"
 
 namespace roomslam {
 namespace {
@@ -20,6 +22,7 @@ const Color kEstimate{30, 90, 200};
 const Color kOdometry{235, 140, 30};
 const Color kGroundTruth{120, 120, 120};
 const Color kGrid{236, 236, 236};
+const Color kWallLine{140, 190, 150};  // a real wall's infinite line, under what was seen
 const Color kText{40, 40, 40};
 const Color kRoomFill{228, 238, 250, 0.7};
 const Color kCorridorFill{250, 240, 215, 0.7};
@@ -35,18 +38,20 @@ struct Bounds {
   bool Empty() const { return !(min.x() <= max.x()); }
 };
 
-Bounds MapBounds(const FloorPlanInput& input) {
+// The bounds of what is drawn, on the page (the map turned by -angle).
+Bounds MapBounds(const FloorPlanInput& input, double angle) {
+  const Eigen::Rotation2Dd to_page(-angle);
   Bounds trajectory;
   for (const auto* points : {&input.estimate, &input.odometry, &input.groundtruth}) {
-    for (const auto& p : *points) trajectory.Add(p);
+    for (const auto& p : *points) trajectory.Add(to_page * p);
   }
-  for (const auto& o : input.map.objects) trajectory.Add(o.position);
+  for (const auto& o : input.map.objects) trajectory.Add(to_page * o.position);
   Bounds all = trajectory;
   // Rooms count too, but a corner far from everything (nearly parallel walls) must not blow up
   // the picture: corners are clamped to 15 m around what the robot saw.
   for (const auto& room : input.map.rooms) {
     for (const auto& corner : room.polygon) {
-      Eigen::Vector2d p = corner;
+      Eigen::Vector2d p = to_page * corner;
       if (!trajectory.Empty()) {
         p = p.cwiseMax((trajectory.min.array() - 15.0).matrix())
                 .cwiseMin((trajectory.max.array() + 15.0).matrix());
@@ -66,7 +71,8 @@ struct Layout {
 };
 
 Layout ComputeLayout(const FloorPlanInput& input, const FloorPlanStyle& style) {
-  const Bounds b = MapBounds(input);
+  const double angle = style.square_to_walls ? FloorPlanAngle(input.map) : 0.0;
+  const Bounds b = MapBounds(input, angle);
   const Eigen::Vector2d extent = b.max - b.min;
   const double usable = style.max_size_px - 2.0 * style.margin_px - kHeaderPx - kFooterPx;
   const double scale = std::min(style.pixels_per_metre, usable / std::max(extent.x(), extent.y()));
@@ -77,6 +83,7 @@ Layout ComputeLayout(const FloorPlanInput& input, const FloorPlanStyle& style) {
       static_cast<int>(std::ceil(extent.y() * scale)) + 2 * style.margin_px + kHeaderPx + kFooterPx;
   const double centring = 0.5 * (layout.width - map_width);
   layout.frame.scale = scale;
+  layout.frame.angle = angle;
   layout.frame.origin = {b.min.x() - (style.margin_px + centring) / scale,
                          b.max.y() + (style.margin_px + kHeaderPx) / scale};
   return layout;
@@ -126,37 +133,63 @@ void AddLegendAndScale(const Layout& layout, Drawing* d) {
   d->elements.push_back(Text(start + Eigen::Vector2d(bar / 2, -9), Metres(length), 12, kText,
                              TextElement::Anchor::kMiddle));
 
-  double x = 20.0 + bar + 40.0;
-  auto item = [&](Color color, bool dashed, double width, const std::string& label) {
-    d->elements.push_back(Line({{x, y}, {x + 28, y}}, color, width, dashed));
-    d->elements.push_back(Text({x + 34, y + 4}, label, 12, kText));
-    x += 34 + 7.0 * static_cast<double>(label.size()) + 18;
+  // The legend beside the bar, in two rows where the page is too narrow for one.
+  struct Item {
+    Color color;
+    bool dashed;
+    double width;
+    std::string label;
+    double Space() const { return 34 + 7.0 * static_cast<double>(label.size()) + 18; }
   };
-  item(kRealWall, false, 3.5, "real wall");
-  item(kVirtualWall, true, 2.5, "virtual wall");
-  item(kEstimate, false, 2.0, "estimate");
-  item(kOdometry, false, 1.2, "odometry");
-  item(kGroundTruth, true, 1.5, "ground truth");
+  const Item items[] = {{kRealWall, false, 3.5, "wall, where seen"}, {kWallLine, false, 1.2, "wall line"},
+                        {kVirtualWall, true, 2.5, "virtual wall"},   {kEstimate, false, 2.0, "estimate"},
+                        {kOdometry, false, 1.2, "odometry"},         {kGroundTruth, true, 1.5, "ground truth"}};
+  const double first_x = 20.0 + bar + 40.0;
+  double total = first_x;
+  for (const Item& item : items) total += item.Space();
+  double x = first_x, row_y = total <= layout.width ? y : y - 8.0;
+  for (const Item& item : items) {
+    if (x > first_x && x + item.Space() > layout.width) x = first_x, row_y += 18.0;
+    d->elements.push_back(Line({{x, row_y}, {x + 28, row_y}}, item.color, item.width, item.dashed));
+    d->elements.push_back(Text({x + 34, row_y + 4}, item.label, 12, kText));
+    x += item.Space();
+  }
 }
 
-// A 1 m grid over the map area.
+// A 1 m grid over the map area, square to the page.
 void AddGrid(const FloorPlanFrame& f, Drawing* d) {
   const Eigen::Vector2d top_left = f.origin;
   const Eigen::Vector2d bottom_right = f.origin + Eigen::Vector2d(d->width, -d->height) / f.scale;
   const double map_top = kHeaderPx, map_bottom = d->height - kFooterPx;
   for (double gx = std::ceil(top_left.x()); gx <= bottom_right.x(); gx += 1.0) {
-    const double px = f.ToPixel({gx, 0}).x();
+    const double px = f.PageToPixel({gx, 0}).x();
     d->elements.push_back(Line({{px, map_top}, {px, map_bottom}}, kGrid, 1.0));
   }
   for (double gy = std::ceil(bottom_right.y()); gy <= top_left.y(); gy += 1.0) {
-    const double py = f.ToPixel({0, gy}).y();
+    const double py = f.PageToPixel({0, gy}).y();
     if (py < map_top || py > map_bottom) continue;
     d->elements.push_back(Line({{0, py}, {static_cast<double>(d->width), py}}, kGrid, 1.0));
   }
 }
 
-// Rooms: fills first, then virtual walls, then real walls on top (a wall shared by two rooms
-// may be real in one and still virtual in the other), then free walls as the parts seen.
+// The pieces of a wall seen within the side from a to b (their ends' feet on it).
+std::vector<std::array<Eigen::Vector2d, 2>> ClippedPieces(const std::vector<WallPiece>& pieces, const Eigen::Vector2d& a,
+                                                          const Eigen::Vector2d& b) {
+  std::vector<std::array<Eigen::Vector2d, 2>> clipped;
+  const double length = (b - a).norm();
+  if (length < 1e-9) return clipped;
+  const Eigen::Vector2d t = (b - a) / length;
+  for (const WallPiece& piece : pieces) {
+    const double s0 = std::clamp(t.dot(piece[0] - a), 0.0, length), s1 = std::clamp(t.dot(piece[1] - a), 0.0, length);
+    if (std::fabs(s1 - s0) > 1e-6) clipped.push_back({a + std::min(s0, s1) * t, a + std::max(s0, s1) * t});
+  }
+  return clipped;
+}
+
+// Rooms: fills first, then virtual walls, then the lines of real walls thin and what was seen
+// of them thick on top (a wall shared by two rooms may be real in one and still virtual in the
+// other), then free walls as the parts seen. A real wall with no seen pieces (a map.json of an
+// older version) is drawn thick along its whole side.
 void AddRooms(const std::vector<RoomSnapshot>& rooms, const std::vector<FreeWallSnapshot>& free_walls,
               const FloorPlanFrame& f, Drawing* d) {
   for (const RoomSnapshot& room : rooms) {
@@ -168,17 +201,30 @@ void AddRooms(const std::vector<RoomSnapshot>& rooms, const std::vector<FreeWall
     fill.stroke.width = 0.0;
     d->elements.push_back(std::move(fill));
   }
-  for (const bool real : {false, true}) {
-    for (const RoomSnapshot& room : rooms) {
-      for (int k = 0; k < 4; ++k) {
-        if (room.walls[k].real != real) continue;
-        const Eigen::Vector2d a = f.ToPixel(room.polygon[(k + 3) % 4]);
-        const Eigen::Vector2d b = f.ToPixel(room.polygon[k]);
-        d->elements.push_back(real ? Line({a, b}, kRealWall, 3.5) : Line({a, b}, kVirtualWall, 2.5, true));
+  std::vector<PolylineElement> seen;
+  for (const RoomSnapshot& room : rooms) {
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector2d a = room.polygon[(k + 3) % 4], b = room.polygon[k];
+      const WallSnapshot& wall = room.walls[k];
+      if (!wall.real) {
+        d->elements.push_back(Line({f.ToPixel(a), f.ToPixel(b)}, kVirtualWall, 2.5, true));
+      } else if (wall.seen.empty()) {
+        seen.push_back(Line({f.ToPixel(a), f.ToPixel(b)}, kRealWall, 3.5));
+      } else {
+        d->elements.push_back(Line({f.ToPixel(a), f.ToPixel(b)}, kWallLine, 1.2));
+        for (const auto& piece : ClippedPieces(wall.seen, a, b)) {
+          seen.push_back(Line({f.ToPixel(piece[0]), f.ToPixel(piece[1])}, kRealWall, 3.5));
+        }
       }
     }
   }
-  for (const FreeWallSnapshot& w : free_walls) d->elements.push_back(Line({f.ToPixel(w.from), f.ToPixel(w.to)}, kRealWall, 3.5));
+  for (const FreeWallSnapshot& w : free_walls) {
+    if (w.seen.empty()) seen.push_back(Line({f.ToPixel(w.from), f.ToPixel(w.to)}, kRealWall, 3.5));
+    for (const auto& piece : ClippedPieces(w.seen, w.from, w.to)) {
+      seen.push_back(Line({f.ToPixel(piece[0]), f.ToPixel(piece[1])}, kRealWall, 3.5));
+    }
+  }
+  for (PolylineElement& line : seen) d->elements.push_back(std::move(line));
 }
 
 // Object markers; their labels go beside them, on whichever side does not cover a label
@@ -213,20 +259,45 @@ void AddObjects(const std::vector<ObjectSnapshot>& objects, const FloorPlanFrame
   }
 }
 
+// A room's label: its id, its floor area (all its parts), and whether it is a corridor.
 void AddRoomLabels(const std::vector<RoomSnapshot>& rooms, const FloorPlanFrame& f, Drawing* d) {
+  std::map<int, double> areas;
+  for (const RoomSnapshot& room : rooms) {
+    areas[room.id] += PolygonArea(std::vector<Eigen::Vector2d>(room.polygon.begin(), room.polygon.end()));
+  }
   for (const RoomSnapshot& room : rooms) {
     if (room.part > 0) continue;  // one label a room
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     for (const auto& corner : room.polygon) centre += corner / 4.0;
     const Eigen::Vector2d p = f.ToPixel(centre);
     d->elements.push_back(Text(p, "R" + std::to_string(room.id), 14, kText, TextElement::Anchor::kMiddle, true));
-    if (room.corridor) {
-      d->elements.push_back(Text(p + Eigen::Vector2d(0, 14), "corridor", 10, kText, TextElement::Anchor::kMiddle));
-    }
+    char area[48];
+    std::snprintf(area, sizeof(area), "%.1f m\u00b2%s", areas[room.id], room.corridor ? ", corridor" : "");
+    d->elements.push_back(Text(p + Eigen::Vector2d(0, 14), area, 10, kText, TextElement::Anchor::kMiddle));
   }
 }
 
 }  // namespace
+
+double FloorPlanAngle(const MapSnapshot& map) {
+  // Directions modulo 90 degrees as unit vectors at four times the angle, weighted by length.
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  auto add = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    const Eigen::Vector2d along = b - a;
+    const double angle = 4.0 * std::atan2(along.y(), along.x());
+    sum += along.norm() * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  };
+  for (const RoomSnapshot& room : map.rooms) {
+    for (const WallSnapshot& wall : room.walls) {
+      for (const WallPiece& piece : wall.seen) add(piece[0], piece[1]);
+    }
+  }
+  for (const FreeWallSnapshot& wall : map.free_walls) {
+    for (const WallPiece& piece : wall.seen) add(piece[0], piece[1]);
+  }
+  if (sum.norm() < 1e-9) return 0.0;
+  return 0.25 * std::atan2(sum.y(), sum.x());
+}
 
 FloorPlanFrame FloorPlanFrameOf(const FloorPlanInput& input, const FloorPlanStyle& style) {
   return ComputeLayout(input, style).frame;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -24,7 +25,15 @@ struct FloorPlanStyle {
   int margin_px = 40;
   int max_size_px = 4000;
   bool labels = true;
+  // Drawn in the building's frame: the map turned so that its dominant wall direction runs
+  // along the page (FloorPlanAngle); false draws the map frame as it is.
+  bool square_to_walls = true;
 };
+
+// The dominant direction of the map's walls, in (-pi/4, pi/4]: the length-weighted mean of the
+// real walls' seen pieces (free walls included), directions taken modulo 90 degrees. 0 for a map
+// with no seen wall.
+double FloorPlanAngle(const MapSnapshot& map);
 
 // The top-down drawing (docs: formats.md): real walls green, virtual walls red and dashed,
 // room outlines and ids, objects as class-coloured markers with labels, trajectories, a scale
@@ -34,10 +43,15 @@ Drawing BuildFloorPlan(const FloorPlanInput& input, const FloorPlanStyle& style 
 // The pixel position of a world point in a drawing made by BuildFloorPlan (for tests).
 struct FloorPlanFrame {
   double scale = 1.0;       // pixels per metre
-  Eigen::Vector2d origin;   // world point drawn at pixel (0, 0)
-  Eigen::Vector2d ToPixel(const Eigen::Vector2d& world) const {
-    return {(world.x() - origin.x()) * scale, (origin.y() - world.y()) * scale};
+  double angle = 0.0;       // the map turned by -angle onto the page (FloorPlanAngle)
+  Eigen::Vector2d origin;   // page point (the map turned) drawn at pixel (0, 0)
+  Eigen::Vector2d ToPage(const Eigen::Vector2d& world) const {
+    return Eigen::Rotation2Dd(-angle) * world;
   }
+  Eigen::Vector2d PageToPixel(const Eigen::Vector2d& page) const {
+    return {(page.x() - origin.x()) * scale, (origin.y() - page.y()) * scale};
+  }
+  Eigen::Vector2d ToPixel(const Eigen::Vector2d& world) const { return PageToPixel(ToPage(world)); }
 };
 FloorPlanFrame FloorPlanFrameOf(const FloorPlanInput& input, const FloorPlanStyle& style = {});
 

@@ -14,12 +14,16 @@
 #include <vtkProperty.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkOggTheoraWriter.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkWindowToImageFilter.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "core/common/atomic_file.h"
+#include "core/common/error.h"
 #include "core/common/object_class.h"
 #include "render/internal/offscreen_window.h"
 #include "render/internal/scene_internal.h"
@@ -389,18 +393,78 @@ void SceneRenderer::RestoreCamera(const Camera& camera) {
   internal_->renderer->ResetCameraClippingRange();
 }
 
+struct SceneRenderer::Internal::Video {
+  explicit Video(const std::filesystem::path& path) : file(path) {}
+  AtomicFile file;
+  vtkSmartPointer<vtkWindowToImageFilter> capture;
+  vtkSmartPointer<vtkOggTheoraWriter> writer;
+  int width = 0, height = 0;
+};
+
+SceneRenderer::Internal::~Internal() {
+  // An unfinished video: the encoder closes its file, which AtomicFile then removes.
+  if (video) video->writer->End();
+}
+
+void SceneRenderer::Internal::UseOffscreen(int width, int height) {
+  if (offscreen && offscreen_width == width && offscreen_height == height) return;
+  if (offscreen) offscreen->RemoveRenderer(renderer);
+  offscreen = render_internal::CreateOffscreenWindow(width, height);
+  offscreen->SetMultiSamples(0);
+  offscreen->AddRenderer(renderer);
+  offscreen_width = width;
+  offscreen_height = height;
+}
+
 void SceneRenderer::WritePng(const std::filesystem::path& path, int width, int height) {
   Internal& s = *internal_;
-  if (!s.offscreen || s.offscreen_width != width || s.offscreen_height != height) {
-    if (s.offscreen) s.offscreen->RemoveRenderer(s.renderer);
-    s.offscreen = render_internal::CreateOffscreenWindow(width, height);
-    s.offscreen->SetMultiSamples(0);
-    s.offscreen->AddRenderer(s.renderer);
-    s.offscreen_width = width;
-    s.offscreen_height = height;
-  }
+  s.UseOffscreen(width, height);
   s.Frame();
   render_internal::WriteWindowPng(s.offscreen, path);
+}
+
+void SceneRenderer::OpenVideo(const std::filesystem::path& path, int width, int height, int frames_per_second) {
+  if (path.extension() != ".ogv") throw InputError("--video", 0, "'" + path.string() + "': the video is written as Ogg Theora, FILE.ogv");
+  // Theora codes frames in 16 x 16 blocks.
+  if (width < 16 || height < 16 || width % 16 != 0 || height % 16 != 0) {
+    throw InputError("--video", 0, "the video's width and height must be multiples of 16");
+  }
+  Internal& s = *internal_;
+  CloseVideo();
+  s.UseOffscreen(width, height);
+  auto video = std::make_unique<Internal::Video>(path);
+  video->capture = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  video->capture->SetInput(s.offscreen);
+  video->capture->SetInputBufferTypeToRGB();
+  video->capture->ReadFrontBufferOff();
+  video->writer = vtkSmartPointer<vtkOggTheoraWriter>::New();
+  video->writer->SetFileName(video->file.temp_path().c_str());
+  video->writer->SetInputConnection(video->capture->GetOutputPort());
+  video->writer->SetRate(std::clamp(frames_per_second, 1, 120));
+  video->writer->SetQuality(1);
+  video->width = width;
+  video->height = height;
+  s.video = std::move(video);
+  s.video->writer->Start();
+}
+
+void SceneRenderer::AddVideoFrame() {
+  Internal& s = *internal_;
+  if (!s.video) return;
+  s.UseOffscreen(s.video->width, s.video->height);
+  s.Frame();
+  s.offscreen->Render();
+  s.video->capture->Modified();
+  s.video->writer->Write();
+  if (s.video->writer->GetError()) throw std::runtime_error("could not write the video " + s.video->file.final_path().string());
+}
+
+void SceneRenderer::CloseVideo() {
+  Internal& s = *internal_;
+  if (!s.video) return;
+  s.video->writer->End();
+  std::unique_ptr<Internal::Video> video = std::move(s.video);
+  video->file.Commit();
 }
 
 }  // namespace roomslam

@@ -78,6 +78,13 @@ class SceneRenderer {
   // kept) and writes a PNG atomically.
   void WritePng(const std::filesystem::path& path, int width, int height);
 
+  // Headless video (Ogg Theora, FILE.ogv): OpenVideo() starts it at the offscreen size,
+  // AddVideoFrame() renders the scene as shown into it, CloseVideo() finishes the file and moves
+  // it into place. A video not closed (an error, an interruption) leaves no file.
+  void OpenVideo(const std::filesystem::path& path, int width, int height, int frames_per_second);
+  void AddVideoFrame();
+  void CloseVideo();
+
   // The interactive viewer's hooks: the scene draws into its window, and a widget of the
   // window's (the frame slider) draws over the scene.
   void AttachTo(vtkRenderWindow* window);

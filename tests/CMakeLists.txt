@@ -24,7 +24,7 @@ roomslam_add_test(core_types_test LABEL core
 # The sequence tests write their sequences with the simulator; the bag tests map them too.
 roomslam_add_test(core_io_test LABEL core
   SOURCES core/io/world_test.cc core/io/text_io_test.cc core/io/sequence_test.cc core/io/map_json_test.cc
-          core/io/bag_test.cc
+          core/io/map_export_test.cc core/io/bag_test.cc
   LIBS roomslam::core roomslam_rosbag ${OpenCV_LIBS})
 find_package(Ceres 2.1 REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus)
@@ -61,6 +61,13 @@ add_dependencies(cli_test roomslam)
 roomslam_add_test(bad_input_test LABEL integration
   SOURCES integration/bad_input_test.cc)
 add_dependencies(bad_input_test roomslam)
+# The exports, read back with PCL's io (which links VTK, so only this test uses it).
+find_package(PCL 1.13 REQUIRED COMPONENTS common io)
+roomslam_add_test(export_test LABEL integration
+  SOURCES integration/export_test.cc
+  LIBS roomslam::core pcl_common pcl_io)
+target_include_directories(export_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+add_dependencies(export_test roomslam)
 # Signals, a second process on one output, a killed run.
 roomslam_add_test(fault_test LABEL integration
   SOURCES integration/fault_test.cc

@@ -160,11 +160,24 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
     wall.lines = static_cast<int>(group.members.size());
     wall.points = static_cast<int>(points.size());
     const Eigen::Vector2d direction(-std::sin(fit->theta), std::cos(fit->theta));
-    double low = 1e18, high = -1e18;
-    for (const auto& p : points) low = std::min(low, p.dot(direction)), high = std::max(high, p.dot(direction));
+    // Each row's run is contiguous; their union along the wall is what its points cover.
+    std::vector<std::pair<double, double>> spans;
+    for (const RowLine* member : group.members) {
+      double low = 1e18, high = -1e18;
+      for (const auto& p : member->points) low = std::min(low, p.dot(direction)), high = std::max(high, p.dot(direction));
+      spans.emplace_back(low, high);
+    }
+    std::sort(spans.begin(), spans.end());
     const Eigen::Vector2d foot = fit->rho * fit->normal();
-    wall.from = foot + low * direction;
-    wall.to = foot + high * direction;
+    for (const auto& [low, high] : spans) {
+      if (!wall.pieces.empty() && low <= direction.dot(wall.pieces.back().to) + options.max_gap_m) {
+        if (high > direction.dot(wall.pieces.back().to)) wall.pieces.back().to = foot + high * direction;
+      } else {
+        wall.pieces.push_back({foot + low * direction, foot + high * direction});
+      }
+    }
+    wall.from = wall.pieces.front().from;
+    wall.to = wall.pieces.back().to;
     walls.push_back(wall);
   }
   return walls;

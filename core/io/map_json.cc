@@ -2,6 +2,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/io/json_util.h"
+#include "core/io/text_table.h"
 
 namespace roomslam {
 
@@ -10,14 +11,36 @@ using json_util::JsonNode;
 
 namespace {
 constexpr char kFormat[] = "roomslam-map/1";
+
+// A wall's seen pieces: [[x0, y0, x1, y1], ...].
+Json PiecesJson(const std::vector<WallPiece>& pieces) {
+  Json list = Json::array();
+  for (const WallPiece& p : pieces) list.push_back({p[0].x(), p[0].y(), p[1].x(), p[1].y()});
+  return list;
 }
+
+std::vector<WallPiece> ReadPieces(const JsonNode& wall) {
+  std::vector<WallPiece> pieces;
+  const auto list = wall.Find("seen");
+  if (!list) return pieces;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const JsonNode piece = list->at(i);
+    if (piece.size() != 4) piece.Fail("a seen piece is [x0, y0, x1, y1]");
+    const auto coordinate = [&](std::size_t k) { return piece.at(k).NumberIn(-kMaxPositionM, kMaxPositionM); };
+    pieces.push_back({Eigen::Vector2d(coordinate(0), coordinate(1)), Eigen::Vector2d(coordinate(2), coordinate(3))});
+  }
+  return pieces;
+}
+}  // namespace
 
 std::string MapToJson(const MapSnapshot& map) {
   Json rooms = Json::array();
   for (const RoomSnapshot& room : map.rooms) {
     Json walls = Json::array();
     for (const WallSnapshot& w : room.walls) {
-      walls.push_back({{"id", w.id}, {"rho", w.rho}, {"theta", w.theta}, {"real", w.real}});
+      Json wall = {{"id", w.id}, {"rho", w.rho}, {"theta", w.theta}, {"real", w.real}};
+      if (w.real) wall["seen"] = PiecesJson(w.seen);
+      walls.push_back(wall);
     }
     Json polygon = Json::array();
     for (const Eigen::Vector2d& p : room.polygon) polygon.push_back({p.x(), p.y()});
@@ -27,7 +50,8 @@ std::string MapToJson(const MapSnapshot& map) {
   Json free_walls = Json::array();
   for (const FreeWallSnapshot& w : map.free_walls) {
     free_walls.push_back({{"id", w.id}, {"room", w.room}, {"rho", w.rho}, {"theta", w.theta},
-                          {"from", {w.from.x(), w.from.y()}}, {"to", {w.to.x(), w.to.y()}}});
+                          {"from", {w.from.x(), w.from.y()}}, {"to", {w.to.x(), w.to.y()}},
+                          {"seen", PiecesJson(w.seen)}});
   }
   Json objects = Json::array();
   for (const ObjectSnapshot& o : map.objects) {
@@ -45,12 +69,15 @@ std::string MapToJson(const MapSnapshot& map) {
     }
     return loops;
   };
-  const Json root = {{"format", kFormat},     {"method", map.method},
+  Json root = {{"format", kFormat},     {"method", map.method},
                      {"current_room", map.current_room}, {"rooms", rooms},
                      {"free_walls", free_walls}, {"objects", objects},
                      {"loop_closures", loops_json(map.loop_closures)},
                      {"rejected_loops", loops_json(map.rejected_loops)},
                      {"partial", map.partial}};
+  if (!map.source_sequence.empty()) {
+    root["source"] = {{"sequence", map.source_sequence}, {"trajectory_frame", map.source_trajectory_frame}};
+  }
   return root.dump(2) + "\n";
 }
 
@@ -68,6 +95,10 @@ MapSnapshot ReadMapJson(const std::filesystem::path& path) {
   if (const auto method = root.Find("method")) map.method = method->String();
   if (const auto current = root.Find("current_room")) map.current_room = current->Integer();
   map.partial = root.BoolOr("partial", false);
+  if (const auto source = root.Find("source")) {
+    map.source_sequence = (*source)["sequence"].String();
+    map.source_trajectory_frame = (*source)["trajectory_frame"].String();
+  }
   const JsonNode rooms = root["rooms"];
   for (std::size_t i = 0; i < rooms.size(); ++i) {
     const JsonNode node = rooms.at(i);
@@ -80,7 +111,7 @@ MapSnapshot ReadMapJson(const std::filesystem::path& path) {
     if (polygon.size() != 4) polygon.Fail("a room has exactly 4 corners");
     for (std::size_t k = 0; k < 4; ++k) {
       const JsonNode w = walls.at(k);
-      room.walls[k] = {w["id"].Integer(), w["rho"].Number(), w["theta"].Number(), w["real"].Bool()};
+      room.walls[k] = {w["id"].Integer(), w["rho"].Number(), w["theta"].Number(), w["real"].Bool(), ReadPieces(w)};
       room.polygon[k] = polygon.at(k).Vector2();
     }
     map.rooms.push_back(room);
@@ -89,7 +120,8 @@ MapSnapshot ReadMapJson(const std::filesystem::path& path) {
     for (std::size_t i = 0; i < free_walls->size(); ++i) {
       const JsonNode node = free_walls->at(i);
       map.free_walls.push_back({node["id"].Integer(), node["room"].Integer(), node["rho"].Number(),
-                                node["theta"].Number(), node["from"].Vector2(), node["to"].Vector2()});
+                                node["theta"].Number(), node["from"].Vector2(), node["to"].Vector2(),
+                                ReadPieces(node)});
     }
   }
   const JsonNode objects = root["objects"];

@@ -121,6 +121,7 @@ void RoomSlam::Impl::MergeInto(int from, int into) {
       if (AngleDistance(ls.theta, lt.theta) < options.loop_closure.corridor_angle_deg * kDegree) wall_map[s] = t;
     }
   }
+  for (const auto& [s, t] : wall_map) map.walls[t].Absorb(map.walls[s]);
   for (const int k : source.keyframes) {
     Keyframe& kf = map.keyframes[k];
     kf.room = into;

@@ -142,6 +142,8 @@ void RoomSlam::Impl::AddWallObservation(Keyframe* kf, int id, const WallMeasurem
   wall.observers.push_back(kf->id);
   ++wall.observations;
   wall.ExtendSeen(pose * m.from, pose * m.to);
+  if (m.pieces.empty()) wall.NoteCovered(pose * m.from, pose * m.to);
+  for (const WallMeasurement::Piece& piece : m.pieces) wall.NoteCovered(pose * piece.from, pose * piece.to);
 }
 
 std::optional<int> RoomSlam::Impl::MatchFreeWall(const WallMeasurement& m, const Room& room,

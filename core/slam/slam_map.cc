@@ -246,6 +246,41 @@ double Wall::OpenSpan(const Eigen::Vector2d& point) const {
   return (high - low + 1) * kOpenBinM;
 }
 
+void Wall::NoteCovered(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d t = Along(line);
+  const double low = std::min(t.dot(a), t.dot(b)), high = std::max(t.dot(a), t.dot(b));
+  // The bins whose centres the segment reaches.
+  const int first = static_cast<int>(std::ceil(low / kOpenBinM - 0.5));
+  const int last = static_cast<int>(std::floor(high / kOpenBinM - 0.5));
+  for (int bin = first; bin <= last; ++bin) ++covered_bins[bin];
+}
+
+std::vector<std::array<Eigen::Vector2d, 2>> Wall::CoveredPieces(int min_count) const {
+  std::vector<std::array<Eigen::Vector2d, 2>> pieces;
+  const Eigen::Vector2d t = Along(line), foot = line.rho * line.normal();
+  auto point = [&](int bin_edge) { return Eigen::Vector2d(foot + bin_edge * kOpenBinM * t); };
+  std::optional<int> start, end;  // the run being built: bins [start, end]
+  for (const auto& [bin, count] : covered_bins) {
+    if (count < min_count) continue;
+    if (start && bin > *end + 2) {
+      pieces.push_back({point(*start), point(*end + 1)});
+      start.reset();
+    }
+    if (!start) start = bin;
+    end = bin;
+  }
+  if (start) pieces.push_back({point(*start), point(*end + 1)});
+  return pieces;
+}
+
+void Wall::Absorb(const Wall& other) {
+  // The other wall's bins count along its own direction: reversed, bin b is bin -b-1 here.
+  const bool reversed = Along(line).dot(Along(other.line)) < 0.0;
+  for (const auto& [bin, count] : other.open_bins) open_bins[reversed ? -bin - 1 : bin] += count;
+  for (const auto& [bin, count] : other.covered_bins) covered_bins[reversed ? -bin - 1 : bin] += count;
+  if (other.seen) ExtendSeen(other.seen_from, other.seen_to);
+}
+
 std::optional<double> SlamMap::DominantDirection() const {
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (const Wall& wall : walls) {
@@ -299,6 +334,10 @@ Eigen::Matrix2d SlamMap::ObservationCovariance(const Keyframe& kf, const ObjectO
   return (1.0 + (similar - 1) * view_correlation) * (o.covariance + r.transpose() * object.Spread() * r);
 }
 
+// A stretch of wall is drawn where points were seen from two graph poses (one, for a wall
+// measured once): a single pose's stray points do not close a doorway.
+constexpr int kMinCoveredPoses = 2;
+
 MapSnapshot SlamMap::Snapshot(int current_room, const std::string& method, int min_observations) const {
   MapSnapshot snapshot;
   snapshot.method = method;
@@ -316,7 +355,8 @@ MapSnapshot SlamMap::Snapshot(int current_room, const std::string& method, int m
         const Wall& wall = walls[parts[p][k]];
         const WallLine canonical = wall.line.Canonical();
         const bool side = std::find(room.walls.begin(), room.walls.end(), wall.id) != room.walls.end();
-        r.walls[k] = {wall.id, canonical.rho, canonical.theta, wall.real && side};
+        r.walls[k] = {wall.id, canonical.rho, canonical.theta, wall.real && side, {}};
+        if (r.walls[k].real) r.walls[k].seen = wall.CoveredPieces(std::min(kMinCoveredPoses, wall.observations));
       }
       snapshot.rooms.push_back(r);
     }
@@ -327,7 +367,8 @@ MapSnapshot SlamMap::Snapshot(int current_room, const std::string& method, int m
       // The seen part's ends, moved onto the line as optimised.
       const Eigen::Vector2d from = wall.seen_from - wall.line.SignedDistance(wall.seen_from) * wall.line.normal();
       const Eigen::Vector2d to = wall.seen_to - wall.line.SignedDistance(wall.seen_to) * wall.line.normal();
-      snapshot.free_walls.push_back({wall.id, room.id, canonical.rho, canonical.theta, from, to});
+      snapshot.free_walls.push_back({wall.id, room.id, canonical.rho, canonical.theta, from, to,
+                                     wall.CoveredPieces(std::min(kMinCoveredPoses, wall.observations))});
     }
   }
   for (const Object& object : objects) {

@@ -50,6 +50,17 @@ struct Wall {
   // The length of the stretch of the line around `point`'s foot that was seen through (bins
   // seen through at least twice, a single bin's gap bridged); 0 if it was not seen through there.
   double OpenSpan(const Eigen::Vector2d& point) const;
+  // Where its points were: how many graph poses measured points on each kOpenBinM bin of the
+  // line (keyed as open_bins). Not in the paper: the floor plan draws the wall where it is,
+  // with its doorways, over the infinite line.
+  std::map<int, int> covered_bins;
+  // Counts the bins that the segment a-b (world frame, its ends' feet on the line) covers.
+  void NoteCovered(const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+  // The stretches of the line covered in at least `min_count` graph poses (a gap of one bin
+  // bridged), end points on the line as it is now, in order along it.
+  std::vector<std::array<Eigen::Vector2d, 2>> CoveredPieces(int min_count) const;
+  // Takes over what another wall found to be the same one has seen (the corridor merge).
+  void Absorb(const Wall& other);
 };
 
 struct Object {

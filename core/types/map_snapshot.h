@@ -11,10 +11,16 @@ namespace roomslam {
 // renderer and the writers read. Walls are infinite lines x cos(theta) + y sin(theta) = rho in
 // the world frame; a room's corner k is the intersection of its walls k and k+1 (mod 4), so wall
 // k runs from corner k-1 to corner k.
+// A stretch of a wall's line, from one end point to the other (world frame).
+using WallPiece = std::array<Eigen::Vector2d, 2>;
+
 struct WallSnapshot {
   int id = -1;
   double rho = 0.0, theta = 0.0;
   bool real = false;  // measured at least once; virtual walls were made up to close the room
+  // Where its points were seen, in order along the line; the gaps between pieces are doorways
+  // (or stretches never seen). Empty for virtual walls.
+  std::vector<WallPiece> seen;
 };
 
 // A room, or one quadrilateral part of a room that is not a quadrilateral (an L-shaped room is
@@ -35,6 +41,7 @@ struct FreeWallSnapshot {
   int room = -1;
   double rho = 0.0, theta = 0.0;
   Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();
+  std::vector<WallPiece> seen;  // as WallSnapshot::seen, within from-to
 };
 
 struct ObjectSnapshot {
@@ -67,6 +74,10 @@ struct MapSnapshot {
   std::string method;
   // The run was interrupted: the map of the frames processed until then.
   bool partial = false;
+  // What the map was made from, for `roomslam export` to find the frames again: the sequence
+  // (absolute path) and what trajectory.txt beside map.json describes ("base" or "camera").
+  // Empty where unknown.
+  std::string source_sequence, source_trajectory_frame;
 };
 
 }  // namespace roomslam

@@ -15,6 +15,12 @@ namespace roomslam {
 struct WallMeasurement {
   WallLine line;                       // canonical: rho >= 0 from the robot
   Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();  // seen extent
+  // The stretches between from and to that its points cover, in order along the line: a
+  // doorway in the wall is the gap between two of them.
+  struct Piece {
+    Eigen::Vector2d from, to;
+  };
+  std::vector<Piece> pieces;
   int lines = 0;                       // row lines grouped into this wall
   int points = 0;
   // Seen through a gap (a doorway) of a nearer wall measured in the same frame: it bounds

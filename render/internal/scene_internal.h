@@ -5,6 +5,7 @@
 #include <vtkActor.h>
 #include <vtkPolyData.h>
 #include <vtkProp.h>
+#include <memory>
 #include <vector>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -29,7 +30,12 @@ struct SceneRenderer::Internal {
   vtkSmartPointer<vtkPolyData> accumulated_data;
   std::uint64_t accumulated_version = 0;
   std::size_t accumulated_count = 0;
+  // The video being written (OpenVideo), into a temporary file until CloseVideo().
+  struct Video;
+  std::unique_ptr<Video> video;
   void Frame();  // places the camera for the current view
+  void UseOffscreen(int width, int height);  // the offscreen window of this size, made once
+  ~Internal();
 };
 
 }  // namespace roomslam

@@ -19,10 +19,10 @@ FloorPlanInput KnownMap() {
   room.id = 0;
   room.polygon = {Eigen::Vector2d(4, 0), Eigen::Vector2d(4, 3), Eigen::Vector2d(0, 3),
                   Eigen::Vector2d(0, 0)};
-  room.walls[0] = {0, 0.0, -M_PI / 2, true};  // y = 0, from corner 3 (0,0) to corner 0 (4,0)
-  room.walls[1] = {1, 4.0, 0.0, true};        // x = 4
-  room.walls[2] = {2, 3.0, M_PI / 2, false};  // y = 3
-  room.walls[3] = {3, 0.0, M_PI, false};      // x = 0
+  room.walls[0] = {0, 0.0, -M_PI / 2, true, {}};  // y = 0, from corner 3 (0,0) to corner 0 (4,0)
+  room.walls[1] = {1, 4.0, 0.0, true, {}};        // x = 4
+  room.walls[2] = {2, 3.0, M_PI / 2, false, {}};  // y = 3
+  room.walls[3] = {3, 0.0, M_PI, false, {}};      // x = 0
   input.map.rooms.push_back(room);
   input.map.objects.push_back({0, "chair", {1.0, 1.0}, 0, 5});
   input.estimate = {{2.0, 1.5}, {3.0, 1.5}, {3.0, 2.5}};
@@ -107,6 +107,64 @@ TEST_F(FloorPlanImage, ObjectMarkerHasItsClassColour) {
 TEST_F(FloorPlanImage, TrajectoryIsBlue) {
   const Pixel p = At(image_, frame_.ToPixel({2.5, 1.5}));
   EXPECT_GT(p.b, p.r + 80);
+}
+
+// The known map with the wall y = 0 seen from x = 0 to 1.5 and 2.5 to 4 (a doorway between) and
+// the wall x = 4 seen whole, all turned by `angle` about the origin.
+FloorPlanInput SeenMap(double angle) {
+  FloorPlanInput input = KnownMap();
+  RoomSnapshot& room = input.map.rooms[0];
+  room.walls[0].seen = {{Eigen::Vector2d(0, 0), Eigen::Vector2d(1.5, 0)}, {Eigen::Vector2d(2.5, 0), Eigen::Vector2d(4, 0)}};
+  room.walls[1].seen = {{Eigen::Vector2d(4, 0), Eigen::Vector2d(4, 3)}};
+  const Eigen::Rotation2Dd turn(angle);
+  for (auto& corner : room.polygon) corner = turn * corner;
+  for (auto& wall : room.walls) {
+    for (auto& piece : wall.seen) piece = {turn * piece[0], turn * piece[1]};
+  }
+  for (auto& object : input.map.objects) object.position = turn * object.position;
+  for (auto& p : input.estimate) p = turn * p;
+  return input;
+}
+
+TEST(FloorPlan, IsDrawnSquareToTheWallsWhateverTheMapFramesAngle) {
+  for (const double degrees : {0.0, 30.0, -40.0, 45.0, 100.0}) {
+    const double angle = degrees * M_PI / 180.0;
+    const FloorPlanInput input = SeenMap(angle);
+    // Directions modulo 90 degrees, in (-45, 45].
+    const double expected = std::remainder(angle, M_PI / 2);
+    EXPECT_NEAR(std::remainder(FloorPlanAngle(input.map) - expected, M_PI / 2), 0.0, 1e-9) << degrees;
+    const FloorPlanFrame frame = FloorPlanFrameOf(input);
+    const Eigen::Rotation2Dd turn(angle);
+    // The wall y = 0 (turned) runs along the page, the wall x = 4 across it.
+    const Eigen::Vector2d a = frame.ToPixel(turn * Eigen::Vector2d(0, 0)), b = frame.ToPixel(turn * Eigen::Vector2d(4, 0));
+    const Eigen::Vector2d c = frame.ToPixel(turn * Eigen::Vector2d(4, 3));
+    const Eigen::Vector2d along = (b - a).normalized(), across = (c - b).normalized();
+    EXPECT_NEAR(std::min(std::fabs(along.x()), std::fabs(along.y())), 0.0, 1e-9) << degrees;
+    EXPECT_NEAR(std::min(std::fabs(across.x()), std::fabs(across.y())), 0.0, 1e-9) << degrees;
+    // Unturned, the page shows the map frame.
+    FloorPlanStyle plain;
+    plain.square_to_walls = false;
+    EXPECT_EQ(FloorPlanFrameOf(input, plain).angle, 0.0);
+  }
+}
+
+TEST(FloorPlan, WallsAreDrawnWhereSeenWithTheDoorwayOpenAndRoomsCarryTheirArea) {
+  testing::TempDir dir;
+  const FloorPlanInput input = SeenMap(0.3);
+  WriteFloorPlan(dir / "plan.png", dir / "plan.svg", input);
+  const ColorImage image = ReadColorImage(dir / "plan.png");
+  const FloorPlanFrame frame = FloorPlanFrameOf(input);
+  const Eigen::Rotation2Dd turn(0.3);
+  EXPECT_GT(FractionAlong(image, frame, turn * Eigen::Vector2d(0.1, 0), turn * Eigen::Vector2d(1.4, 0), Greenish), 0.9);
+  EXPECT_GT(FractionAlong(image, frame, turn * Eigen::Vector2d(2.6, 0), turn * Eigen::Vector2d(3.9, 0), Greenish), 0.9);
+  EXPECT_LT(FractionAlong(image, frame, turn * Eigen::Vector2d(1.6, 0), turn * Eigen::Vector2d(2.4, 0), Greenish), 0.05)
+      << "the doorway: only the wall's thin line";
+  EXPECT_GT(FractionAlong(image, frame, turn * Eigen::Vector2d(4, 0.1), turn * Eigen::Vector2d(4, 2.9), Greenish), 0.9);
+  bool area = false;
+  for (const DrawingElement& element : BuildFloorPlan(input).elements) {
+    if (const auto* text = std::get_if<TextElement>(&element)) area = area || text->text == "12.0 m\u00b2";
+  }
+  EXPECT_TRUE(area) << "the room's label gives its 12 m^2";
 }
 
 }  // namespace

@@ -77,6 +77,32 @@ TEST(WallDetector, FindsTheVisibleWallsWithTheirParameters) {
   }
 }
 
+TEST(WallDetector, AWallWithADoorwayIsMeasuredAsTwoPiecesWithTheGapBetween) {
+  // The room's east wall has a doorway from y = 1.5 to 2.5.
+  const World world = ParseWorld(R"({"format": "roomslam-world/1", "name": "door",
+      "walls": [{"from": [0, 0], "to": [6, 0]}, {"from": [6, 0], "to": [6, 1.5]}, {"from": [6, 2.5], "to": [6, 4]},
+                {"from": [6, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]}],
+      "path": [[2.5, 2.0], [3.0, 2.0]]})",
+                                 "door.json");
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(2.5, 2.0, 0.0);
+  const Rendered r = Render(world, sensor, pose);
+  const FrontEndOutput out = FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, {});
+  const WallMeasurement* east = nullptr;
+  for (const WallMeasurement& m : out.walls) {
+    if (AngleDistance(m.line.theta, 0.0) < 0.05 && std::fabs(m.line.rho - 3.5) < 0.05) east = &m;
+  }
+  ASSERT_NE(east, nullptr);
+  ASSERT_EQ(east->pieces.size(), 2u);
+  // Robot frame: y is the world's y - 2, so the doorway runs from -0.5 to 0.5.
+  const double gap_low = std::min(east->pieces[0].to.y(), east->pieces[1].from.y());
+  const double gap_high = std::max(east->pieces[0].to.y(), east->pieces[1].from.y());
+  EXPECT_NEAR(gap_low, -0.5, 0.1);
+  EXPECT_NEAR(gap_high, 0.5, 0.1);
+  // The extent spans both pieces.
+  EXPECT_NEAR((east->to - east->from).norm(), std::fabs(east->pieces[1].to.y() - east->pieces[0].from.y()), 1e-9);
+}
+
 TEST(WallDetector, IsRepeatable) {
   const World world = Room();
   const SensorSetup sensor = Sensor();

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace roomslam {
 namespace {
@@ -253,6 +255,67 @@ TEST(Wall, SeenOverlapIsTheSharedStretchAlongTheLine) {
   EXPECT_NEAR(wall.SeenOverlap({3.0, 0.3}, {6.0, 0.3}), 1.0, 1e-9);
   EXPECT_NEAR(wall.SeenOverlap({6.0, 0.0}, {-1.0, 0.0}), 4.0, 1e-9);
   EXPECT_EQ(wall.SeenOverlap({5.0, 0.0}, {6.0, 0.0}), 0.0);
+}
+
+TEST(Wall, CoveredPiecesLeaveTheDoorwayOpen) {
+  SlamMap map;
+  Wall& wall = map.walls[SeenWall(&map, {0.0, 0.0}, {6.0, 0.0})];
+  // Two graph poses see the wall from x = 0 to 2.5 and from 3.5 to 6 (a 1 m doorway between);
+  // a third sees 4 to 5 only; one stray pose covers the doorway.
+  for (int pose = 0; pose < 2; ++pose) {
+    wall.NoteCovered({0.0, 0.1}, {2.5, 0.1});
+    wall.NoteCovered({3.5, -0.1}, {6.0, -0.1});
+  }
+  wall.NoteCovered({4.0, 0.0}, {5.0, 0.0});
+  wall.NoteCovered({2.4, 0.0}, {3.6, 0.0});
+  const auto pieces = wall.CoveredPieces(2);
+  ASSERT_EQ(pieces.size(), 2u);
+  std::vector<std::pair<double, double>> spans;  // in x, whichever way the line runs
+  for (const auto& piece : pieces) {
+    spans.emplace_back(std::min(piece[0].x(), piece[1].x()), std::max(piece[0].x(), piece[1].x()));
+    EXPECT_NEAR(piece[0].y(), 0.0, 1e-9) << "on the line";
+    EXPECT_NEAR(piece[1].y(), 0.0, 1e-9);
+  }
+  std::sort(spans.begin(), spans.end());
+  EXPECT_NEAR(spans[0].first, 0.0, 0.2);
+  EXPECT_NEAR(spans[0].second, 2.5, 0.2);
+  EXPECT_NEAR(spans[1].first, 3.5, 0.2);
+  EXPECT_NEAR(spans[1].second, 6.0, 0.2);
+  // Seen once is enough when asked: the stray pose closes the doorway.
+  EXPECT_EQ(wall.CoveredPieces(1).size(), 1u);
+  // A gap of one bin (0.2 m) is bridged.
+  Wall& other = map.walls[SeenWall(&map, {0.0, 2.0}, {4.0, 2.0})];
+  other.NoteCovered({0.0, 2.0}, {1.9, 2.0});
+  other.NoteCovered({2.1, 2.0}, {4.0, 2.0});
+  EXPECT_EQ(other.CoveredPieces(1).size(), 1u);
+}
+
+TEST(Wall, AbsorbTakesTheOtherWallsBinsWhicheverWayItsLineRuns) {
+  SlamMap map;
+  const int id = SeenWall(&map, {0.0, 0.0}, {2.0, 0.0});
+  map.walls[id].NoteCovered({0.0, 0.0}, {2.0, 0.0});
+  // The same line the other way round (theta + pi), seen from x = 3 to 5.
+  const double theta = map.walls[id].line.theta;
+  const int reversed_id = map.AddWall({0.0, theta + std::numbers::pi}, true);
+  Wall& reversed = map.walls[reversed_id];
+  reversed.ExtendSeen({3.0, 0.0}, {5.0, 0.0});
+  reversed.NoteCovered({3.0, 0.0}, {5.0, 0.0});
+  reversed.NoteSightLine({4.1, -1.0}, {4.1, 1.0});
+  Wall& wall = map.walls[id];
+  wall.Absorb(reversed);
+  const auto pieces = wall.CoveredPieces(1);
+  ASSERT_EQ(pieces.size(), 2u);
+  double low = 1e9, high = -1e9;  // the far piece's ends in x
+  for (const auto& piece : pieces) {
+    if (std::max(piece[0].x(), piece[1].x()) < 2.5) continue;
+    low = std::min({low, piece[0].x(), piece[1].x()}), high = std::max({high, piece[0].x(), piece[1].x()});
+  }
+  EXPECT_NEAR(low, 3.0, 0.2);
+  EXPECT_NEAR(high, 5.0, 0.2);
+  EXPECT_NEAR(wall.SeenLength(), 5.0, 1e-9);
+  // The sight line crossed at x = 4.1: its bin, counted along this wall's direction.
+  const Eigen::Vector2d along(-std::sin(theta), std::cos(theta));
+  EXPECT_EQ(wall.open_bins.count(static_cast<int>(std::floor(along.dot(Eigen::Vector2d(4.1, 0.0)) / Wall::kOpenBinM))), 1u);
 }
 
 TEST(RoomParts, AnInnerCornerOfTwoFreeWallsSplitsARoomInTwo) {

@@ -1,0 +1,65 @@
+#include "app/map_exports.h"
+
+#include <cstdio>
+
+#include "core/common/error.h"
+#include "core/io/map_export.h"
+
+namespace roomslam::app {
+
+namespace fs = std::filesystem;
+
+std::vector<fs::path> MapExports::Files() const {
+  std::vector<fs::path> files;
+  if (!cloud.empty()) files.push_back(cloud);
+  if (!grid.empty()) files.push_back(grid), files.push_back(fs::path(grid).replace_extension(".pgm"));
+  if (!geojson.empty()) files.push_back(geojson);
+  return files;
+}
+
+void MapExports::Check() const {
+  if (!cloud.empty() && cloud.extension() != ".ply" && cloud.extension() != ".pcd") {
+    throw InputError("--cloud", 0, "'" + cloud.string() + "': the cloud is written as .ply or .pcd");
+  }
+  if (!grid.empty() && grid.extension() != ".yaml" && grid.extension() != ".yml") {
+    throw InputError("--grid", 0, "'" + grid.string() + "': names the map_server YAML file (FILE.yaml)");
+  }
+  if (!(grid_resolution >= 0.005 && grid_resolution <= 10.0)) {
+    throw InputError("--grid-resolution", 0, "must be between 0.005 and 10 m");
+  }
+  if (cloud_options.frame_step < 1) throw InputError("--cloud-every", 0, "must be >= 1");
+}
+
+void AddExportFlags(CLI::App* command, MapExports* exports) {
+  command->add_option("--cloud", exports->cloud,
+                      "write the map's point cloud (FILE.ply or FILE.pcd): the depth images placed with the "
+                      "final trajectory, one point per 2 cm voxel");
+  command->add_option("--cloud-every", exports->cloud_options.frame_step, "the cloud from every N-th frame")
+      ->capture_default_str();
+  command->add_option("--grid", exports->grid,
+                      "write an occupancy grid for ROS map_server (FILE.yaml and FILE.pgm): walls occupied, rooms "
+                      "free, the rest unknown");
+  command->add_option("--grid-resolution", exports->grid_resolution, "the grid's cell size, metres")
+      ->capture_default_str();
+  command->add_option("--geojson", exports->geojson, "write rooms, walls and objects as GeoJSON features");
+}
+
+void WriteMapExports(const MapExports& exports, const MapSnapshot& map, const std::function<CloudPoints()>& cloud,
+                     const std::function<fs::path(const fs::path&)>& place) {
+  auto target = [&](const fs::path& path) {
+    const fs::path where = place(path);
+    if (where.has_parent_path()) fs::create_directories(where.parent_path());
+    return where;
+  };
+  if (!exports.geojson.empty()) WriteGeoJson(target(exports.geojson), map);
+  if (!exports.grid.empty()) {
+    const OccupancyGrid grid = RasteriseMap(map, exports.grid_resolution);
+    WriteOccupancyGrid(target(exports.grid), grid);
+  }
+  if (!exports.cloud.empty()) {
+    const CloudPoints points = cloud();
+    WritePointCloud(target(exports.cloud), points, "--cloud");
+  }
+}
+
+}  // namespace roomslam::app
