@@ -9,33 +9,11 @@
 #include "core/io/sequence.h"
 #include "core/io/tum_trajectory.h"
 #include "core/pipeline/map_cloud.h"
+#include "core/pipeline/run.h"
 
 namespace roomslam::app {
-namespace {
 
 namespace fs = std::filesystem;
-
-// The base poses of trajectory.txt, one for each of the sequence's frames from the first (as
-// run wrote them); a line that matches no frame in turn is an error naming it.
-std::vector<Pose2> FramePoses(const Sequence& sequence, const fs::path& trajectory_file, bool camera_frame) {
-  const std::vector<StampedPose> trajectory = ReadTumTrajectory(trajectory_file);
-  const auto& frames = sequence.frames();
-  std::vector<Pose2> poses;
-  for (std::size_t i = 0; i < trajectory.size(); ++i) {
-    // trajectory.txt keeps 6 decimals of the frames' timestamps.
-    if (i >= frames.size() || std::fabs(frames[i].timestamp - trajectory[i].timestamp) > 1e-5) {
-      throw InputError(trajectory_file.string(), static_cast<int>(i) + 1,
-                       "this pose's time matches no frame of the sequence in turn: was the run made from another "
-                       "sequence? (give --sequence)");
-    }
-    const Eigen::Isometry3d base =
-        camera_frame ? trajectory[i].pose * sequence.sensor().camera_in_base.inverse() : trajectory[i].pose;
-    poses.push_back(ToPose2(base));
-  }
-  return poses;
-}
-
-}  // namespace
 
 Command AddExportCommand(CLI::App& parent) {
   auto* command = parent.add_subcommand(
@@ -66,7 +44,7 @@ Command AddExportCommand(CLI::App& parent) {
               }
               const Sequence sequence = Sequence::Open(sequence_path, s->sequence_options);
               const std::vector<Pose2> poses =
-                  FramePoses(sequence, out / "trajectory.txt", map.source_trajectory_frame == "camera");
+                  ReadRunTrajectory(sequence, out / "trajectory.txt", map.source_trajectory_frame == "camera");
               return BuildMapCloud(sequence, poses, exports.cloud_options);
             };
             WriteMapExports(exports, map, cloud, [](const fs::path& path) { return path; });

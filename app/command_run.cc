@@ -51,6 +51,8 @@ void AddSequenceOptions(CLI::App* command, RunJob* job) {
                       "write the 3D view (960x720, as the snapshots) as an Ogg Theora video, FILE.ogv");
   command->add_option("--video-every", job->video_every, "the video shows every N-th frame")->capture_default_str();
   command->add_option("--video-fps", job->video_fps, "the video's frames a second")->capture_default_str();
+  command->add_flag("--history", job->history,
+                   "also write OUT/history.jsonl, every frame's record and map, so that `view OUT` replays the run");
   AddExportFlags(command, &job->exports);
 }
 

@@ -9,6 +9,7 @@
 #include "core/eval/map_evaluation.h"
 #include "core/eval/trajectory_error.h"
 #include "core/slam/g2o_export.h"
+#include "core/io/run_history.h"
 #include "core/io/world.h"
 #include "core/frontend/object_detector.h"
 #include "core/pipeline/run.h"
@@ -79,7 +80,8 @@ std::vector<std::string> Replaceable(const RunJob& job) {
 
 const std::vector<std::string>& RunOutputEntries() {
   static const std::vector<std::string> entries = {"trajectory.txt", "map.json",      "stats.csv",
-                                                   "floorplan.png",  "floorplan.svg", "snapshots"};
+                                                   "floorplan.png",  "floorplan.svg", "snapshots",
+                                                   "history.jsonl"};
   return entries;
 }
 
@@ -138,8 +140,20 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
       renderer->WritePng(out / "snapshots" / name, 960, 720);
     };
   }
+  // With --history, every frame's record and map (where it changed) for `view OUT`.
+  std::unique_ptr<HistoryWriter> history;
+  if (job.history) {
+    history = std::make_unique<HistoryWriter>(out / "history.jsonl");
+    observer = [&, scenes = std::move(observer)](const FrameRecord& record, const FrameInput& input,
+                                                 const Estimator& current) {
+      if (scenes) scenes(record, input, current);
+      history->Add({record.frame, record.timestamp, record.pose, record.room, record.nodes, record.edges,
+                    record.frontend_ms, record.backend_ms, std::make_shared<const MapSnapshot>(current.Snapshot())});
+    };
+  }
   RunResult result = RunEstimator(sequence, estimator.get(), observer);
   if (renderer) renderer->CloseVideo();
+  if (history) history->Close();
   result.map.source_sequence = fs::absolute(job.sequence).lexically_normal().string();
   result.map.source_trajectory_frame = std::string(kTrajectoryFrames.Name(job.trajectory_frame));
   WriteRunOutputs(out, result, sequence, job.trajectory_frame);

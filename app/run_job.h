@@ -24,6 +24,7 @@ struct RunJob {
   std::filesystem::path video;   // with a path, the 3D view as an Ogg Theora video
   int video_every = 2;           // of every N-th frame
   int video_fps = 15;
+  bool history = false;          // OUT/history.jsonl: every frame's record and map, for `view OUT`
   std::filesystem::path g2o;     // with a path, the whole graph in g2o's format
   MapExports exports;            // --cloud, --grid, --geojson
   TrajectoryFrame trajectory_frame = TrajectoryFrame::kBase;

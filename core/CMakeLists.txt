@@ -80,7 +80,7 @@ target_link_libraries(roomslam_rosbag PRIVATE ${rosbag_libraries} roomslam_warni
 
 roomslam_layer(io
   SOURCES io/bag.cc io/bag_export.cc io/bag_frames.cc io/detections_file.cc io/image_io.cc io/json_util.cc
-          io/map_export.cc
+          io/map_export.cc io/run_history.cc
           io/map_json.cc io/sensor.cc io/sequence.cc io/text_table.cc io/tum_trajectory.cc io/world.cc
   LAYERS roomslam::types roomslam::common nlohmann_json::nlohmann_json
   PRIVATE ${OpenCV_LIBS} roomslam_rosbag)

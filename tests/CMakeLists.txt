@@ -24,7 +24,7 @@ roomslam_add_test(core_types_test LABEL core
 # The sequence tests write their sequences with the simulator; the bag tests map them too.
 roomslam_add_test(core_io_test LABEL core
   SOURCES core/io/world_test.cc core/io/text_io_test.cc core/io/sequence_test.cc core/io/map_json_test.cc
-          core/io/map_export_test.cc core/io/bag_test.cc
+          core/io/map_export_test.cc core/io/run_history_test.cc core/io/bag_test.cc
   LIBS roomslam::core roomslam_rosbag ${OpenCV_LIBS})
 find_package(Ceres 2.1 REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus)

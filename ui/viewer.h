@@ -9,6 +9,9 @@ namespace roomslam {
 
 struct ViewerOptions {
   std::filesystem::path sequence;
+  // A finished run's output folder (`view OUT`): its map, trajectory and history.jsonl are
+  // replayed over `sequence` (for the clouds) without computing again.
+  std::filesystem::path replay;
   std::filesystem::path config;
   SequenceOptions sequence_options;
   std::filesystem::path screenshots = ".";  // where the screenshot key writes

@@ -1,12 +1,14 @@
 #include "ui/viewer_session.h"
 
 #include <algorithm>
-
+#include <cmath>
 #include <cstdio>
 
+#include "core/common/error.h"
 #include "core/frontend/depth_cloud.h"
 #include "core/frontend/floor_calibration.h"
 #include "core/frontend/object_detector.h"
+#include "core/io/map_json.h"
 #include "render/scene_recorder.h"
 
 namespace roomslam {
@@ -29,9 +31,39 @@ ViewerSession::ViewerSession(const ViewerOptions& options)
   if (options.calibrate_floor) {
     std::fprintf(stderr, "camera %s\n", ApplyFloorCalibration(&sequence_).Describe().c_str());
   }
-  const SlamOptions slam = ViewerSlamOptions(options);
-  slam_ = std::make_unique<RoomSlam>(slam, sequence_.sensor(), MakeObjectDetector(slam.detector, sequence_));
+  if (!options.replay.empty()) {
+    LoadReplay(options.replay);
+  } else {
+    const SlamOptions slam = ViewerSlamOptions(options);
+    slam_ = std::make_unique<RoomSlam>(slam, sequence_.sensor(), MakeObjectDetector(slam.detector, sequence_));
+  }
   StepForward();  // the first frame
+}
+
+void ViewerSession::LoadReplay(const std::filesystem::path& run) {
+  const auto map = std::make_shared<const MapSnapshot>(ReadMapJson(run / "map.json"));
+  replay_trajectory_ = ReadRunTrajectory(sequence_, run / "trajectory.txt", map->source_trajectory_frame == "camera");
+  if (std::filesystem::exists(run / "history.jsonl")) {
+    replay_ = ReadRunHistory(run / "history.jsonl");
+  } else {
+    // Without a history, the final map at every frame, the poses of trajectory.txt.
+    for (std::size_t i = 0; i < replay_trajectory_.size(); ++i) {
+      const SequenceFrame& frame = sequence_.frames()[i];
+      replay_.push_back({frame.index, frame.timestamp, replay_trajectory_[i], -1, 0, 0, 0.0, 0.0, map});
+    }
+  }
+  const std::string history = (run / "history.jsonl").string();
+  if (replay_.size() > replay_trajectory_.size()) {
+    throw InputError(history, 0, "has more frames than " + (run / "trajectory.txt").string() + " has poses");
+  }
+  for (std::size_t i = 0; i < replay_.size(); ++i) {
+    if (replay_[i].frame != static_cast<int>(i) ||
+        std::fabs(replay_[i].timestamp - sequence_.frames()[i].timestamp) > 1e-5) {
+      throw InputError(history, static_cast<int>(i) + 1, "is not the sequence's frame " + std::to_string(i) +
+                                                             ": was the run made from another sequence?");
+    }
+  }
+  if (replay_.empty()) throw InputError(run.string(), 0, "the run holds no frames");
 }
 
 bool ViewerSession::StepForward() {
@@ -43,12 +75,20 @@ bool ViewerSession::StepForward() {
   const SequenceFrame& frame = sequence_.frames()[processed()];
   const DepthImage depth = sequence_.ReadDepth(frame);
   const ColorImage color = sequence_.ReadColor(frame);
-  const StepResult step = slam_->Step({&frame, &depth, &color});
-  newest_cloud_ = DepthToCloud(depth, color, sequence_.sensor(), kCloudStep);
-  if (frame.index % kAccumulateEvery == 0) accumulator_.Add(Transformed(newest_cloud_, step.pose));
   HistoryEntry entry;
-  entry.map = slam_->Snapshot();
-  entry.record = MakeFrameRecord(frame, step);
+  if (slam_) {
+    const StepResult step = slam_->Step({&frame, &depth, &color});
+    entry.map = slam_->Snapshot();
+    entry.record = MakeFrameRecord(frame, step);
+  } else {
+    // Replaying: the run's record of the frame, placed where its final trajectory puts it.
+    const HistoryFrame& recorded = replay_[frame.index];
+    entry.map = *recorded.map;
+    entry.record = {recorded.frame, recorded.timestamp, replay_trajectory_[frame.index], recorded.room,
+                    recorded.nodes, recorded.edges, recorded.frontend_ms, recorded.backend_ms};
+  }
+  newest_cloud_ = DepthToCloud(depth, color, sequence_.sensor(), kCloudStep);
+  if (frame.index % kAccumulateEvery == 0) accumulator_.Add(Transformed(newest_cloud_, entry.record.pose));
   entry.accumulated_adds = accumulator_.adds();
   history_.push_back(std::move(entry));
   cursor_ = processed() - 1;
@@ -70,7 +110,7 @@ double ViewerSession::seconds_per_frame() const {
 
 SceneFrame ViewerSession::Scene() const {
   const HistoryEntry& entry = history_[cursor_];
-  const std::vector<Pose2> trajectory = slam_->Trajectory();
+  const std::vector<Pose2> trajectory = slam_ ? slam_->Trajectory() : replay_trajectory_;
   // The newest frame's points are at hand; an earlier frame's are rebuilt from its images.
   const SequenceFrame& frame = sequence_.frames()[cursor_];
   const CloudPoints earlier = at_head() ? CloudPoints{}

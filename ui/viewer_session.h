@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/frontend/cloud_accumulator.h"
+#include "core/io/run_history.h"
 #include "core/io/sequence.h"
 #include "core/pipeline/run.h"
 #include "core/slam/room_slam.h"
@@ -14,13 +15,14 @@
 namespace roomslam {
 
 // What the viewer shows, independent of any window: the SLAM core stepped frame by frame (with
-// its background optimisation), a history of every processed frame to step back through, and
-// the scene of the frame under the cursor.
+// its background optimisation), or a finished run replayed from its outputs; a history of every
+// processed frame to step back through, and the scene of the frame under the cursor.
 class ViewerSession {
  public:
   explicit ViewerSession(const ViewerOptions& options);
 
-  int frames() const { return static_cast<int>(sequence_.frames().size()); }
+  int frames() const { return replaying() ? static_cast<int>(replay_.size()) : static_cast<int>(sequence_.frames().size()); }
+  bool replaying() const { return slam_ == nullptr; }
   int processed() const { return static_cast<int>(history_.size()); }
   int cursor() const { return cursor_; }
   bool at_head() const { return cursor_ + 1 == processed(); }
@@ -46,8 +48,12 @@ class ViewerSession {
     std::size_t accumulated_adds = 0;
   };
 
+  void LoadReplay(const std::filesystem::path& run);
+
   Sequence sequence_;
-  std::unique_ptr<RoomSlam> slam_;
+  std::unique_ptr<RoomSlam> slam_;  // none when replaying a finished run
+  std::vector<HistoryFrame> replay_;
+  std::vector<Pose2> replay_trajectory_;  // the run's final trajectory
   std::vector<Pose2> dead_reckoning_;
   std::vector<HistoryEntry> history_;
   CloudAccumulator accumulator_;

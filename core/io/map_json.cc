@@ -1,6 +1,7 @@
 #include "core/io/map_json.h"
 
 #include "core/common/atomic_file.h"
+#include "core/io/internal/map_json_value.h"
 #include "core/io/json_util.h"
 #include "core/io/text_table.h"
 
@@ -33,7 +34,7 @@ std::vector<WallPiece> ReadPieces(const JsonNode& wall) {
 }
 }  // namespace
 
-std::string MapToJson(const MapSnapshot& map) {
+Json MapToJsonValue(const MapSnapshot& map) {
   Json rooms = Json::array();
   for (const RoomSnapshot& room : map.rooms) {
     Json walls = Json::array();
@@ -78,15 +79,18 @@ std::string MapToJson(const MapSnapshot& map) {
   if (!map.source_sequence.empty()) {
     root["source"] = {{"sequence", map.source_sequence}, {"trajectory_frame", map.source_trajectory_frame}};
   }
-  return root.dump(2) + "\n";
+  return root;
 }
+
+std::string MapToJson(const MapSnapshot& map) { return MapToJsonValue(map).dump(2) + "\n"; }
 
 void WriteMapJson(const std::filesystem::path& path, const MapSnapshot& map) {
   WriteFileAtomically(path, MapToJson(map));
 }
 
-MapSnapshot ReadMapJson(const std::filesystem::path& path) {
-  const JsonNode root = JsonNode::ParseFile(path);
+MapSnapshot ReadMapJson(const std::filesystem::path& path) { return MapFromJsonNode(JsonNode::ParseFile(path)); }
+
+MapSnapshot MapFromJsonNode(const JsonNode& root) {
   if (!root.IsObject()) root.Fail("expected a JSON object");
   if (root["format"].String() != kFormat) {
     root["format"].Fail(std::string("expected \"") + kFormat + "\"");

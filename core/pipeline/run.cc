@@ -1,9 +1,11 @@
 #include "core/pipeline/run.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "core/common/atomic_file.h"
+#include "core/common/error.h"
 #include "core/common/interrupt.h"
 #include "core/common/progress.h"
 #include "core/io/map_json.h"
@@ -47,6 +49,26 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
   result.map = estimator->Snapshot();
   result.map.partial = result.interrupted_by != 0;
   return result;
+}
+
+std::vector<Pose2> ReadRunTrajectory(const Sequence& sequence, const std::filesystem::path& trajectory_file,
+                                     bool camera_frame) {
+  const std::vector<StampedPose> trajectory = ReadTumTrajectory(trajectory_file);
+  const auto& frames = sequence.frames();
+  std::vector<Pose2> poses;
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    // trajectory.txt keeps 6 decimals of the frames' timestamps.
+    if (i >= frames.size() || std::fabs(frames[i].timestamp - trajectory[i].timestamp) > 1e-5) {
+      throw InputError(trajectory_file.string(), 0,
+                       "pose " + std::to_string(i + 1) + " (t = " + FormatTimestamp(trajectory[i].timestamp) +
+                           ") is not at the time of the sequence's frame " + std::to_string(i) +
+                           ": was the run made from another sequence? (give --sequence)");
+    }
+    const Eigen::Isometry3d base =
+        camera_frame ? trajectory[i].pose * sequence.sensor().camera_in_base.inverse() : trajectory[i].pose;
+    poses.push_back(ToPose2(base));
+  }
+  return poses;
 }
 
 std::vector<Pose2> DeadReckoning(const Sequence& sequence) {

@@ -50,6 +50,12 @@ std::vector<StampedPose> TrajectoryInGroundTruthFrame(const RunResult& result,
 std::vector<StampedPose> TrajectoryInGroundTruthFrame(const Sequence& sequence,
                                                       const std::vector<Pose2>& poses);
 
+// The robot base poses that a run's trajectory.txt holds, one for each of the sequence's frames
+// from the first (as `run` wrote them); `camera_frame` when it describes the camera (what
+// map.json's source says). A pose whose time is not its frame's is an InputError naming it.
+std::vector<Pose2> ReadRunTrajectory(const Sequence& sequence, const std::filesystem::path& trajectory,
+                                     bool camera_frame);
+
 // What trajectory.txt describes: the robot base, or the camera's optical frame (what TUM's
 // groundtruth.txt describes, for TUM's evaluate_ate.py).
 enum class TrajectoryFrame { kBase, kCamera };

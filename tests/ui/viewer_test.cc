@@ -7,6 +7,9 @@
 #include <cstdlib>
 
 #include "core/io/image.h"
+#include "core/io/map_json.h"
+#include "core/io/run_history.h"
+#include "core/io/tum_trajectory.h"
 #include "core/io/world.h"
 #include "core/sim/simulator.h"
 #include "tests/image_compare.h"
@@ -109,6 +112,60 @@ TEST_F(ViewerTest, KeysToggleLayersViewsHelpAndQuit) {
   EXPECT_NE(ViewerController::HelpText().find("step back"), std::string::npos);
   EXPECT_TRUE(controller.HandleKey("q").quit);
   EXPECT_FALSE(controller.HandleKey("x").redraw);  // an unbound key does nothing
+}
+
+// `view OUT` on a finished run: the run's maps frame by frame, its final trajectory, nothing
+// computed again.
+TEST_F(ViewerTest, ReplaysAFinishedRunFromItsHistory) {
+  const fs::path out = dir_ / "out";
+  const std::string run = std::string(ROOMSLAM_BINARY) + " run " + options_.sequence.string() + " -o " + out.string() +
+                          " --history > " + (dir_ / "run.log").string() + " 2>&1";
+  ASSERT_EQ(std::system(run.c_str()), 0) << testing::ReadText(dir_ / "run.log");
+  const std::vector<HistoryFrame> history = ReadRunHistory(out / "history.jsonl");
+  ViewerOptions replay = options_;
+  replay.replay = out;
+  ViewerSession session(replay);
+  EXPECT_TRUE(session.replaying());
+  EXPECT_EQ(session.frames(), static_cast<int>(history.size()));
+  const auto trajectory = ReadTumTrajectory(out / "trajectory.txt");
+  int changes = 0;
+  for (int i = 0; i < session.frames(); ++i) {
+    if (i > 0) {
+      ASSERT_TRUE(session.StepForward());
+    }
+    const SceneFrame scene = session.Scene();
+    ASSERT_EQ(scene.hud.frame, i);
+    EXPECT_EQ(scene.hud.nodes, history[i].nodes);
+    ASSERT_EQ(scene.map.objects.size(), history[i].map->objects.size()) << i;
+    ASSERT_EQ(scene.map.rooms.size(), history[i].map->rooms.size()) << i;
+    for (std::size_t k = 0; k < scene.map.objects.size(); ++k) {
+      EXPECT_EQ(scene.map.objects[k].position, history[i].map->objects[k].position) << i;
+    }
+    changes += i > 0 && history[i].map != history[i - 1].map;
+    EXPECT_NEAR(scene.robot.x(), trajectory[i].pose.translation().x(), 1e-4) << "the final trajectory";
+  }
+  EXPECT_GT(changes, 2) << "the map grew while the run went on";
+  EXPECT_FALSE(session.StepForward()) << "the run's last frame ends the replay";
+  // The last frame's map is the run's map.json.
+  const MapSnapshot final_map = ReadMapJson(out / "map.json");
+  EXPECT_EQ(session.Scene().map.rooms.size(), final_map.rooms.size());
+
+  // Without history.jsonl, the final map at every frame.
+  fs::remove(out / "history.jsonl");
+  ViewerSession plain(replay);
+  EXPECT_EQ(plain.frames(), static_cast<int>(trajectory.size()));
+  EXPECT_EQ(plain.Scene().map.objects.size(), final_map.objects.size());
+
+  // Through the executable under Xvfb, as a user would: `view OUT`.
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) return;
+  const std::string view = "xvfb-run -a -s '-screen 0 800x600x24' " + std::string(ROOMSLAM_BINARY) + " view " +
+                           out.string() + " --width 640 --height 480 --keys 'n,n,q' > " + (dir_ / "view.log").string() +
+                           " 2>&1";
+  EXPECT_EQ(std::system(view.c_str()), 0) << testing::ReadText(dir_ / "view.log");
+  const std::string wrong = std::string(ROOMSLAM_BINARY) + " view " + out.string() + " --sequence " +
+                            (dir_ / "none").string() + " > " + (dir_ / "wrong.log").string() + " 2>&1";
+  const int status = std::system(wrong.c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2) << testing::ReadText(dir_ / "wrong.log");
 }
 
 TEST_F(ViewerTest, TheRealWindowUnderXvfb) {

@@ -1,0 +1,84 @@
+#include "core/io/run_history.h"
+
+#include <stdexcept>
+
+#include "core/common/error.h"
+#include "core/io/internal/map_json_value.h"
+#include "core/io/json_util.h"
+#include "core/io/text_table.h"
+
+namespace roomslam {
+
+using json_util::Json;
+using json_util::JsonNode;
+
+HistoryWriter::HistoryWriter(const std::filesystem::path& path) : path_(path), out_(path, std::ios::binary) {
+  if (!out_) throw std::runtime_error("could not write " + path.string());
+}
+
+void HistoryWriter::Add(HistoryFrame frame) {
+  Json line = {{"frame", frame.frame},
+               {"timestamp", frame.timestamp},
+               {"pose", {frame.pose.x(), frame.pose.y(), frame.pose.theta()}},
+               {"room", frame.room},
+               {"nodes", frame.nodes},
+               {"edges", frame.edges},
+               {"frontend_ms", frame.frontend_ms},
+               {"backend_ms", frame.backend_ms}};
+  if (frame.map) {
+    Json map = MapToJsonValue(*frame.map);
+    std::string text = map.dump();
+    if (text != last_map_) {
+      line["map"] = std::move(map);
+      last_map_ = std::move(text);
+    }
+  }
+  out_ << line.dump() << '\n';
+  if (!out_) throw std::runtime_error("could not write " + path_.string());
+}
+
+void HistoryWriter::Close() {
+  out_.close();
+  if (!out_) throw std::runtime_error("could not write " + path_.string());
+}
+
+std::vector<HistoryFrame> ReadRunHistory(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), 0, std::filesystem::exists(path) ? "cannot be read" : "no such file");
+  std::vector<HistoryFrame> frames;
+  std::string text;
+  for (int number = 1; std::getline(in, text); ++number) {
+    if (text.empty()) continue;
+    const std::string label = path.string() + ":" + std::to_string(number);
+    const JsonNode line = JsonNode::Parse(text, label);
+    if (!line.IsObject()) line.Fail("expected a JSON object");
+    HistoryFrame frame;
+    frame.frame = line["frame"].Integer();
+    frame.timestamp = line["timestamp"].NumberIn(-kMaxTimestampS, kMaxTimestampS);
+    const JsonNode pose = line["pose"];
+    if (pose.size() != 3) pose.Fail("a pose is [x, y, theta]");
+    frame.pose = Pose2(pose.at(0).NumberIn(-kMaxPositionM, kMaxPositionM),
+                       pose.at(1).NumberIn(-kMaxPositionM, kMaxPositionM), pose.at(2).NumberIn(-1000.0, 1000.0));
+    frame.room = line["room"].Integer();
+    frame.nodes = line["nodes"].Integer();
+    frame.edges = line["edges"].Integer();
+    frame.frontend_ms = line["frontend_ms"].NonNegativeNumber();
+    frame.backend_ms = line["backend_ms"].NonNegativeNumber();
+    if (!frames.empty() && frame.frame <= frames.back().frame) {
+      throw InputError(path.string(), number, "frame " + std::to_string(frame.frame) + " does not follow frame " +
+                                                  std::to_string(frames.back().frame));
+    }
+    if (const auto map = line.Find("map")) {
+      frame.map = std::make_shared<const MapSnapshot>(MapFromJsonNode(*map));
+    } else if (!frames.empty()) {
+      frame.map = frames.back().map;
+    } else {
+      throw InputError(path.string(), number, "the first line has no map");
+    }
+    frames.push_back(std::move(frame));
+  }
+  if (frames.empty()) throw InputError(path.string(), 0, "holds no frames");
+  return frames;
+}
+
+}  // namespace roomslam

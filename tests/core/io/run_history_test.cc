@@ -1,0 +1,68 @@
+#include "core/io/run_history.h"
+
+#include <gtest/gtest.h>
+
+#include "core/common/error.h"
+#include "tests/test_util.h"
+
+namespace roomslam {
+namespace {
+
+std::shared_ptr<const MapSnapshot> MapWithObjects(int objects) {
+  auto map = std::make_shared<MapSnapshot>();
+  for (int i = 0; i < objects; ++i) map->objects.push_back({i, "chair", {1.0 * i, 2.0}, 0, 3});
+  return map;
+}
+
+TEST(RunHistory, KeepsTheMapOnlyWhereItChangedAndReadsItBackForEveryFrame) {
+  testing::TempDir dir;
+  HistoryWriter writer(dir / "history.jsonl");
+  const int objects[] = {1, 1, 2, 2, 2, 3};
+  for (int i = 0; i < 6; ++i) {
+    writer.Add({i, 10.0 + 0.1 * i, Pose2(0.5 * i, 0.0, 0.1), 0, 3 + i, 2 * i, 0.5, 0.25, MapWithObjects(objects[i])});
+  }
+  writer.Close();
+  const std::string text = testing::ReadText(dir / "history.jsonl");
+  int maps = 0;
+  for (std::size_t at = text.find("\"map\""); at != std::string::npos; at = text.find("\"map\"", at + 1)) ++maps;
+  EXPECT_EQ(maps, 3) << "three different maps";
+  const std::vector<HistoryFrame> frames = ReadRunHistory(dir / "history.jsonl");
+  ASSERT_EQ(frames.size(), 6u);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(frames[i].frame, i);
+    EXPECT_DOUBLE_EQ(frames[i].timestamp, 10.0 + 0.1 * i);
+    EXPECT_DOUBLE_EQ(frames[i].pose.x(), 0.5 * i);
+    EXPECT_EQ(frames[i].nodes, 3 + i);
+    ASSERT_TRUE(frames[i].map);
+    EXPECT_EQ(static_cast<int>(frames[i].map->objects.size()), objects[i]) << i;
+  }
+  EXPECT_EQ(frames[3].map, frames[4].map) << "an unchanged map is shared, not copied";
+}
+
+TEST(RunHistory, BadLinesNameTheFileAndLine) {
+  testing::TempDir dir;
+  const auto expect_error = [&](const std::string& text, const std::string& where) {
+    testing::WriteText(dir / "h.jsonl", text);
+    try {
+      ReadRunHistory(dir / "h.jsonl");
+      ADD_FAILURE() << "no error for " << text;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+    }
+  };
+  const std::string line0 =
+      R"({"frame":0,"timestamp":1,"pose":[0,0,0],"room":0,"nodes":1,"edges":0,"frontend_ms":1,"backend_ms":0,)"
+      R"("map":{"format":"roomslam-map/1","rooms":[],"objects":[]}})";
+  const std::string line1 = R"({"frame":1,"timestamp":2,"pose":[0,0,0],"room":0,"nodes":1,"edges":0,"frontend_ms":1,"backend_ms":0})";
+  testing::WriteText(dir / "ok.jsonl", line0 + "\n" + line1 + "\n");
+  EXPECT_EQ(ReadRunHistory(dir / "ok.jsonl").size(), 2u);
+  expect_error(line0 + "\n{not json\n", "h.jsonl:2");
+  expect_error(line0 + "\n" + line0 + "\n", "does not follow frame 0");
+  expect_error(line1 + "\n", "the first line has no map");
+  expect_error("", "holds no frames");
+  expect_error(line0 + "\n" + R"({"frame":1,"timestamp":2,"pose":[0,0],"room":0,"nodes":1,"edges":0,"frontend_ms":1,"backend_ms":0})",
+               "h.jsonl:2");
+}
+
+}  // namespace
+}  // namespace roomslam
