@@ -28,6 +28,8 @@ Command AddViewCommand(CLI::App& parent) {
                       "\"space,wait:3,s,q\"");
   command->add_flag("--calibrate-floor", options->calibrate_floor,
                    "find the camera's height, pitch and roll from the floor before mapping (see calibrate)");
+  command->add_option("--start", options->start_frame, "open at this frame (the ones before it are processed first)")
+      ->capture_default_str();
   command->add_option("--width", options->width, "window width, pixels")->capture_default_str();
   command->add_option("--height", options->height, "window height, pixels")->capture_default_str();
   return {command,

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <type_traits>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -107,6 +108,11 @@ vtkSmartPointer<vtkActor> LinesActor(const std::vector<std::vector<Eigen::Vector
   return actor;
 }
 
+// The colour `c` at `opacity` over a white background.
+Rgbf OverWhite(Rgbf c, double opacity) {
+  return {opacity * c.r + (1.0 - opacity), opacity * c.g + (1.0 - opacity), opacity * c.b + (1.0 - opacity)};
+}
+
 std::vector<Eigen::Vector3d> Lifted(const std::vector<Eigen::Vector2d>& points, double z) {
   std::vector<Eigen::Vector3d> lifted;
   for (const auto& p : points) lifted.emplace_back(p.x(), p.y(), z);
@@ -157,7 +163,7 @@ void AddObject(vtkRenderer* renderer, const ObjectSnapshot& object, bool label) 
     faces.push_back({{a.x(), a.y(), z0}, {b.x(), b.y(), z0}, {b.x(), b.y(), z1}, {a.x(), a.y(), z1}});
   }
   faces.push_back(Lifted({corners[0], corners[1], corners[2], corners[3]}, z1));
-  renderer->AddActor(LinesActor(faces, color, 1.0, 0.85, true));
+  renderer->AddActor(LinesActor(faces, color, 1.0, 1.0, true));
   if (label) renderer->AddActor(Label(object.class_name, {p.x(), p.y(), z1 + 0.25}, kText, 13));
 }
 
@@ -166,7 +172,7 @@ void AddRooms(vtkRenderer* renderer, const MapSnapshot& map) {
   for (const RoomSnapshot& room : map.rooms) {
     std::vector<Eigen::Vector2d> polygon(room.polygon.begin(), room.polygon.end());
     (room.id == map.current_room ? current_fill : room.corridor ? corridor_fill : other_fill)
-        .push_back(Lifted(polygon, 0.005));
+        .push_back(Lifted(polygon, 0.002));
     for (int k = 0; k < 4; ++k) {
       const Eigen::Vector2d a = room.polygon[(k + 3) % 4], b = room.polygon[k];
       if (room.walls[k].real) {
@@ -193,9 +199,11 @@ void AddRooms(vtkRenderer* renderer, const MapSnapshot& map) {
                             {w.to.x(), w.to.y(), kWallHeight}, {w.from.x(), w.from.y(), kWallHeight}});
     }
   }
-  renderer->AddActor(LinesActor(other_fill, {0.82, 0.88, 0.97}, 1, 0.35, true));
-  renderer->AddActor(LinesActor(corridor_fill, {0.98, 0.92, 0.78}, 1, 0.45, true));
-  renderer->AddActor(LinesActor(current_fill, {0.55, 0.72, 0.98}, 1, 0.45, true));
+  // The fills are opaque, in the colour their translucent tint over the white background had:
+  // translucent geometry over the whole window costs a software renderer more than the cloud.
+  renderer->AddActor(LinesActor(other_fill, OverWhite({0.82, 0.88, 0.97}, 0.35), 1, 1.0, true));
+  renderer->AddActor(LinesActor(corridor_fill, OverWhite({0.98, 0.92, 0.78}, 0.45), 1, 1.0, true));
+  renderer->AddActor(LinesActor(current_fill, OverWhite({0.55, 0.72, 0.98}, 0.45), 1, 1.0, true));
   renderer->AddActor(LinesActor(real_faces, kRealWall, 1, 0.12, true));
   renderer->AddActor(LinesActor(real, kRealWall, 4.0));
   renderer->AddActor(LinesActor(virtual_walls, kVirtualWall, 2.5));
@@ -289,13 +297,102 @@ void SceneRenderer::ResetCamera() { internal_->Frame(); }
 
 void SceneRenderer::SetHelp(const std::string& text) { internal_->help = text; }
 
+namespace {
+
+// FNV-1a over the bytes of what a layer draws: equal signatures, equal drawings.
+class Signature {
+ public:
+  template <typename T>
+  Signature& Add(const T& value) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const auto* bytes = reinterpret_cast<const unsigned char*>(&value);
+    for (std::size_t i = 0; i < sizeof(T); ++i) hash_ = (hash_ ^ bytes[i]) * 1099511628211ull;
+    return *this;
+  }
+  Signature& Add(const std::string& text) {
+    for (const char c : text) Add(c);
+    return Add(text.size());
+  }
+  Signature& Add(const Eigen::Vector2d& p) { return Add(p.x()).Add(p.y()); }
+  std::uint64_t value() const { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 14695981039346656037ull;
+};
+
+std::uint64_t RoomsSignature(const MapSnapshot& map) {
+  Signature s;
+  s.Add(map.current_room);
+  for (const RoomSnapshot& room : map.rooms) {
+    s.Add(room.id).Add(room.part).Add(room.corridor);
+    for (const auto& p : room.polygon) s.Add(p);
+    for (const WallSnapshot& w : room.walls) s.Add(w.real);
+  }
+  for (const FreeWallSnapshot& w : map.free_walls) s.Add(w.room).Add(w.from).Add(w.to);
+  return s.value();
+}
+
+std::uint64_t ObjectsSignature(const MapSnapshot& map, bool labels) {
+  Signature s;
+  s.Add(labels);
+  for (const ObjectSnapshot& o : map.objects) s.Add(o.position).Add(o.class_name);
+  return s.value();
+}
+
+}  // namespace
+
+template <typename Build>
+void SceneRenderer::Internal::UpdateLayer(LayerId id, std::uint64_t signature, Build build) {
+  Layer& layer = layers[id];
+  if (layer.built && layer.signature == signature) return;
+  vtkSmartPointer<vtkRenderer> staging = vtkSmartPointer<vtkRenderer>::New();
+  build(staging.GetPointer());
+  layer.props.clear();
+  vtkPropCollection* built = staging->GetViewProps();
+  built->InitTraversal();
+  while (vtkProp* prop = built->GetNextProp()) layer.props.emplace_back(prop);
+  staging->RemoveAllViewProps();
+  layer.signature = signature;
+  layer.built = true;
+}
+
+void SceneRenderer::Internal::ShowAccumulated(const CloudPoints* cloud, std::size_t count, std::uint64_t version) {
+  if (cloud != accumulated_source) chunks.clear(), accumulated_source = cloud;
+  if (version != accumulated_version) {
+    // Points are only ever appended: the chunks already full keep their data, only those the
+    // cloud grew into are copied (and sent to the graphics card) again.
+    accumulated_version = version;
+    for (std::size_t first = 0; first < cloud->xyz.size(); first += kChunkPoints) {
+      const std::size_t index = first / kChunkPoints;
+      if (index == chunks.size()) chunks.push_back({nullptr, nullptr, first, 0, 0});
+      Chunk& chunk = chunks[index];
+      const std::size_t filled = std::min(kChunkPoints, cloud->xyz.size() - first);
+      if (chunk.filled == filled && chunk.data) continue;
+      CloudPoints part;
+      part.xyz.assign(cloud->xyz.begin() + static_cast<std::ptrdiff_t>(first),
+                      cloud->xyz.begin() + static_cast<std::ptrdiff_t>(first + filled));
+      part.rgb.assign(cloud->rgb.begin() + static_cast<std::ptrdiff_t>(first),
+                      cloud->rgb.begin() + static_cast<std::ptrdiff_t>(first + filled));
+      chunk.data = PointsData(part, filled);
+      chunk.actor = PointsActor(chunk.data, 1.0);
+      chunk.filled = filled;
+      chunk.visible = filled;
+    }
+  }
+  // A count below what is held (stepping back in time) shows a prefix: only vertex cells change.
+  for (Chunk& chunk : chunks) {
+    const std::size_t visible = count > chunk.first ? std::min(count - chunk.first, chunk.filled) : 0;
+    if (visible != chunk.visible && visible > 0) {
+      SetVertexCount(chunk.data, visible);
+      chunk.data->Modified();
+    }
+    chunk.visible = visible;
+  }
+}
+
 void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
   Internal& s = *internal_;
-  // Only this scene's props go: widgets that the viewer put into the renderer stay.
-  for (const auto& prop : s.props) s.renderer->RemoveViewProp(prop);
-  s.props.clear();
-  vtkSmartPointer<vtkRenderer> staging = vtkSmartPointer<vtkRenderer>::New();
-  vtkRenderer* renderer = staging;
+  using L = Internal::LayerId;
 
   // The extent the camera frames: trajectories, objects and rooms (corners kept near them).
   Eigen::Vector2d low(1e18, 1e18), high(-1e18, -1e18);
@@ -317,56 +414,76 @@ void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
   s.has_robot = frame.has_robot;
   s.robot = frame.robot;
 
-  if (layers.grid) {
+  // The grid on whole metres: it changes when the extent passes one.
+  const Eigen::Vector2d grid_low = s.low.array().floor(), grid_high = s.high.array().floor();
+  s.UpdateLayer(L::kGrid, Signature().Add(layers.grid).Add(grid_low).Add(grid_high).value(), [&](vtkRenderer* r) {
+    if (!layers.grid) return;
     std::vector<std::vector<Eigen::Vector3d>> grid;
-    for (double x = std::floor(s.low.x()); x <= s.high.x(); x += 1.0) grid.push_back({{x, s.low.y(), 0}, {x, s.high.y(), 0}});
-    for (double y = std::floor(s.low.y()); y <= s.high.y(); y += 1.0) grid.push_back({{s.low.x(), y, 0}, {s.high.x(), y, 0}});
-    renderer->AddActor(LinesActor(grid, kGrid, 1.0));
-  }
-  if (layers.rooms) AddRooms(renderer, frame.map);
-  if (layers.accumulated && frame.accumulated && frame.accumulated_count > 0) {
-    // A few hundred thousand points: copied only when they changed; a new count alone (stepping
-    // back in time) only rebuilds the vertex cell.
-    if (!s.accumulated_actor || frame.accumulated_version != s.accumulated_version) {
-      s.accumulated_data = PointsData(*frame.accumulated, frame.accumulated_count);
-      s.accumulated_actor = PointsActor(s.accumulated_data, 1.0);
-      s.accumulated_version = frame.accumulated_version;
-      s.accumulated_count = frame.accumulated_count;
-    } else if (frame.accumulated_count != s.accumulated_count) {
-      SetVertexCount(s.accumulated_data, frame.accumulated_count);
-      s.accumulated_data->Modified();
-      s.accumulated_count = frame.accumulated_count;
+    // Just above the opaque room fills.
+    constexpr double z = 0.004;
+    for (double x = grid_low.x(); x <= s.high.x(); x += 1.0) grid.push_back({{x, s.low.y(), z}, {x, s.high.y(), z}});
+    for (double y = grid_low.y(); y <= s.high.y(); y += 1.0) grid.push_back({{s.low.x(), y, z}, {s.high.x(), y, z}});
+    r->AddActor(LinesActor(grid, kGrid, 1.0));
+  });
+  s.UpdateLayer(L::kRooms, Signature().Add(layers.rooms).Add(RoomsSignature(frame.map)).value(), [&](vtkRenderer* r) {
+    if (layers.rooms) AddRooms(r, frame.map);
+  });
+  s.UpdateLayer(L::kObjects, Signature().Add(layers.objects).Add(ObjectsSignature(frame.map, layers.labels)).value(),
+                [&](vtkRenderer* r) {
+                  if (!layers.objects) return;
+                  for (const ObjectSnapshot& object : frame.map.objects) AddObject(r, object, layers.labels);
+                });
+  const bool accumulated = layers.accumulated && frame.accumulated && frame.accumulated_count > 0;
+  if (accumulated) s.ShowAccumulated(frame.accumulated, frame.accumulated_count, frame.accumulated_version);
+  // What changes every frame is rebuilt every frame: it is small.
+  const std::uint64_t every_frame = ++s.shows;
+  s.UpdateLayer(L::kCloud, every_frame, [&](vtkRenderer* r) {
+    if (layers.cloud && !frame.cloud.xyz.empty()) r->AddActor(PointsActor(PointsData(frame.cloud, frame.cloud.xyz.size()), 3.0));
+  });
+  s.UpdateLayer(L::kTrajectories, every_frame, [&](vtkRenderer* r) {
+    if (layers.groundtruth) r->AddActor(LinesActor({Lifted(frame.groundtruth, 0.03)}, kGroundTruth, 2.0));
+    if (layers.odometry) r->AddActor(LinesActor({Lifted(frame.odometry, 0.035)}, kOdometry, 2.0));
+    if (layers.estimate) r->AddActor(LinesActor({Lifted(frame.estimate, 0.04)}, kEstimate, 3.0));
+  });
+  s.UpdateLayer(L::kRobot, every_frame, [&](vtkRenderer* r) {
+    if (layers.robot && frame.has_robot) AddRobot(r, frame);
+  });
+  s.UpdateLayer(L::kHud, every_frame, [&](vtkRenderer* r) {
+    if (layers.hud) r->AddActor2D(ScreenText(HudText(frame.hud), 0.01, 0.86, kText, 14));
+  });
+  s.UpdateLayer(L::kLegend, Signature().Add(layers.legend).Add(s.help).value(), [&](vtkRenderer* r) {
+    if (layers.legend) {
+      const std::pair<const char*, Rgbf> entries[] = {{"-- real wall", kRealWall},    {"-- virtual wall", kVirtualWall},
+                                                      {"-- estimate", kEstimate},     {"-- odometry", kOdometry},
+                                                      {"-- ground truth", kGroundTruth}};
+      double y = 0.02;
+      for (const auto& [text, color] : entries) {
+        r->AddActor2D(ScreenText(text, 0.01, y, color, 13));
+        y += 0.035;
+      }
     }
-    renderer->AddActor(s.accumulated_actor);
-  }
-  if (layers.cloud && !frame.cloud.xyz.empty()) {
-    renderer->AddActor(PointsActor(PointsData(frame.cloud, frame.cloud.xyz.size()), 3.0));
-  }
-  if (layers.groundtruth) renderer->AddActor(LinesActor({Lifted(frame.groundtruth, 0.03)}, kGroundTruth, 2.0));
-  if (layers.odometry) renderer->AddActor(LinesActor({Lifted(frame.odometry, 0.035)}, kOdometry, 2.0));
-  if (layers.estimate) renderer->AddActor(LinesActor({Lifted(frame.estimate, 0.04)}, kEstimate, 3.0));
-  if (layers.objects) {
-    for (const ObjectSnapshot& object : frame.map.objects) AddObject(renderer, object, layers.labels);
-  }
-  if (layers.robot && frame.has_robot) AddRobot(renderer, frame);
-  if (layers.hud) renderer->AddActor2D(ScreenText(HudText(frame.hud), 0.01, 0.86, kText, 14));
-  if (layers.legend) {
-    const std::pair<const char*, Rgbf> entries[] = {{"-- real wall", kRealWall},    {"-- virtual wall", kVirtualWall},
-                                                    {"-- estimate", kEstimate},     {"-- odometry", kOdometry},
-                                                    {"-- ground truth", kGroundTruth}};
-    double y = 0.02;
-    for (const auto& [text, color] : entries) {
-      renderer->AddActor2D(ScreenText(text, 0.01, y, color, 13));
-      y += 0.035;
+    if (!s.help.empty()) r->AddActor2D(ScreenText(s.help, 0.5, 0.5, kText, 14, true));
+  });
+
+  // Into the renderer in a fixed order (the translucent fills blend in the order drawn); only
+  // this scene's props go: widgets that the viewer put into the renderer stay.
+  std::vector<vtkSmartPointer<vtkProp>> wanted;
+  const auto append = [&](L id) {
+    for (const auto& prop : s.layers[id].props) wanted.push_back(prop);
+  };
+  append(L::kGrid);
+  append(L::kRooms);
+  if (accumulated) {
+    for (const Internal::Chunk& chunk : s.chunks) {
+      if (chunk.visible > 0) wanted.emplace_back(chunk.actor);
     }
   }
-  if (!s.help.empty()) renderer->AddActor2D(ScreenText(s.help, 0.5, 0.5, kText, 14, true));
-  // Move what was built into the real renderer, remembering it for the next Show().
-  vtkPropCollection* built = staging->GetViewProps();
-  built->InitTraversal();
-  while (vtkProp* prop = built->GetNextProp()) s.props.emplace_back(prop);
-  staging->RemoveAllViewProps();
-  for (const auto& prop : s.props) s.renderer->AddViewProp(prop);
+  for (const L id : {L::kCloud, L::kTrajectories, L::kObjects, L::kRobot, L::kHud, L::kLegend}) append(id);
+  if (wanted != s.props) {
+    for (const auto& prop : s.props) s.renderer->RemoveViewProp(prop);
+    for (const auto& prop : wanted) s.renderer->AddViewProp(prop);
+    s.props = std::move(wanted);
+  }
   s.Frame();
 }
 

@@ -2,16 +2,21 @@ find_package(GTest REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgcodecs)
 include(GoogleTest)
 
-# roomslam_add_test(NAME LABEL <label> SOURCES <files...> LIBS <targets...>)
+# roomslam_add_test(NAME LABEL <label> [COST <n>] SOURCES <files...> LIBS <targets...>)
+# COST: CTest starts the costliest tests first, so that on a fresh clone (no timings recorded
+# yet) the long accuracy tests do not start last and leave a core idle at the end.
 function(roomslam_add_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;COST" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_COST)
+    set(ARG_COST 0)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main roomslam_warnings)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     ROOMSLAM_BINARY="$<TARGET_FILE:roomslam>"
     ROOMSLAM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} COST ${ARG_COST} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 roomslam_add_test(core_common_test LABEL core
@@ -37,10 +42,10 @@ roomslam_add_test(core_frontend_test LABEL core
   SOURCES core/frontend/floor_calibration_test.cc core/frontend/front_end_test.cc core/frontend/yolo_detector_test.cc
   LIBS roomslam::core pcl_common)
 target_include_directories(core_frontend_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
-roomslam_add_test(slam_accuracy_test LABEL integration
+roomslam_add_test(slam_accuracy_test LABEL integration COST 100
   SOURCES integration/slam_accuracy_test.cc
   LIBS roomslam::core)
-roomslam_add_test(profile_accuracy_test LABEL integration
+roomslam_add_test(profile_accuracy_test LABEL integration COST 100
   SOURCES integration/profile_accuracy_test.cc
   LIBS roomslam::core)
 roomslam_add_test(core_sim_test LABEL core
@@ -88,6 +93,11 @@ set_tests_properties(layering_reports_upward_includes PROPERTIES
 find_package(benchmark REQUIRED)
 add_executable(roomslam_benchmarks benchmarks/front_end_benchmark.cc)
 target_link_libraries(roomslam_benchmarks PRIVATE roomslam::core benchmark::benchmark roomslam_warnings)
+# The plain-VTK floor for the viewer's redraw rate (scripts/viewer_speed.sh).
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2 InteractionStyle)
+add_executable(vtk_points_floor benchmarks/vtk_points_floor.cc)
+target_link_libraries(vtk_points_floor PRIVATE ${VTK_LIBRARIES} roomslam_warnings)
+vtk_module_autoinit(TARGETS vtk_points_floor MODULES ${VTK_LIBRARIES})
 
 roomslam_add_test(ui_test LABEL ui
   SOURCES ui/viewer_test.cc

@@ -69,6 +69,8 @@ class Viewer {
     interactor_->SetInteractorStyle(style);
     interactor_->Initialize();
     MakeSlider();
+    while (session_.cursor() < options_.start_frame && session_.StepForward()) {
+    }
     scene_.SetView(controller_.state().view);
     Redraw(/*reset_camera=*/true);
 
@@ -81,9 +83,10 @@ class Viewer {
     interactor_->Start();
     std::printf("viewer: %d of %d frames processed", session_.processed(), session_.frames());
     if (playing_renders_ > 1) {
-      std::printf("; while playing, %d renders in %.1f s (%.1f per second), up to %zu points in view",
-                  playing_renders_, playing_seconds_, playing_renders_ / playing_seconds_, most_points_);
+      std::printf("; while playing, %d renders in %.1f s (%.1f per second)", playing_renders_, playing_seconds_,
+                  playing_renders_ / playing_seconds_);
     }
+    std::printf("; up to %zu points in view", most_points_);
     if (rendered_frames_ > 0) {
       std::printf("; per redraw: scene %.1f ms, actors %.1f ms, render %.1f ms", scene_ms_ / rendered_frames_,
                   build_ms_ / rendered_frames_, render_ms_ / rendered_frames_);

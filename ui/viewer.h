@@ -19,6 +19,7 @@ struct ViewerOptions {
   // "wait:S" waits S seconds. The viewer quits after the last one when the list ends with "q".
   std::string keys;
   int width = 1280, height = 800;
+  int start_frame = 0;  // open at this frame, the ones before it processed first
   bool calibrate_floor = false;  // find the camera's height, pitch and roll from the floor first
 };
 

@@ -5,6 +5,7 @@
 #include <vtkActor.h>
 #include <vtkPolyData.h>
 #include <vtkProp.h>
+#include <cstdint>
 #include <memory>
 #include <vector>
 #include <vtkRenderWindow.h>
@@ -25,11 +26,35 @@ struct SceneRenderer::Internal {
   bool has_robot = false;
   Pose2 robot;
   std::string help;
-  std::vector<vtkSmartPointer<vtkProp>> props;  // what the last Show() added
-  vtkSmartPointer<vtkActor> accumulated_actor;
-  vtkSmartPointer<vtkPolyData> accumulated_data;
+  // The scene's props in groups that Show() rebuilds only when what they draw changed (their
+  // signature): the map's layers change at graph poses, the trajectories and the robot every
+  // frame, the accumulated cloud in chunks of which only the newest change.
+  struct Layer {
+    std::vector<vtkSmartPointer<vtkProp>> props;
+    std::uint64_t signature = 0;
+    bool built = false;
+  };
+  enum LayerId { kGrid, kRooms, kObjects, kTrajectories, kCloud, kRobot, kHud, kLegend, kLayerCount };
+  Layer layers[kLayerCount];
+  // Replaces a layer's props by those `build` adds to a staging renderer, unless its signature
+  // is unchanged.
+  template <typename Build>
+  void UpdateLayer(LayerId id, std::uint64_t signature, Build build);
+  // The accumulated cloud: chunks of kChunkPoints points, each its own actor.
+  static constexpr std::size_t kChunkPoints = 65536;
+  struct Chunk {
+    vtkSmartPointer<vtkPolyData> data;
+    vtkSmartPointer<vtkActor> actor;
+    std::size_t first = 0, filled = 0;  // the cloud's points [first, first + filled) are in it
+    std::size_t visible = 0;            // of which the first `visible` are drawn
+  };
+  std::vector<Chunk> chunks;
+  std::vector<vtkSmartPointer<vtkProp>> props;  // what the last Show() put into the renderer
+  std::uint64_t shows = 0;                       // Show() calls: the signature of what changes each frame
+  const CloudPoints* accumulated_source = nullptr;
   std::uint64_t accumulated_version = 0;
-  std::size_t accumulated_count = 0;
+  void ShowAccumulated(const CloudPoints* cloud, std::size_t count, std::uint64_t version);
+  void HideAccumulated();
   // The video being written (OpenVideo), into a temporary file until CloseVideo().
   struct Video;
   std::unique_ptr<Video> video;
