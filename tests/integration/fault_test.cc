@@ -104,8 +104,10 @@ TempDir* Faults::shared_ = nullptr;
 
 TEST_F(Faults, TheFirstSigintWritesThePartialMapAndExits130) {
   WritePrevious();
-  Process run({"run", Seq().string(), "-o", out_.string()}, log_);
-  ASSERT_TRUE(WaitFor(Staging(run)));
+  // The snapshot of frame 5 says that frames were processed (a signal before the first frame
+  // gives a partial set of none, which is right but not what this test is after).
+  Process run({"run", Seq().string(), "-o", out_.string(), "--snapshot-every", "5"}, log_);
+  ASSERT_TRUE(WaitFor(Staging(run) / "snapshots" / "frame_000005.png"));
   run.Signal(SIGINT);
   EXPECT_EQ(run.Wait(), 130);
   const std::string log = ReadText(log_);
@@ -114,7 +116,7 @@ TEST_F(Faults, TheFirstSigintWritesThePartialMapAndExits130) {
   const MapSnapshot map = ReadMapJson(out_ / "map.json");  // a valid map, marked partial
   EXPECT_TRUE(map.partial);
   const auto trajectory = ReadTumTrajectory(out_ / "trajectory.txt");
-  EXPECT_GT(trajectory.size(), 0u);
+  EXPECT_GE(trajectory.size(), 6u);
   EXPECT_LT(trajectory.size(), 7000u);
   // The partial set replaced the previous one whole.
   EXPECT_NE(ReadText(out_ / "stats.csv"), "previous stats");
