@@ -341,17 +341,63 @@ std::uint64_t ObjectsSignature(const MapSnapshot& map, bool labels) {
 
 }  // namespace
 
+namespace {
+
+// Gives the actor `into` what `from` draws (its data and look), so that the props in the
+// renderer, and what the graphics card holds for them, stay; false when they are not alike.
+bool Recycle(vtkProp* into, vtkProp* from) {
+  auto* old_actor = vtkActor::SafeDownCast(into);
+  auto* new_actor = vtkActor::SafeDownCast(from);
+  if (old_actor && new_actor) {
+    auto* old_mapper = vtkPolyDataMapper::SafeDownCast(old_actor->GetMapper());
+    auto* new_mapper = vtkPolyDataMapper::SafeDownCast(new_actor->GetMapper());
+    if (!old_mapper || !new_mapper) return false;
+    old_mapper->SetInputData(new_mapper->GetInput());
+    old_actor->GetProperty()->DeepCopy(new_actor->GetProperty());
+    return true;
+  }
+  auto* old_label = vtkBillboardTextActor3D::SafeDownCast(into);
+  auto* new_label = vtkBillboardTextActor3D::SafeDownCast(from);
+  if (old_label && new_label) {
+    if (std::string(old_label->GetInput()) != new_label->GetInput()) old_label->SetInput(new_label->GetInput());
+    old_label->SetPosition(new_label->GetPosition());
+    old_label->GetTextProperty()->ShallowCopy(new_label->GetTextProperty());
+    return true;
+  }
+  auto* old_text = vtkTextActor::SafeDownCast(into);
+  auto* new_text = vtkTextActor::SafeDownCast(from);
+  if (old_text && new_text) {
+    old_text->SetInput(new_text->GetInput());
+    old_text->GetTextProperty()->ShallowCopy(new_text->GetTextProperty());
+    old_text->GetPositionCoordinate()->SetValue(new_text->GetPositionCoordinate()->GetValue());
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 template <typename Build>
 void SceneRenderer::Internal::UpdateLayer(LayerId id, std::uint64_t signature, Build build) {
   Layer& layer = layers[id];
   if (layer.built && layer.signature == signature) return;
   vtkSmartPointer<vtkRenderer> staging = vtkSmartPointer<vtkRenderer>::New();
   build(staging.GetPointer());
-  layer.props.clear();
+  std::vector<vtkSmartPointer<vtkProp>> fresh;
   vtkPropCollection* built = staging->GetViewProps();
   built->InitTraversal();
-  while (vtkProp* prop = built->GetNextProp()) layer.props.emplace_back(prop);
+  while (vtkProp* prop = built->GetNextProp()) fresh.emplace_back(prop);
   staging->RemoveAllViewProps();
+  // Props alike one for one (a frame's trajectories, robot and HUD after the last frame's)
+  // keep their actors.
+  bool alike = fresh.size() == layer.props.size();
+  for (std::size_t i = 0; alike && i < fresh.size(); ++i) {
+    alike = std::string(fresh[i]->GetClassName()) == layer.props[i]->GetClassName();
+  }
+  if (alike) {
+    for (std::size_t i = 0; i < fresh.size() && alike; ++i) alike = Recycle(layer.props[i], fresh[i]);
+  }
+  if (!alike) layer.props = std::move(fresh);
   layer.signature = signature;
   layer.built = true;
 }

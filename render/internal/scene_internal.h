@@ -41,7 +41,7 @@ struct SceneRenderer::Internal {
   template <typename Build>
   void UpdateLayer(LayerId id, std::uint64_t signature, Build build);
   // The accumulated cloud: chunks of kChunkPoints points, each its own actor.
-  static constexpr std::size_t kChunkPoints = 65536;
+  static constexpr std::size_t kChunkPoints = 16384;
   struct Chunk {
     vtkSmartPointer<vtkPolyData> data;
     vtkSmartPointer<vtkActor> actor;
