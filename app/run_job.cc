@@ -147,8 +147,7 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
     observer = [&, scenes = std::move(observer)](const FrameRecord& record, const FrameInput& input,
                                                  const Estimator& current) {
       if (scenes) scenes(record, input, current);
-      history->Add({record.frame, record.timestamp, record.pose, record.room, record.nodes, record.edges,
-                    record.frontend_ms, record.backend_ms, std::make_shared<const MapSnapshot>(current.Snapshot())});
+      history->Add({record, std::make_shared<const MapSnapshot>(current.Snapshot())});
     };
   }
   RunResult result = RunEstimator(sequence, estimator.get(), observer);

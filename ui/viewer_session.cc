@@ -49,7 +49,7 @@ void ViewerSession::LoadReplay(const std::filesystem::path& run) {
     // Without a history, the final map at every frame, the poses of trajectory.txt.
     for (std::size_t i = 0; i < replay_trajectory_.size(); ++i) {
       const SequenceFrame& frame = sequence_.frames()[i];
-      replay_.push_back({frame.index, frame.timestamp, replay_trajectory_[i], -1, 0, 0, 0.0, 0.0, map});
+      replay_.push_back({{frame.index, frame.timestamp, replay_trajectory_[i], -1, 0, 0, 0.0, 0.0}, map});
     }
   }
   const std::string history = (run / "history.jsonl").string();
@@ -57,8 +57,8 @@ void ViewerSession::LoadReplay(const std::filesystem::path& run) {
     throw InputError(history, 0, "has more frames than " + (run / "trajectory.txt").string() + " has poses");
   }
   for (std::size_t i = 0; i < replay_.size(); ++i) {
-    if (replay_[i].frame != static_cast<int>(i) ||
-        std::fabs(replay_[i].timestamp - sequence_.frames()[i].timestamp) > 1e-5) {
+    if (replay_[i].record.frame != static_cast<int>(i) ||
+        std::fabs(replay_[i].record.timestamp - sequence_.frames()[i].timestamp) > 1e-5) {
       throw InputError(history, static_cast<int>(i) + 1, "is not the sequence's frame " + std::to_string(i) +
                                                              ": was the run made from another sequence?");
     }
@@ -84,8 +84,8 @@ bool ViewerSession::StepForward() {
     // Replaying: the run's record of the frame, placed where its final trajectory puts it.
     const HistoryFrame& recorded = replay_[frame.index];
     entry.map = *recorded.map;
-    entry.record = {recorded.frame, recorded.timestamp, replay_trajectory_[frame.index], recorded.room,
-                    recorded.nodes, recorded.edges, recorded.frontend_ms, recorded.backend_ms};
+    entry.record = recorded.record;
+    entry.record.pose = replay_trajectory_[frame.index];
   }
   newest_cloud_ = DepthToCloud(depth, color, sequence_.sensor(), kCloudStep);
   if (frame.index % kAccumulateEvery == 0) accumulator_.Add(Transformed(newest_cloud_, entry.record.pose));

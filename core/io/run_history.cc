@@ -17,14 +17,15 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& path) : path_(path), o
 }
 
 void HistoryWriter::Add(HistoryFrame frame) {
-  Json line = {{"frame", frame.frame},
-               {"timestamp", frame.timestamp},
-               {"pose", {frame.pose.x(), frame.pose.y(), frame.pose.theta()}},
-               {"room", frame.room},
-               {"nodes", frame.nodes},
-               {"edges", frame.edges},
-               {"frontend_ms", frame.frontend_ms},
-               {"backend_ms", frame.backend_ms}};
+  const FrameRecord& r = frame.record;
+  Json line = {{"frame", r.frame},
+               {"timestamp", r.timestamp},
+               {"pose", {r.pose.x(), r.pose.y(), r.pose.theta()}},
+               {"room", r.room},
+               {"nodes", r.nodes},
+               {"edges", r.edges},
+               {"frontend_ms", r.frontend_ms},
+               {"backend_ms", r.backend_ms}};
   if (frame.map) {
     Json map = MapToJsonValue(*frame.map);
     std::string text = map.dump();
@@ -53,20 +54,21 @@ std::vector<HistoryFrame> ReadRunHistory(const std::filesystem::path& path) {
     const JsonNode line = JsonNode::Parse(text, label);
     if (!line.IsObject()) line.Fail("expected a JSON object");
     HistoryFrame frame;
-    frame.frame = line["frame"].Integer();
-    frame.timestamp = line["timestamp"].NumberIn(-kMaxTimestampS, kMaxTimestampS);
+    FrameRecord& r = frame.record;
+    r.frame = line["frame"].Integer();
+    r.timestamp = line["timestamp"].NumberIn(-kMaxTimestampS, kMaxTimestampS);
     const JsonNode pose = line["pose"];
     if (pose.size() != 3) pose.Fail("a pose is [x, y, theta]");
-    frame.pose = Pose2(pose.at(0).NumberIn(-kMaxPositionM, kMaxPositionM),
-                       pose.at(1).NumberIn(-kMaxPositionM, kMaxPositionM), pose.at(2).NumberIn(-1000.0, 1000.0));
-    frame.room = line["room"].Integer();
-    frame.nodes = line["nodes"].Integer();
-    frame.edges = line["edges"].Integer();
-    frame.frontend_ms = line["frontend_ms"].NonNegativeNumber();
-    frame.backend_ms = line["backend_ms"].NonNegativeNumber();
-    if (!frames.empty() && frame.frame <= frames.back().frame) {
-      throw InputError(path.string(), number, "frame " + std::to_string(frame.frame) + " does not follow frame " +
-                                                  std::to_string(frames.back().frame));
+    r.pose = Pose2(pose.at(0).NumberIn(-kMaxPositionM, kMaxPositionM), pose.at(1).NumberIn(-kMaxPositionM, kMaxPositionM),
+                   pose.at(2).NumberIn(-1000.0, 1000.0));
+    r.room = line["room"].Integer();
+    r.nodes = line["nodes"].Integer();
+    r.edges = line["edges"].Integer();
+    r.frontend_ms = line["frontend_ms"].NonNegativeNumber();
+    r.backend_ms = line["backend_ms"].NonNegativeNumber();
+    if (!frames.empty() && r.frame <= frames.back().record.frame) {
+      throw InputError(path.string(), number, "frame " + std::to_string(r.frame) + " does not follow frame " +
+                                                  std::to_string(frames.back().record.frame));
     }
     if (const auto map = line.Find("map")) {
       frame.map = std::make_shared<const MapSnapshot>(MapFromJsonNode(*map));

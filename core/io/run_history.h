@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/common/pose2.h"
+#include "core/types/frame_record.h"
 #include "core/types/map_snapshot.h"
 
 namespace roomslam {
@@ -15,12 +15,7 @@ namespace roomslam {
 // stats.csv says of the frame, the pose known online, and the map after the frame when it
 // changed since the line before (the first line always has one).
 struct HistoryFrame {
-  int frame = 0;
-  double timestamp = 0.0;
-  Pose2 pose;
-  int room = -1;
-  int nodes = 0, edges = 0;
-  double frontend_ms = 0.0, backend_ms = 0.0;
+  FrameRecord record;
   // Shared between the lines that have the same map.
   std::shared_ptr<const MapSnapshot> map;
 };

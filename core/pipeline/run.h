@@ -8,18 +8,9 @@
 #include "core/io/sequence.h"
 #include "core/io/tum_trajectory.h"
 #include "core/slam/estimator.h"
+#include "core/types/frame_record.h"
 
 namespace roomslam {
-
-// One row of stats.csv.
-struct FrameRecord {
-  int frame = 0;
-  double timestamp = 0.0;
-  Pose2 pose;
-  int room = -1;
-  int nodes = 0, edges = 0;
-  double frontend_ms = 0.0, backend_ms = 0.0;
-};
 
 FrameRecord MakeFrameRecord(const SequenceFrame& frame, const StepResult& step);
 

@@ -135,7 +135,7 @@ TEST_F(ViewerTest, ReplaysAFinishedRunFromItsHistory) {
     }
     const SceneFrame scene = session.Scene();
     ASSERT_EQ(scene.hud.frame, i);
-    EXPECT_EQ(scene.hud.nodes, history[i].nodes);
+    EXPECT_EQ(scene.hud.nodes, history[i].record.nodes);
     ASSERT_EQ(scene.map.objects.size(), history[i].map->objects.size()) << i;
     ASSERT_EQ(scene.map.rooms.size(), history[i].map->rooms.size()) << i;
     for (std::size_t k = 0; k < scene.map.objects.size(); ++k) {

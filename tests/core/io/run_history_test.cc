@@ -19,7 +19,7 @@ TEST(RunHistory, KeepsTheMapOnlyWhereItChangedAndReadsItBackForEveryFrame) {
   HistoryWriter writer(dir / "history.jsonl");
   const int objects[] = {1, 1, 2, 2, 2, 3};
   for (int i = 0; i < 6; ++i) {
-    writer.Add({i, 10.0 + 0.1 * i, Pose2(0.5 * i, 0.0, 0.1), 0, 3 + i, 2 * i, 0.5, 0.25, MapWithObjects(objects[i])});
+    writer.Add({{i, 10.0 + 0.1 * i, Pose2(0.5 * i, 0.0, 0.1), 0, 3 + i, 2 * i, 0.5, 0.25}, MapWithObjects(objects[i])});
   }
   writer.Close();
   const std::string text = testing::ReadText(dir / "history.jsonl");
@@ -29,10 +29,10 @@ TEST(RunHistory, KeepsTheMapOnlyWhereItChangedAndReadsItBackForEveryFrame) {
   const std::vector<HistoryFrame> frames = ReadRunHistory(dir / "history.jsonl");
   ASSERT_EQ(frames.size(), 6u);
   for (int i = 0; i < 6; ++i) {
-    EXPECT_EQ(frames[i].frame, i);
-    EXPECT_DOUBLE_EQ(frames[i].timestamp, 10.0 + 0.1 * i);
-    EXPECT_DOUBLE_EQ(frames[i].pose.x(), 0.5 * i);
-    EXPECT_EQ(frames[i].nodes, 3 + i);
+    EXPECT_EQ(frames[i].record.frame, i);
+    EXPECT_DOUBLE_EQ(frames[i].record.timestamp, 10.0 + 0.1 * i);
+    EXPECT_DOUBLE_EQ(frames[i].record.pose.x(), 0.5 * i);
+    EXPECT_EQ(frames[i].record.nodes, 3 + i);
     ASSERT_TRUE(frames[i].map);
     EXPECT_EQ(static_cast<int>(frames[i].map->objects.size()), objects[i]) << i;
   }
