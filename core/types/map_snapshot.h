@@ -7,13 +7,13 @@
 
 namespace roomslam {
 
+// A stretch of a wall's line, from one end point to the other (world frame).
+using WallPiece = std::array<Eigen::Vector2d, 2>;
+
 // An immutable picture of the map after a step (paper, Section III-A), the only thing the
 // renderer and the writers read. Walls are infinite lines x cos(theta) + y sin(theta) = rho in
 // the world frame; a room's corner k is the intersection of its walls k and k+1 (mod 4), so wall
 // k runs from corner k-1 to corner k.
-// A stretch of a wall's line, from one end point to the other (world frame).
-using WallPiece = std::array<Eigen::Vector2d, 2>;
-
 struct WallSnapshot {
   int id = -1;
   double rho = 0.0, theta = 0.0;
