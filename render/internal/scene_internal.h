@@ -37,7 +37,8 @@ struct SceneRenderer::Internal {
   enum LayerId { kGrid, kRooms, kObjects, kTrajectories, kCloud, kRobot, kHud, kLegend, kLayerCount };
   Layer layers[kLayerCount];
   // Replaces a layer's props by those `build` adds to a staging renderer, unless its signature
-  // is unchanged.
+  // is unchanged; where the new props are alike the old one for one, the old actors are kept and
+  // given the new data (Recycle in scene.cc), so the renderer's props stay as they were.
   template <typename Build>
   void UpdateLayer(LayerId id, std::uint64_t signature, Build build);
   // The accumulated cloud: chunks of kChunkPoints points, each its own actor.
@@ -54,7 +55,6 @@ struct SceneRenderer::Internal {
   const CloudPoints* accumulated_source = nullptr;
   std::uint64_t accumulated_version = 0;
   void ShowAccumulated(const CloudPoints* cloud, std::size_t count, std::uint64_t version);
-  void HideAccumulated();
   // The video being written (OpenVideo), into a temporary file until CloseVideo().
   struct Video;
   std::unique_ptr<Video> video;
