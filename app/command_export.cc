@@ -1,4 +1,3 @@
-#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -7,7 +6,6 @@
 #include "core/common/error.h"
 #include "core/io/map_json.h"
 #include "core/io/sequence.h"
-#include "core/io/tum_trajectory.h"
 #include "core/pipeline/map_cloud.h"
 #include "core/pipeline/run.h"
 
