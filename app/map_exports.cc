@@ -18,15 +18,9 @@ std::vector<fs::path> MapExports::Files() const {
 }
 
 void MapExports::Check() const {
-  if (!cloud.empty() && cloud.extension() != ".ply" && cloud.extension() != ".pcd") {
-    throw InputError("--cloud", 0, "'" + cloud.string() + "': the cloud is written as .ply or .pcd");
-  }
-  if (!grid.empty() && grid.extension() != ".yaml" && grid.extension() != ".yml") {
-    throw InputError("--grid", 0, "'" + grid.string() + "': names the map_server YAML file (FILE.yaml)");
-  }
-  if (!(grid_resolution >= 0.005 && grid_resolution <= 10.0)) {
-    throw InputError("--grid-resolution", 0, "must be between 0.005 and 10 m");
-  }
+  if (!cloud.empty()) CheckPointCloudPath(cloud, "--cloud");
+  if (!grid.empty()) CheckOccupancyGridPath(grid);
+  CheckGridResolution(grid_resolution);
   if (cloud_options.frame_step < 1) throw InputError("--cloud-every", 0, "must be >= 1");
 }
 

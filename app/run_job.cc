@@ -89,9 +89,7 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   if (job.snapshot_every < 0) throw InputError("--snapshot-every", 0, "must be >= 0");
   if (job.video_every < 1) throw InputError("--video-every", 0, "must be >= 1");
   if (job.video_fps < 1 || job.video_fps > 120) throw InputError("--video-fps", 0, "must be between 1 and 120");
-  if (!job.video.empty() && job.video.extension() != ".ogv") {
-    throw InputError("--video", 0, "'" + job.video.string() + "': the video is written as Ogg Theora, FILE.ogv");
-  }
+  if (!job.video.empty()) CheckVideoPath(job.video);
   job.exports.Check();
   StagingFolder::CheckReplaceable(job.output, Replaceable(job));  // before any work
   Sequence sequence = Sequence::Open(job.sequence, job.sequence_options);

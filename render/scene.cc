@@ -586,8 +586,12 @@ void SceneRenderer::WritePng(const std::filesystem::path& path, int width, int h
   render_internal::WriteWindowPng(s.offscreen, path);
 }
 
-void SceneRenderer::OpenVideo(const std::filesystem::path& path, int width, int height, int frames_per_second) {
+void CheckVideoPath(const std::filesystem::path& path) {
   if (path.extension() != ".ogv") throw InputError("--video", 0, "'" + path.string() + "': the video is written as Ogg Theora, FILE.ogv");
+}
+
+void SceneRenderer::OpenVideo(const std::filesystem::path& path, int width, int height, int frames_per_second) {
+  CheckVideoPath(path);
   // Theora codes frames in 16 x 16 blocks.
   if (width < 16 || height < 16 || width % 16 != 0 || height % 16 != 0) {
     throw InputError("--video", 0, "the video's width and height must be multiples of 16");

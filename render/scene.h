@@ -58,6 +58,10 @@ struct SceneLayers {
 
 enum class SceneView { kTopDown, kPerspective };
 
+// What SceneRenderer::OpenVideo checks of its file name (Ogg Theora, FILE.ogv), for a caller to
+// check before any work: throws the InputError it would.
+void CheckVideoPath(const std::filesystem::path& path);
+
 // The scene in VTK actors. No VTK header is included here: a window and a widget are only
 // named, for the interactive viewer to hand them over.
 class SceneRenderer {

@@ -24,6 +24,20 @@ double SignedArea(const std::array<Eigen::Vector2d, 4>& polygon) {
   return 0.5 * twice;
 }
 
+// What stands of a room's wall k: its seen pieces, or (a virtual wall, or a real one with none
+// kept) the side it closes.
+std::vector<WallPiece> SeenOrSide(const RoomSnapshot& room, int k) {
+  const WallSnapshot& wall = room.walls[k];
+  if (wall.real && !wall.seen.empty()) return wall.seen;
+  return {{room.polygon[(k + 3) % 4], room.polygon[k]}};
+}
+
+// What stands of a free wall: its seen pieces, or the whole stretch seen.
+std::vector<WallPiece> SeenOrWhole(const FreeWallSnapshot& wall) {
+  if (!wall.seen.empty()) return wall.seen;
+  return {{wall.from, wall.to}};
+}
+
 // One wall of the map: where it was seen, or the side it closes.
 struct WallFeature {
   const WallSnapshot* wall = nullptr;
@@ -45,9 +59,7 @@ std::vector<WallFeature> CollectWalls(const MapSnapshot& map) {
       // A wall real in one room and virtual in the other is described by the real one.
       if (!feature.wall || (wall.real && !feature.wall->real)) {
         feature.wall = &wall;
-        feature.lines = wall.real && !wall.seen.empty()
-                            ? wall.seen
-                            : std::vector<WallPiece>{{room.polygon[(k + 3) % 4], room.polygon[k]}};
+        feature.lines = SeenOrSide(room, k);
       }
       if (std::find(feature.rooms.begin(), feature.rooms.end(), room.id) == feature.rooms.end()) {
         feature.rooms.push_back(room.id);
@@ -93,21 +105,14 @@ std::vector<WallPiece> OccupiedSegments(const MapSnapshot& map) {
   std::vector<WallPiece> segments;
   for (const RoomSnapshot& room : map.rooms) {
     for (int k = 0; k < 4; ++k) {
-      const WallSnapshot& wall = room.walls[k];
-      if (!wall.real) continue;
-      if (wall.seen.empty()) {
-        segments.push_back({room.polygon[(k + 3) % 4], room.polygon[k]});
-      } else {
-        segments.insert(segments.end(), wall.seen.begin(), wall.seen.end());
-      }
+      if (!room.walls[k].real) continue;
+      const std::vector<WallPiece> pieces = SeenOrSide(room, k);
+      segments.insert(segments.end(), pieces.begin(), pieces.end());
     }
   }
   for (const FreeWallSnapshot& wall : map.free_walls) {
-    if (wall.seen.empty()) {
-      segments.push_back({wall.from, wall.to});
-    } else {
-      segments.insert(segments.end(), wall.seen.begin(), wall.seen.end());
-    }
+    const std::vector<WallPiece> pieces = SeenOrWhole(wall);
+    segments.insert(segments.end(), pieces.begin(), pieces.end());
   }
   return segments;
 }
@@ -178,7 +183,7 @@ std::string MapToGeoJson(const MapSnapshot& map) {
                                                     {"rooms", w.rooms}}));
   }
   for (const FreeWallSnapshot& w : map.free_walls) {
-    features.push_back(Feature(MultiLine(w.seen.empty() ? std::vector<WallPiece>{{w.from, w.to}} : w.seen),
+    features.push_back(Feature(MultiLine(SeenOrWhole(w)),
                                {{"kind", "wall"},
                                 {"id", w.id},
                                 {"real", true},
@@ -214,10 +219,27 @@ Eigen::Vector2i OccupancyGrid::CellOf(const Eigen::Vector2d& point) const {
   return {static_cast<int>(std::floor(local.x())), height - 1 - static_cast<int>(std::floor(local.y()))};
 }
 
-OccupancyGrid RasteriseMap(const MapSnapshot& map, double resolution, double margin_m) {
+void CheckPointCloudPath(const std::filesystem::path& path, const std::string& what) {
+  if (path.extension() != ".ply" && path.extension() != ".pcd") {
+    throw InputError(what, 0, "'" + path.string() + "': the cloud is written as .ply or .pcd");
+  }
+}
+
+void CheckOccupancyGridPath(const std::filesystem::path& yaml) {
+  if (yaml.extension() != ".yaml" && yaml.extension() != ".yml") {
+    throw InputError("--grid", 0,
+                     "'" + yaml.string() + "': names the map_server YAML file (FILE.yaml); the PGM is written beside it");
+  }
+}
+
+void CheckGridResolution(double resolution) {
   if (!(resolution >= 0.005 && resolution <= 10.0)) {
     throw InputError("--grid-resolution", 0, "must be between 0.005 and 10 m");
   }
+}
+
+OccupancyGrid RasteriseMap(const MapSnapshot& map, double resolution, double margin_m) {
+  CheckGridResolution(resolution);
   const std::vector<WallPiece> walls = OccupiedSegments(map);
   // The extent: the walls and objects; room corners kept within 5 m of them (a corner of nearly
   // parallel walls may lie far away).
@@ -276,9 +298,7 @@ OccupancyGrid RasteriseMap(const MapSnapshot& map, double resolution, double mar
 }
 
 void WriteOccupancyGrid(const std::filesystem::path& yaml, const OccupancyGrid& grid) {
-  if (yaml.extension() != ".yaml" && yaml.extension() != ".yml") {
-    throw InputError("--grid", 0, "names the map_server YAML file (FILE.yaml); the PGM is written beside it");
-  }
+  CheckOccupancyGridPath(yaml);
   std::filesystem::path pgm = yaml;
   pgm.replace_extension(".pgm");
   std::string image = "P5\n# roomslam occupancy grid\n" + std::to_string(grid.width) + " " +
@@ -296,14 +316,8 @@ void WriteOccupancyGrid(const std::filesystem::path& yaml, const OccupancyGrid& 
 
 void WritePointCloud(const std::filesystem::path& path, const CloudPoints& cloud, const std::string& what) {
   static_assert(std::endian::native == std::endian::little, "PLY and PCD are written little endian");
-  const std::string extension = path.extension().string();
-  if (extension == ".ply") {
-    WriteFileAtomically(path, PlyBytes(cloud));
-  } else if (extension == ".pcd") {
-    WriteFileAtomically(path, PcdBytes(cloud));
-  } else {
-    throw InputError(what, 0, "'" + path.string() + "': the cloud is written as .ply or .pcd");
-  }
+  CheckPointCloudPath(path, what);
+  WriteFileAtomically(path, path.extension() == ".ply" ? PlyBytes(cloud) : PcdBytes(cloud));
 }
 
 }  // namespace roomslam

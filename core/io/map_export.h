@@ -43,6 +43,12 @@ OccupancyGrid RasteriseMap(const MapSnapshot& map, double resolution = 0.05, dou
 // origin [x, y, yaw], negate 0, occupied_thresh 0.65, free_thresh 0.196.
 void WriteOccupancyGrid(const std::filesystem::path& yaml, const OccupancyGrid& grid);
 
+// The checks the writers below make of their arguments, for a caller to make before any work:
+// each throws the InputError the writer would.
+void CheckPointCloudPath(const std::filesystem::path& path, const std::string& what);
+void CheckOccupancyGridPath(const std::filesystem::path& yaml);
+void CheckGridResolution(double resolution);
+
 // A point cloud as PLY (binary little endian, float x y z, uchar red green blue) or PCD (binary,
 // x y z and rgb packed as PCL does), chosen by the extension; another extension is an InputError
 // naming `what` (the flag).
