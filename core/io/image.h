@@ -29,6 +29,10 @@ inline constexpr std::int64_t kMaxImagePixels = std::int64_t{1} << 24;
 // 8-bit.
 DepthImage ReadDepthPng(const std::filesystem::path& path);
 ColorImage ReadColorImage(const std::filesystem::path& path);
+// The same into an image whose buffers are reused: a sequence's frames, read one after another
+// into the same two images, allocate nothing after the first.
+void ReadDepthPng(const std::filesystem::path& path, DepthImage* depth);
+void ReadColorImage(const std::filesystem::path& path, ColorImage* color);
 
 // Writing goes through a temporary file and a rename; failures throw std::runtime_error.
 void WriteDepthPng(const std::filesystem::path& path, const DepthImage& image);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -32,58 +33,81 @@ std::uint32_t BigEndian(const unsigned char* bytes, int count) {
 
 // The width and height a PNG or JPEG header declares, or nothing for another format or a header
 // too short to say.
-std::optional<std::pair<std::uint32_t, std::uint32_t>> DeclaredSize(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  unsigned char head[24] = {};
-  in.read(reinterpret_cast<char*>(head), sizeof(head));
-  if (in.gcount() == sizeof(head) && std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0) {
+std::optional<std::pair<std::uint32_t, std::uint32_t>> DeclaredSize(const std::vector<unsigned char>& file) {
+  const std::size_t n = file.size();
+  const unsigned char* head = file.data();
+  if (n >= 24 && std::memcmp(head, "\x89PNG\r\n\x1a\n", 8) == 0) {
     return std::pair{BigEndian(head + 16, 4), BigEndian(head + 20, 4)};  // IHDR comes first
   }
-  if (in.gcount() < 4 || head[0] != 0xFF || head[1] != 0xD8) return std::nullopt;
+  if (n < 4 || head[0] != 0xFF || head[1] != 0xD8) return std::nullopt;
   // JPEG: walk the marker segments to the first start-of-frame (SOF0 to SOF15 but DHT, JPG, DAC).
-  in.clear();
-  in.seekg(2);
+  std::size_t at = 2;
   for (int segments = 0; segments < 1000; ++segments) {
-    unsigned char marker[4];
-    if (!in.read(reinterpret_cast<char*>(marker), 4) || marker[0] != 0xFF) return std::nullopt;
-    const int type = marker[1];
-    const std::uint32_t length = BigEndian(marker + 2, 2);
+    if (at + 4 > n || head[at] != 0xFF) return std::nullopt;
+    const int type = head[at + 1];
+    const std::uint32_t length = BigEndian(head + at + 2, 2);
     if (type >= 0xC0 && type <= 0xCF && type != 0xC4 && type != 0xC8 && type != 0xCC) {
-      unsigned char frame[5];
-      if (!in.read(reinterpret_cast<char*>(frame), 5)) return std::nullopt;
-      return std::pair{BigEndian(frame + 3, 2), BigEndian(frame + 1, 2)};
+      if (at + 9 > n) return std::nullopt;
+      return std::pair{BigEndian(head + at + 7, 2), BigEndian(head + at + 5, 2)};
     }
     if (length < 2) return std::nullopt;
-    in.seekg(length - 2, std::ios::cur);
+    at += 2 + length;
   }
   return std::nullopt;
 }
 
-cv::Mat Decode(const std::filesystem::path& path) {
+// Larger than any image of kMaxImagePixels pixels needs, PNG's worst case included.
+constexpr std::uintmax_t kMaxImageFileBytes = std::uintmax_t{1} << 28;
+
+// An image file read into memory and checked before decoding: only PNG and JPEG reach a decoder,
+// and only once their header's size is within the limit (OpenCV would otherwise try every format
+// it knows on whatever the file holds, and allocate what a crafted header asks for). The bytes
+// are in a buffer kept per thread, reused from frame to frame.
+struct ImageFile {
+  const std::vector<unsigned char>& bytes;
+  int width, height;
+};
+
+ImageFile ReadImageFile(const std::filesystem::path& path) {
   if (!std::filesystem::is_regular_file(path)) throw InputError(path.string(), 0, "no such file");
-  // Only PNG and JPEG reach a decoder, and only once their header's size is within the limit:
-  // OpenCV would otherwise try every format it knows on whatever the file holds.
-  const auto size = DeclaredSize(path);
-  if (!size) throw InputError(path.string(), 0, "not a PNG or JPEG image (or its header is cut short)");
-  {
-    const auto [width, height] = *size;
-    if (static_cast<std::uint64_t>(width) * height > static_cast<std::uint64_t>(kMaxImagePixels)) {
-      throw InputError(path.string(), 0,
-                       "the image is " + std::to_string(width) + "x" + std::to_string(height) +
-                           " pixels, more than the " + std::to_string(kMaxImagePixels) +
-                           " an input image may have; not decoded");
-    }
+  std::error_code error;
+  const std::uintmax_t length = std::filesystem::file_size(path, error);
+  if (error) throw InputError(path.string(), 0, "cannot read the image file: " + error.message());
+  if (length > kMaxImageFileBytes) {
+    throw InputError(path.string(), 0,
+                     "the file is " + std::to_string(length >> 20) + " MB, more than an image of at most " +
+                         std::to_string(kMaxImagePixels) + " pixels can be; not decoded");
   }
-  cv::Mat image;
+  thread_local std::vector<unsigned char> bytes;
+  bytes.resize(static_cast<std::size_t>(length));
+  std::ifstream in(path, std::ios::binary);
+  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(length))) {
+    throw InputError(path.string(), 0, "cannot read the image file");
+  }
+  const auto size = DeclaredSize(bytes);
+  if (!size) throw InputError(path.string(), 0, "not a PNG or JPEG image (or its header is cut short)");
+  const auto [width, height] = *size;
+  if (static_cast<std::uint64_t>(width) * height > static_cast<std::uint64_t>(kMaxImagePixels)) {
+    throw InputError(path.string(), 0,
+                     "the image is " + std::to_string(width) + "x" + std::to_string(height) +
+                         " pixels, more than the " + std::to_string(kMaxImagePixels) +
+                         " an input image may have; not decoded");
+  }
+  return {bytes, static_cast<int>(width), static_cast<int>(height)};
+}
+
+// Decodes into `*decoded`, whose buffer is reused when it already has the image's size and type
+// (a Mat over the caller's pixels, say).
+void Decode(const std::filesystem::path& path, const ImageFile& file, cv::Mat* decoded) {
   try {
-    image = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    const cv::Mat encoded(1, static_cast<int>(file.bytes.size()), CV_8U, const_cast<unsigned char*>(file.bytes.data()));
+    cv::imdecode(encoded, cv::IMREAD_UNCHANGED, decoded);
   } catch (const cv::Exception& error) {
     throw InputError(path.string(), 0, std::string("cannot decode image: ") + error.what());
   }
-  if (image.empty()) {
+  if (decoded->empty()) {
     throw InputError(path.string(), 0, "cannot decode image (truncated, corrupt or not an image)");
   }
-  return image;
 }
 
 void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
@@ -96,30 +120,46 @@ void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
 
 }  // namespace
 
-DepthImage ReadDepthPng(const std::filesystem::path& path) {
-  const cv::Mat image = Decode(path);
+void ReadDepthPng(const std::filesystem::path& path, DepthImage* depth) {
+  const ImageFile file = ReadImageFile(path);
+  // Over the caller's pixels, sized as the header says: a 16-bit image of that size decodes
+  // straight into them.
+  depth->pixels.resize(static_cast<std::size_t>(file.width) * file.height);
+  const std::uint16_t* const wrapped = depth->pixels.data();
+  cv::Mat image = file.width > 0 && file.height > 0 ? cv::Mat(file.height, file.width, CV_16UC1, depth->pixels.data())
+                                                    : cv::Mat();
+  Decode(path, file, &image);
   if (image.depth() != CV_16U || image.channels() != 1) {
     throw InputError(path.string(), 0,
                      "a depth image must be 16-bit single-channel, this one is " + Describe(image));
   }
-  DepthImage depth;
-  depth.width = image.cols;
-  depth.height = image.rows;
-  depth.pixels.resize(static_cast<std::size_t>(image.total()));
+  depth->width = image.cols;
+  depth->height = image.rows;
+  if (image.ptr<std::uint16_t>() == wrapped) return;  // decoded in place
+  depth->pixels.resize(static_cast<std::size_t>(image.total()));
   for (int v = 0; v < image.rows; ++v) {
     const auto* row = image.ptr<std::uint16_t>(v);
-    std::copy(row, row + image.cols, depth.pixels.begin() + static_cast<std::ptrdiff_t>(v) * image.cols);
+    std::copy(row, row + image.cols, depth->pixels.begin() + static_cast<std::ptrdiff_t>(v) * image.cols);
   }
+}
+
+DepthImage ReadDepthPng(const std::filesystem::path& path) {
+  DepthImage depth;
+  ReadDepthPng(path, &depth);
   return depth;
 }
 
-ColorImage ReadColorImage(const std::filesystem::path& path) {
-  cv::Mat image = Decode(path);
+void ReadColorImage(const std::filesystem::path& path, ColorImage* color) {
+  thread_local cv::Mat image;  // as decoded, BGR: its buffer is reused frame after frame
+  Decode(path, ReadImageFile(path), &image);
   if (image.depth() != CV_8U) {
     throw InputError(path.string(), 0,
                      "a colour image must be 8-bit, this one is " + Describe(image));
   }
-  cv::Mat rgb;
+  color->width = image.cols;
+  color->height = image.rows;
+  color->rgb.resize(image.total() * 3);
+  cv::Mat rgb(image.rows, image.cols, CV_8UC3, color->rgb.data());  // converted straight into it
   switch (image.channels()) {
     case 1: cv::cvtColor(image, rgb, cv::COLOR_GRAY2RGB); break;
     case 3: cv::cvtColor(image, rgb, cv::COLOR_BGR2RGB); break;
@@ -127,10 +167,11 @@ ColorImage ReadColorImage(const std::filesystem::path& path) {
     default:
       throw InputError(path.string(), 0, "unsupported colour image: " + Describe(image));
   }
+}
+
+ColorImage ReadColorImage(const std::filesystem::path& path) {
   ColorImage color;
-  color.width = rgb.cols;
-  color.height = rgb.rows;
-  color.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);
+  ReadColorImage(path, &color);
   return color;
 }
 

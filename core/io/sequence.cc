@@ -252,23 +252,41 @@ void Sequence::SetMounting(const Eigen::Isometry3d& camera_in_base, const std::s
   sensor_.description += "; mounting " + source;
 }
 
-DepthImage Sequence::ReadDepth(const SequenceFrame& frame) const {
-  DepthImage depth = bag_ ? bag_->ReadDepth(frame.index) : ReadDepthPng(frame.depth_path);
-  if (depth.width != sensor_.camera.width || depth.height != sensor_.camera.height) {
+void Sequence::ReadDepth(const SequenceFrame& frame, DepthImage* depth) const {
+  if (bag_) {
+    *depth = bag_->ReadDepth(frame.index);
+  } else {
+    ReadDepthPng(frame.depth_path, depth);
+  }
+  if (depth->width != sensor_.camera.width || depth->height != sensor_.camera.height) {
     throw InputError(bag_ ? folder_.string() + ": the depth image at " + std::to_string(frame.depth_timestamp)
                           : frame.depth_path.string(),
                      0,
-                     "is " + std::to_string(depth.width) + "x" + std::to_string(depth.height) +
+                     "is " + std::to_string(depth->width) + "x" + std::to_string(depth->height) +
                          " but the camera (" + sensor_.description + ") is " +
                          std::to_string(sensor_.camera.width) + "x" +
                          std::to_string(sensor_.camera.height));
   }
+}
+
+void Sequence::ReadColor(const SequenceFrame& frame, ColorImage* color) const {
+  if (bag_) {
+    *color = bag_->ReadColor(frame.index);
+  } else {
+    ReadColorImage(frame.rgb_path, color);
+  }
+}
+
+DepthImage Sequence::ReadDepth(const SequenceFrame& frame) const {
+  DepthImage depth;
+  ReadDepth(frame, &depth);
   return depth;
 }
 
 ColorImage Sequence::ReadColor(const SequenceFrame& frame) const {
-  if (bag_) return bag_->ReadColor(frame.index);
-  return ReadColorImage(frame.rgb_path);
+  ColorImage color;
+  ReadColor(frame, &color);
+  return color;
 }
 
 }  // namespace roomslam

@@ -72,6 +72,9 @@ class Sequence {
   // Reads and checks the frame's images (bit depth, size against the intrinsics).
   DepthImage ReadDepth(const SequenceFrame& frame) const;
   ColorImage ReadColor(const SequenceFrame& frame) const;
+  // The same into images whose buffers are reused from frame to frame.
+  void ReadDepth(const SequenceFrame& frame, DepthImage* depth) const;
+  void ReadColor(const SequenceFrame& frame, ColorImage* color) const;
 
  private:
   // Reads options.groundtruth_file, setting the sensor's groundtruth_frame to what it describes.

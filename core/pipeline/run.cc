@@ -31,8 +31,8 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
     }
     // Every frame's images are decoded and checked, whatever the estimator reads of them, so
     // that a bad image is reported (exit 2) before any output is written.
-    depth = sequence.ReadDepth(frame);
-    color = sequence.ReadColor(frame);
+    sequence.ReadDepth(frame, &depth);
+    sequence.ReadColor(frame, &color);
     const FrameInput input{&frame, &depth, &color};
     const StepResult step = estimator->Step(input);
     const FrameRecord record = MakeFrameRecord(frame, step);
