@@ -16,6 +16,7 @@
 #include "core/sim/simulator.h"
 #include "core/sim/world_generator.h"
 #include "core/slam/room_slam.h"
+#include "tests/integration/accuracy_bounds.h"
 #include "tests/integration/map_sequence.h"
 #include "tests/test_util.h"
 
@@ -31,8 +32,8 @@ void PrintTo(const Scenario& scenario, std::ostream* out) { *out << scenario.nam
 
 std::vector<Scenario> Scenarios() {
   std::vector<Scenario> scenarios;
-  for (const char* name : {"demo", "l_shape", "ring", "suite", "t_junction", "hall", "small_rooms"}) {
-    const std::string asset = std::string("worlds/") + name + ".json";
+  for (const std::string& name : testing::FirstBundledWorlds()) {
+    const std::string asset = "worlds/" + name + ".json";
     scenarios.push_back({name, ParseWorld(std::string(BundledAsset(asset)), asset)});
   }
   GeneratedWorldOptions three;
@@ -139,6 +140,11 @@ TEST_P(SlamAccuracy, MeetsTheAccuracyTargetsAtBothImageSizes) {
   // at 640x480 against 0.0137 m at 320x240.
   EXPECT_LE(full.ate, 1.5 * std::max(small.ate, 0.01))
       << s.name << ": ATE " << small.ate << " m at 320x240, " << full.ate << " m at 640x480";
+  // A bundled world's 320x240 run is the default profile's seed 1 of profile_accuracy_test,
+  // which leaves it to this test: held here to that test's bounds.
+  if (testing::IsFirstBundledWorld(s.name)) {
+    testing::ExpectWithinBounds(small, testing::BoundsFor(s.name, "default"), s.name + " at 320x240, seed 1");
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, SlamAccuracy, ::testing::ValuesIn(Scenarios()),
@@ -146,16 +152,14 @@ INSTANTIATE_TEST_SUITE_P(Worlds, SlamAccuracy, ::testing::ValuesIn(Scenarios()),
 
 // The TUM pioneer's camera, 0.6 m up and 6 degrees down (rolled 2 degrees too, as a mounting
 // may be), behind a placeholder mounting: the floor gives it back, and the maps meet the
-// targets. The level camera's figures beside it, from the same odometry, for the record.
+// targets. The level camera's figures from the same odometry are SlamAccuracy's at 320x240.
 TEST(SlamAccuracyPioneerCamera, CalibratedFromTheFloorItMeetsTheTargets) {
   testing::TempDir dir;
   for (const char* name : {"demo", "suite"}) {
     const std::string asset = std::string("worlds/") + name + ".json";
     const World world = ParseWorld(std::string(BundledAsset(asset)), asset);
     const Outcome pioneer = RunScenario(world, dir / (std::string(name) + "_pioneer"), {}, {}, {0.6, 6.0, 2.0, true});
-    const Outcome level = RunScenario(world, dir / name);
     RecordProperty(std::string(name) + "_ate_pioneer_camera_m", std::to_string(pioneer.ate));
-    RecordProperty(std::string(name) + "_ate_level_camera_m", std::to_string(level.ate));
     RecordProperty(std::string(name) + "_odometry_ate_m", std::to_string(pioneer.odometry_ate));
     ExpectAccuracyTargets(pioneer, std::string(name) + " with the pioneer's camera");
   }
