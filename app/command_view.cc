@@ -24,7 +24,7 @@ Command AddViewCommand(CLI::App& parent) {
   command->add_option("--screenshots", options->screenshots, "folder for the screenshot key's PNGs")
       ->capture_default_str();
   command->add_option("--keys", options->keys,
-                      "keys to press, comma separated, one per tick (wait:S pauses), e.g. "
+                      "keys to press, comma separated, one per tick (wait:S pauses; click:X/Y clicks at fractions of the window from its bottom left), e.g. "
                       "\"space,wait:3,s,q\"");
   command->add_flag("--calibrate-floor", options->calibrate_floor,
                    "find the camera's height, pitch and roll from the floor before mapping (see calibrate)");

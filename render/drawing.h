@@ -3,9 +3,13 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
+
+class vtkRenderWindow;
 
 namespace roomslam {
 
@@ -61,5 +65,32 @@ std::string DrawingToSvg(const Drawing& drawing);
 void WriteDrawingSvg(const std::filesystem::path& path, const Drawing& drawing);
 // Rasterises the drawing with VTK's 2D context, offscreen (EGL, no X display), to a PNG.
 void WriteDrawingPng(const std::filesystem::path& path, const Drawing& drawing);
+
+// A drawing shown in a rectangle of a window (the viewer's floor-plan and plot panes). No VTK
+// header here: the window is only named.
+class DrawingPane {
+ public:
+  DrawingPane();
+  ~DrawingPane();
+  DrawingPane(const DrawingPane&) = delete;
+  DrawingPane& operator=(const DrawingPane&) = delete;
+
+  void AttachTo(vtkRenderWindow* window);
+  // The pane's rectangle in the window, normalised (0 to 1, origin bottom left); an empty one
+  // hides it.
+  void SetViewport(double x0, double y0, double x1, double y1);
+  // Its size in pixels now, for the drawing to be made to.
+  int width() const;
+  int height() const;
+  // Shown from the next render of the window.
+  void Show(Drawing drawing);
+  // The drawing's pixel (origin top left, y down) under a window position (VTK's display
+  // coordinates: pixels, origin bottom left), or nothing outside the pane.
+  std::optional<Eigen::Vector2d> ToDrawing(int display_x, int display_y) const;
+
+ private:
+  struct Internal;
+  std::unique_ptr<Internal> internal_;
+};
 
 }  // namespace roomslam

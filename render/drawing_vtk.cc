@@ -5,6 +5,7 @@
 #include <vtkContextScene.h>
 #include <vtkObjectFactory.h>
 #include <vtkPen.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkTextProperty.h>
 
@@ -152,6 +153,57 @@ void WriteDrawingPng(const std::filesystem::path& path, const Drawing& drawing) 
   renderer->AddActor(actor);
   window->AddRenderer(renderer);
   render_internal::WriteWindowPng(window, path);
+}
+
+struct DrawingPane::Internal {
+  Drawing drawing;
+  vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  vtkSmartPointer<DrawingItem> item = vtkSmartPointer<DrawingItem>::New();
+  vtkSmartPointer<vtkContextActor> actor = vtkSmartPointer<vtkContextActor>::New();
+};
+
+DrawingPane::DrawingPane() : internal_(std::make_unique<Internal>()) {
+  internal_->item->SetDrawing(&internal_->drawing);
+  internal_->actor->GetScene()->AddItem(internal_->item);
+  internal_->renderer->AddActor(internal_->actor);
+  internal_->renderer->InteractiveOff();  // the mouse's camera moves are the 3D view's
+  internal_->renderer->SetBackground(1.0, 1.0, 1.0);
+}
+
+DrawingPane::~DrawingPane() = default;
+
+void DrawingPane::AttachTo(vtkRenderWindow* window) { window->AddRenderer(internal_->renderer); }
+
+void DrawingPane::SetViewport(double x0, double y0, double x1, double y1) {
+  internal_->renderer->SetViewport(x0, y0, x1, y1);
+  internal_->renderer->SetDraw(x1 > x0 && y1 > y0);
+}
+
+int DrawingPane::width() const {
+  const int* size = internal_->renderer->GetSize();
+  return size ? size[0] : 0;
+}
+
+int DrawingPane::height() const {
+  const int* size = internal_->renderer->GetSize();
+  return size ? size[1] : 0;
+}
+
+void DrawingPane::Show(Drawing drawing) {
+  internal_->drawing = std::move(drawing);
+  const Color& b = internal_->drawing.background;
+  internal_->renderer->SetBackground(b.r / 255.0, b.g / 255.0, b.b / 255.0);
+  internal_->item->Modified();
+}
+
+std::optional<Eigen::Vector2d> DrawingPane::ToDrawing(int display_x, int display_y) const {
+  if (!internal_->renderer->GetDraw()) return std::nullopt;
+  const int* origin = internal_->renderer->GetOrigin();
+  const int* size = internal_->renderer->GetSize();
+  const int x = display_x - origin[0], y = display_y - origin[1];
+  if (x < 0 || y < 0 || x >= size[0] || y >= size[1]) return std::nullopt;
+  // The drawing is painted from the pane's bottom left, its height upwards.
+  return Eigen::Vector2d(x, internal_->drawing.height - y);
 }
 
 }  // namespace roomslam

@@ -74,16 +74,27 @@ Layout ComputeLayout(const FloorPlanInput& input, const FloorPlanStyle& style) {
   const double angle = style.square_to_walls ? FloorPlanAngle(input.map) : 0.0;
   const Bounds b = MapBounds(input, angle);
   const Eigen::Vector2d extent = b.max - b.min;
+  Layout layout;
+  layout.frame.angle = angle;
+  if (style.page_width_px > 0 && style.page_height_px > 0) {
+    const double usable_x = std::max(1.0, style.page_width_px - 2.0 * style.margin_px);
+    const double usable_y = std::max(1.0, style.page_height_px - 2.0 * style.margin_px - kHeaderPx - kFooterPx);
+    const double scale = std::min(usable_x / extent.x(), usable_y / extent.y());
+    layout.width = style.page_width_px;
+    layout.height = style.page_height_px;
+    layout.frame.scale = scale;
+    layout.frame.origin = {b.min.x() - (style.margin_px + 0.5 * (usable_x - extent.x() * scale)) / scale,
+                           b.max.y() + (style.margin_px + kHeaderPx + 0.5 * (usable_y - extent.y() * scale)) / scale};
+    return layout;
+  }
   const double usable = style.max_size_px - 2.0 * style.margin_px - kHeaderPx - kFooterPx;
   const double scale = std::min(style.pixels_per_metre, usable / std::max(extent.x(), extent.y()));
-  Layout layout;
   const int map_width = static_cast<int>(std::ceil(extent.x() * scale)) + 2 * style.margin_px;
   layout.width = std::max(kMinWidthPx, map_width);
   layout.height =
       static_cast<int>(std::ceil(extent.y() * scale)) + 2 * style.margin_px + kHeaderPx + kFooterPx;
   const double centring = 0.5 * (layout.width - map_width);
   layout.frame.scale = scale;
-  layout.frame.angle = angle;
   layout.frame.origin = {b.min.x() - (style.margin_px + centring) / scale,
                          b.max.y() + (style.margin_px + kHeaderPx) / scale};
   return layout;
@@ -116,7 +127,7 @@ void AddTrajectory(const std::vector<Eigen::Vector2d>& points, const FloorPlanFr
   d->elements.push_back(Line(std::move(pixels), color, width, dashed));
 }
 
-void AddLegendAndScale(const Layout& layout, Drawing* d) {
+void AddLegendAndScale(const Layout& layout, bool legend, Drawing* d) {
   const double y = layout.height - kFooterPx / 2.0;
   // Scale bar: the round length nearest to 120 px.
   double length = 0.5;
@@ -133,6 +144,7 @@ void AddLegendAndScale(const Layout& layout, Drawing* d) {
   d->elements.push_back(Text(start + Eigen::Vector2d(bar / 2, -9), Metres(length), 12, kText,
                              TextElement::Anchor::kMiddle));
 
+  if (!legend) return;
   // The legend beside the bar, in two rows where the page is too narrow for one.
   struct Item {
     Color color;
@@ -322,7 +334,7 @@ Drawing BuildFloorPlan(const FloorPlanInput& input, const FloorPlanStyle& style)
   if (style.labels) AddRoomLabels(input.map.rooms, f, &d);
   d.elements.push_back(Text({20, 24}, input.title, 17, kText, TextElement::Anchor::kStart, true));
   d.elements.push_back(Text({20, 40}, input.map.method, 11, {110, 110, 110}));
-  AddLegendAndScale(layout, &d);
+  AddLegendAndScale(layout, style.legend, &d);
   return d;
 }
 

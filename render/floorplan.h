@@ -28,6 +28,10 @@ struct FloorPlanStyle {
   // Drawn in the building's frame: the map turned so that its dominant wall direction runs
   // along the page (FloorPlanAngle); false draws the map frame as it is.
   bool square_to_walls = true;
+  // A page of this size (both set): the map scaled to fit it, centred, whatever its extent (the
+  // viewer's plan pane). 0 sizes the page to the map at pixels_per_metre.
+  int page_width_px = 0, page_height_px = 0;
+  bool legend = true;  // false keeps the scale bar only
 };
 
 // The dominant direction of the map's walls, in (-pi/4, pi/4]: the length-weighted mean of the
@@ -40,7 +44,7 @@ double FloorPlanAngle(const MapSnapshot& map);
 // bar and a legend.
 Drawing BuildFloorPlan(const FloorPlanInput& input, const FloorPlanStyle& style = {});
 
-// The pixel position of a world point in a drawing made by BuildFloorPlan (for tests).
+// The pixel position of a world point in a drawing made by BuildFloorPlan, and back.
 struct FloorPlanFrame {
   double scale = 1.0;       // pixels per metre
   double angle = 0.0;       // the map turned by -angle onto the page (FloorPlanAngle)
@@ -52,6 +56,10 @@ struct FloorPlanFrame {
     return {(page.x() - origin.x()) * scale, (origin.y() - page.y()) * scale};
   }
   Eigen::Vector2d ToPixel(const Eigen::Vector2d& world) const { return PageToPixel(ToPage(world)); }
+  // The map point drawn at a pixel: ToPixel's inverse.
+  Eigen::Vector2d ToWorld(const Eigen::Vector2d& pixel) const {
+    return Eigen::Rotation2Dd(angle) * Eigen::Vector2d(origin.x() + pixel.x() / scale, origin.y() - pixel.y() / scale);
+  }
 };
 FloorPlanFrame FloorPlanFrameOf(const FloorPlanInput& input, const FloorPlanStyle& style = {});
 

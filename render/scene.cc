@@ -537,6 +537,22 @@ void SceneRenderer::AttachTo(vtkRenderWindow* window) { window->AddRenderer(inte
 
 void SceneRenderer::AttachWidget(vtkAbstractWidget* widget) { widget->SetCurrentRenderer(internal_->renderer); }
 
+void SceneRenderer::SetViewport(double x0, double y0, double x1, double y1) {
+  internal_->renderer->SetViewport(x0, y0, x1, y1);
+}
+
+void SceneRenderer::CentreOn(const Eigen::Vector2d& at) {
+  vtkCamera* camera = internal_->renderer->GetActiveCamera();
+  double focal[3], position[3];
+  camera->GetFocalPoint(focal);
+  camera->GetPosition(position);
+  // The same turn and distance, the focal point moved onto the floor point (its height kept).
+  const double dx = at.x() - focal[0], dy = at.y() - focal[1];
+  camera->SetFocalPoint(at.x(), at.y(), focal[2]);
+  camera->SetPosition(position[0] + dx, position[1] + dy, position[2]);
+  internal_->renderer->ResetCameraClippingRange();
+}
+
 SceneRenderer::Camera SceneRenderer::SaveCamera() const {
   vtkCamera* active = internal_->renderer->GetActiveCamera();
   Camera camera;

@@ -93,6 +93,11 @@ class SceneRenderer {
   // window's (the frame slider) draws over the scene.
   void AttachTo(vtkRenderWindow* window);
   void AttachWidget(vtkAbstractWidget* widget);
+  // The scene's rectangle in the window, normalised (0 to 1, origin bottom left): all of it
+  // unless set, the left part when the viewer shows its panes beside it.
+  void SetViewport(double x0, double y0, double x1, double y1);
+  // Moves the camera, as it is turned, so that it looks at the floor point `at` (map frame).
+  void CentreOn(const Eigen::Vector2d& at);
 
   // The camera as the user left it: Show() frames the scene anew, the viewer puts it back.
   struct Camera {

@@ -125,21 +125,48 @@ Drawing BuildTrajectoryPlot(const AteResult& estimate, const AteResult* odometry
   return d;
 }
 
+namespace {
+
+// The chart's geometry: the panels' left edge and width, their tops and height, the x range.
+struct ChartGeometry {
+  bool compact;
+  double left, width, top_a, top_b, height, x0, x1;
+};
+
+ChartGeometry ChartGeometryOf(const std::vector<double>& x, const LineChartLayout& layout) {
+  ChartGeometry g;
+  g.compact = layout.height < 500;
+  g.left = g.compact ? 56 : 90;
+  g.width = std::max(40.0, layout.width - g.left - (g.compact ? 16 : 50));
+  const double top = g.compact ? 46 : 80, gap = g.compact ? 62 : 110, bottom = g.compact ? 44 : 90;
+  g.height = std::max(20.0, (layout.height - top - gap - bottom) / 2);
+  g.top_a = top;
+  g.top_b = top + g.height + gap;
+  g.x0 = std::isfinite(layout.x_min) ? layout.x_min : x.empty() ? 0.0 : x.front();
+  g.x1 = std::isfinite(layout.x_max) ? layout.x_max : x.empty() ? 1.0 : x.back();
+  g.x1 = std::max(g.x1, g.x0 + 1e-9);
+  return g;
+}
+
+}  // namespace
+
 Drawing BuildLineChart(const std::string& title, const std::string& x_label, const std::vector<double>& x,
                        const std::vector<ChartSeries>& top, const std::string& top_label,
-                       const std::vector<ChartSeries>& bottom, const std::string& bottom_label) {
+                       const std::vector<ChartSeries>& bottom, const std::string& bottom_label,
+                       const LineChartLayout& layout) {
+  const ChartGeometry g = ChartGeometryOf(x, layout);
   Drawing d;
-  d.width = 1000;
-  d.height = 760;
-  d.elements.push_back(Text({24, 30}, title, 17, kText, TextElement::Anchor::kStart, true));
-  const double xa = x.empty() ? 0.0 : x.front(), xb = x.empty() ? 1.0 : std::max(x.back(), xa + 1e-9);
+  d.width = layout.width;
+  d.height = layout.height;
+  d.elements.push_back(Text({g.compact ? 12.0 : 24.0, g.compact ? 20.0 : 30.0}, title, g.compact ? 13 : 17, kText,
+                            TextElement::Anchor::kStart, true));
   auto panel = [&](const std::vector<ChartSeries>& all, const std::string& label, double top_px) {
     double high = 0.0;
     for (const auto& s : all) {
       for (const double v : s.values) high = std::max(high, v);
     }
     if (high <= 0.0) high = 1.0;
-    const Panel p{90, top_px, 860, 240, xa, xb, 0.0, high * 1.1};
+    const Panel p{g.left, top_px, g.width, g.height, g.x0, g.x1, 0.0, high * 1.1};
     p.Axes(&d, x_label, label);
     std::vector<std::pair<std::string, Color>> entries;
     for (const auto& s : all) {
@@ -148,11 +175,19 @@ Drawing BuildLineChart(const std::string& title, const std::string& x_label, con
       if (pixels.size() >= 2) d.elements.push_back(Line(std::move(pixels), s.color, 1.3));
       entries.push_back({s.name, s.color});
     }
-    Legend(&d, 620, top_px - 8, entries);
+    Legend(&d, g.left + (g.compact ? 0.3 : 530.0 / 860.0) * g.width, top_px - 8, entries);
+    if (std::isfinite(layout.cursor_x) && layout.cursor_x >= g.x0 && layout.cursor_x <= g.x1) {
+      d.elements.push_back(Line({p(layout.cursor_x, 0.0), p(layout.cursor_x, high * 1.1)}, kText, 1.5));
+    }
   };
-  panel(top, top_label, 80);
-  panel(bottom, bottom_label, 430);
+  panel(top, top_label, g.top_a);
+  panel(bottom, bottom_label, g.top_b);
   return d;
+}
+
+double LineChartXAt(const std::vector<double>& x, const LineChartLayout& layout, double pixel_x) {
+  const ChartGeometry g = ChartGeometryOf(x, layout);
+  return std::clamp(g.x0 + (pixel_x - g.left) / g.width * (g.x1 - g.x0), g.x0, g.x1);
 }
 
 }  // namespace roomslam

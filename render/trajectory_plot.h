@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,18 @@ struct ChartSeries {
   std::vector<double> values;
   Color color;
 };
+struct LineChartLayout {
+  int width = 1000, height = 760;  // pixels; below 500 high, smaller type and margins
+  // The x axis's range; NaN: the data's.
+  double x_min = std::numeric_limits<double>::quiet_NaN(), x_max = std::numeric_limits<double>::quiet_NaN();
+  double cursor_x = std::numeric_limits<double>::quiet_NaN();  // a vertical line across both panels
+};
 Drawing BuildLineChart(const std::string& title, const std::string& x_label, const std::vector<double>& x,
                        const std::vector<ChartSeries>& top, const std::string& top_label,
-                       const std::vector<ChartSeries>& bottom, const std::string& bottom_label);
+                       const std::vector<ChartSeries>& bottom, const std::string& bottom_label,
+                       const LineChartLayout& layout = {});
+
+// Where the chart's panels are: the x value drawn at a pixel column, for a click on the chart.
+double LineChartXAt(const std::vector<double>& x, const LineChartLayout& layout, double pixel_x);
 
 }  // namespace roomslam

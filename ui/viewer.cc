@@ -25,6 +25,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/interrupt.h"
 #include "ui/viewer_controller.h"
+#include "ui/viewer_panes.h"
 #include "ui/viewer_session.h"
 
 namespace roomslam {
@@ -38,11 +39,22 @@ class KeyStyle : public vtkInteractorStyleTrackballCamera {
   static KeyStyle* New();
   vtkTypeMacro(KeyStyle, vtkInteractorStyleTrackballCamera)
   std::function<void(const std::string&)> on_key;
+  // A left click at a window position (pixels, origin bottom left): true when it was taken.
+  std::function<bool(int, int)> on_click;
   void OnKeyPress() override {
     if (on_key) on_key(GetInteractor()->GetKeySym());
   }
   void OnChar() override {}
+  void OnLeftButtonDown() override {
+    const int* at = GetInteractor()->GetEventPosition();
+    if (on_click && on_click(at[0], at[1])) return;
+    vtkInteractorStyleTrackballCamera::OnLeftButtonDown();
+  }
 };
+
+// The 3D scene takes the left of the window; the floor plan (top) and the plot (bottom) the
+// rest, when shown.
+constexpr double kSceneRight = 0.62, kPlotTop = 0.42;
 vtkStandardNewMacro(KeyStyle);
 
 // Everything one viewer window holds.
@@ -62,13 +74,17 @@ class Viewer {
     window_->SetWindowName("roomslam view");
     window_->SetMultiSamples(0);
     scene_.AttachTo(window_);
+    plan_.AttachTo(window_);
+    plot_.AttachTo(window_);
     interactor_ = vtkSmartPointer<vtkRenderWindowInteractor>::New();
     interactor_->SetRenderWindow(window_);
     auto style = vtkSmartPointer<KeyStyle>::New();
     style->on_key = [this](const std::string& key) { Apply(controller_.HandleKey(key)); };
+    style->on_click = [this](int x, int y) { return Click(x, y); };
     interactor_->SetInteractorStyle(style);
     interactor_->Initialize();
     MakeSlider();
+    Layout();
     while (session_.cursor() < options_.start_frame && session_.StepForward()) {
     }
     scene_.SetView(controller_.state().view);
@@ -127,13 +143,46 @@ class Viewer {
     slider_->AddObserver(vtkCommand::InteractionEvent, moved);
   }
 
+  // Places the scene, the panes and the slider for whether the panes are shown.
+  void Layout() {
+    const bool panes = controller_.state().panes;
+    const double right = panes ? kSceneRight : 1.0;
+    scene_.SetViewport(0.0, 0.0, right, 1.0);
+    plan_.SetViewport(panes ? kSceneRight : 0.0, panes ? kPlotTop : 0.0, panes ? 1.0 : 0.0, panes ? 1.0 : 0.0);
+    plot_.SetViewport(panes ? kSceneRight : 0.0, 0.0, panes ? 1.0 : 0.0, panes ? kPlotTop : 0.0);
+    slider_rep_->GetPoint1Coordinate()->SetValue(0.3 * right, 0.06);
+    slider_rep_->GetPoint2Coordinate()->SetValue(0.97 * right, 0.06);
+  }
+
+  // A click in the floor plan turns the 3D view to look at that point; one in the plot goes to
+  // the frame under it. Elsewhere it is the camera's.
+  bool Click(int x, int y) {
+    if (const auto pixel = plan_.ToDrawing(x, y)) {
+      const Eigen::Vector2d at = plan_pane_.frame.ToWorld(*pixel);
+      scene_.CentreOn(at);
+      std::printf("viewer: the 3D view looks at (%.2f, %.2f)\n", at.x(), at.y());
+      Redraw(false);
+      return true;
+    }
+    if (const auto pixel = plot_.ToDrawing(x, y)) {
+      session_.Seek(PlotPaneFrameAt(plot_pane_, pixel->x()));
+      std::printf("viewer: frame %d\n", session_.cursor());
+      Redraw(false);
+      return true;
+    }
+    return false;
+  }
+
   void Apply(const ViewerController::Effect& effect) {
     if (effect.quit) {
       interactor_->TerminateApp();
       return;
     }
+    if (effect.layout_changed) Layout();
     if (effect.view_changed) scene_.SetView(controller_.state().view);
-    if (effect.redraw || effect.view_changed || effect.reset_camera) Redraw(effect.reset_camera || effect.view_changed);
+    if (effect.redraw || effect.view_changed || effect.reset_camera || effect.layout_changed) {
+      Redraw(effect.reset_camera || effect.view_changed);
+    }
     if (effect.screenshot) Screenshot();
   }
 
@@ -150,6 +199,12 @@ class Viewer {
       script_.pop_front();
       if (key.rfind("wait:", 0) == 0) {
         script_resume_ = now + std::chrono::milliseconds(static_cast<int>(1000 * std::atof(key.c_str() + 5)));
+      } else if (key.rfind("click:", 0) == 0) {  // click:X/Y, the window position as fractions
+        double fx = 0.0, fy = 0.0;
+        if (std::sscanf(key.c_str() + 6, "%lf/%lf", &fx, &fy) == 2) {
+          const int* size = window_->GetSize();
+          Click(static_cast<int>(fx * size[0]), static_cast<int>(fy * size[1]));
+        }
       } else {
         Apply(controller_.HandleKey(key));
         if (key == "q") return;
@@ -168,8 +223,14 @@ class Viewer {
     // The scene places its camera for a new view; otherwise the user's camera is kept.
     const SceneRenderer::Camera camera = scene_.SaveCamera();
     scene_.Show(frame, controller_.state().layers);
-    const auto t2 = Clock::now();
     if (!reset_camera && rendered_frames_ > 0) scene_.RestoreCamera(camera);
+    if (controller_.state().panes) {
+      plan_pane_ = BuildPlanPane(frame, plan_.width(), plan_.height());
+      plan_.Show(plan_pane_.drawing);
+      plot_pane_ = BuildPlotPane(session_.Records(), session_.frames(), session_.cursor(), plot_.width(), plot_.height());
+      plot_.Show(plot_pane_.drawing);
+    }
+    const auto t2 = Clock::now();
     slider_rep_->SetMaximumValue(std::max(1, session_.processed() - 1));
     slider_rep_->SetValue(session_.cursor());
     window_->Render();
@@ -209,6 +270,9 @@ class Viewer {
   ViewerSession session_;
   ViewerController controller_;
   SceneRenderer scene_;
+  DrawingPane plan_, plot_;
+  PlanPane plan_pane_;
+  PlotPane plot_pane_;
   vtkSmartPointer<vtkRenderWindow> window_;
   vtkSmartPointer<vtkRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkSliderRepresentation2D> slider_rep_;

@@ -16,7 +16,9 @@ struct ViewerOptions {
   SequenceOptions sequence_options;
   std::filesystem::path screenshots = ".";  // where the screenshot key writes
   // Keys to press, comma separated, one per tick (about 33 ms): for scripted sessions and tests.
-  // "wait:S" waits S seconds. The viewer quits after the last one when the list ends with "q".
+  // "wait:S" waits S seconds; "click:X/Y" clicks at that window position, X and Y fractions of
+  // its width and height from the bottom left. The viewer quits after the last one when the
+  // list ends with "q".
   std::string keys;
   int width = 1280, height = 800;
   int start_frame = 0;  // open at this frame, the ones before it processed first

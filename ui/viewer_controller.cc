@@ -41,6 +41,9 @@ ViewerController::Effect ViewerController::HandleKey(const std::string& key) {
   } else if (key == "t") {
     state_.view = state_.view == SceneView::kTopDown ? SceneView::kPerspective : SceneView::kTopDown;
     effect.view_changed = true;
+  } else if (key == "p") {
+    state_.panes = !state_.panes;
+    effect.layout_changed = true;
   } else if (key == "r") {
     effect.reset_camera = true;
   } else if (key == "s") {
@@ -98,8 +101,10 @@ std::string ViewerController::HelpText() {
       "left, b  step back           home, end  first / last frame\n"
       "+ -  playback speed          g  process the rest (g again: stop)\n"
       "t  top-down / perspective    r  reset the camera\n"
-      "s  screenshot (PNG)          h  this help      q  quit\n"
-      "mouse: rotate, pan (shift), zoom (wheel); the slider seeks\n\n";
+      "s  screenshot (PNG)          p  floor plan and plot panes\n"
+      "h  this help                 q  quit\n"
+      "mouse: rotate, pan (shift), zoom (wheel); the slider seeks;\n"
+      "click the floor plan: the 3D view looks there; click the plot: go to that frame\n\n";
   for (int i = 0; i < 10; ++i) {
     text += std::to_string((i + 1) % 10) + "  " + SceneLayers::Name(i) + (i % 2 ? "\n" : "        ");
   }

@@ -13,6 +13,7 @@ struct ViewerState {
   SceneLayers layers;
   SceneView view = SceneView::kPerspective;
   bool help = false;
+  bool panes = true;  // the floor plan and the plot beside the 3D scene
   bool fast_forward = false;  // processing the rest of the sequence, a slice per tick
   double frames_owed = 0.0;  // fractional frames accumulated while playing
 };
@@ -26,9 +27,11 @@ class ViewerController {
   explicit ViewerController(ViewerSession* session) : session_(session) {}
 
   struct Effect {
-    bool redraw = false, screenshot = false, reset_camera = false, view_changed = false, quit = false;
+    bool redraw = false, screenshot = false, reset_camera = false, view_changed = false, quit = false,
+         layout_changed = false;
   };
-  // VTK key symbols: space, Right, Left, Home, End, plus, minus, 1..9, 0, t, r, s, h, g, q, Escape.
+  // VTK key symbols: space, Right, Left, Home, End, plus, minus, 1..9, 0, t, r, s, h, g, p, q,
+  // Escape.
   Effect HandleKey(const std::string& key);
   // Time passing: while playing, frames at the playback speed, at most 10 a tick; while fast
   // forwarding, as many frames as fit in about 80 ms, so the window stays responsive.

@@ -103,6 +103,13 @@ bool ViewerSession::StepBack() {
 
 void ViewerSession::Seek(int frame) { cursor_ = std::clamp(frame, 0, processed() - 1); }
 
+std::vector<FrameRecord> ViewerSession::Records() const {
+  std::vector<FrameRecord> records;
+  records.reserve(history_.size());
+  for (const HistoryEntry& entry : history_) records.push_back(entry.record);
+  return records;
+}
+
 double ViewerSession::seconds_per_frame() const {
   const auto& f = sequence_.frames();
   return f.size() > 1 ? (f.back().timestamp - f.front().timestamp) / (f.size() - 1) : 1.0 / 30.0;

@@ -39,6 +39,8 @@ class ViewerSession {
   // trajectory is the latest estimate up to that frame, the accumulated cloud what had been
   // gathered by then.
   SceneFrame Scene() const;
+  // What was recorded of each processed frame (its graph size and times), in order.
+  std::vector<FrameRecord> Records() const;
   double seconds_per_frame() const;
 
  private:

@@ -148,6 +148,42 @@ TEST(FloorPlan, IsDrawnSquareToTheWallsWhateverTheMapFramesAngle) {
   }
 }
 
+// The viewer's pane: a page of a given size, the map fitted into it whatever its extent, and a
+// pixel turned back into the map point drawn there.
+TEST(FloorPlan, APageOfAGivenSizeFitsTheMapAndItsPixelsTurnBackIntoMapPoints) {
+  for (const double degrees : {0.0, 30.0}) {
+    for (const auto& [width, height] : {std::pair{480, 440}, std::pair{300, 700}, std::pair{1200, 200}}) {
+      const FloorPlanInput input = SeenMap(degrees * M_PI / 180.0);
+      FloorPlanStyle style;
+      style.page_width_px = width;
+      style.page_height_px = height;
+      style.margin_px = 12;
+      style.legend = false;
+      const Drawing drawing = BuildFloorPlan(input, style);
+      EXPECT_EQ(drawing.width, width);
+      EXPECT_EQ(drawing.height, height);
+      const FloorPlanFrame frame = FloorPlanFrameOf(input, style);
+      double left = 1e9, right = -1e9, top = 1e9, bottom = -1e9;
+      for (const RoomSnapshot& room : input.map.rooms) {
+        for (const Eigen::Vector2d& corner : room.polygon) {
+          const Eigen::Vector2d pixel = frame.ToPixel(corner);
+          left = std::min(left, pixel.x()), right = std::max(right, pixel.x());
+          top = std::min(top, pixel.y()), bottom = std::max(bottom, pixel.y());
+          EXPECT_LT((frame.ToWorld(pixel) - corner).norm(), 1e-9);
+        }
+      }
+      // Inside the page and its margins, and filling the map's area (under the title, over the
+      // scale bar: 46 and 56 pixels) along one of its sides at least, to its half-metre margin.
+      EXPECT_GE(left, 12.0);
+      EXPECT_LE(right, width - 12.0);
+      EXPECT_GE(top, 12.0 + 46.0);
+      EXPECT_LE(bottom, height - 12.0 - 56.0);
+      const double fill = std::max((right - left) / (width - 24.0), (bottom - top) / (height - 24.0 - 102.0));
+      EXPECT_GT(fill, 0.6) << width << "x" << height << ": " << right - left << " x " << bottom - top;
+    }
+  }
+}
+
 TEST(FloorPlan, WallsAreDrawnWhereSeenWithTheDoorwayOpenAndRoomsCarryTheirArea) {
   testing::TempDir dir;
   const FloorPlanInput input = SeenMap(0.3);

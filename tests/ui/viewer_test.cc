@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "core/io/image.h"
@@ -16,6 +18,7 @@
 #include "tests/sim_util.h"
 #include "tests/test_util.h"
 #include "ui/viewer_controller.h"
+#include "ui/viewer_panes.h"
 #include "ui/viewer_session.h"
 
 namespace roomslam {
@@ -110,8 +113,52 @@ TEST_F(ViewerTest, KeysToggleLayersViewsHelpAndQuit) {
   controller.HandleKey("h");
   EXPECT_TRUE(controller.state().help);
   EXPECT_NE(ViewerController::HelpText().find("step back"), std::string::npos);
+  EXPECT_TRUE(controller.state().panes);
+  EXPECT_TRUE(controller.HandleKey("p").layout_changed);
+  EXPECT_FALSE(controller.state().panes);
   EXPECT_TRUE(controller.HandleKey("q").quit);
   EXPECT_FALSE(controller.HandleKey("x").redraw);  // an unbound key does nothing
+}
+
+// The panes' drawings: the plan of the shown frame, made to the pane's size, whose pixels turn
+// back into map points; the plot of every processed frame, with its cursor at the shown frame
+// and a click on the cursor giving that frame back.
+TEST_F(ViewerTest, ThePanesDrawThePlanAndThePlotOfTheShownFrame) {
+  ViewerSession session(options_);
+  for (int i = 0; i < 40; ++i) session.StepForward();
+  session.Seek(25);
+  const SceneFrame scene = session.Scene();
+  const PlanPane plan = BuildPlanPane(scene, 420, 380);
+  EXPECT_EQ(plan.drawing.width, 420);
+  EXPECT_EQ(plan.drawing.height, 380);
+  ASSERT_FALSE(scene.estimate.empty());
+  const Eigen::Vector2d robot = plan.frame.ToPixel(scene.estimate.back());
+  EXPECT_GT(robot.x(), 0.0);
+  EXPECT_LT(robot.x(), 420.0);
+  EXPECT_GT(robot.y(), 0.0);
+  EXPECT_LT(robot.y(), 380.0);
+  EXPECT_LT((plan.frame.ToWorld(robot) - scene.estimate.back()).norm(), 1e-9);
+
+  const std::vector<FrameRecord> records = session.Records();
+  ASSERT_EQ(records.size(), 41u);
+  EXPECT_EQ(records[25].frame, 25);
+  const PlotPane plot = BuildPlotPane(records, session.frames(), session.cursor(), 400, 300);
+  EXPECT_EQ(plot.drawing.width, 400);
+  EXPECT_EQ(plot.x.size(), 41u);
+  // The cursor: a vertical line in each of the two panels.
+  std::vector<double> cursor_columns;
+  for (const DrawingElement& element : plot.drawing.elements) {
+    const auto* line = std::get_if<PolylineElement>(&element);
+    if (line && line->points.size() == 2 && line->stroke.width == 1.5 && line->points[0].x() == line->points[1].x()) {
+      cursor_columns.push_back(line->points[0].x());
+    }
+  }
+  ASSERT_EQ(cursor_columns.size(), 2u);
+  EXPECT_EQ(cursor_columns[0], cursor_columns[1]);
+  EXPECT_EQ(PlotPaneFrameAt(plot, cursor_columns[0]), 25);
+  // The axis spans the whole sequence: the last frame is at the panel's right edge.
+  EXPECT_EQ(PlotPaneFrameAt(plot, 1e6), session.frames() - 1);
+  EXPECT_EQ(PlotPaneFrameAt(plot, -1e6), 0);
 }
 
 // `view OUT` on a finished run: the run's maps frame by frame, its final trajectory, nothing
@@ -168,13 +215,14 @@ TEST_F(ViewerTest, ReplaysAFinishedRunFromItsHistory) {
   EXPECT_EQ(WEXITSTATUS(status), 2) << testing::ReadText(dir_ / "wrong.log");
 }
 
+// The scene alone (p hides the panes): steps, a screenshot of each view, a layer toggled.
 TEST_F(ViewerTest, TheRealWindowUnderXvfb) {
   if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
   const fs::path shots = dir_ / "shots";
   fs::create_directories(shots);
   const std::string command = "xvfb-run -a -s '-screen 0 800x600x24' " + std::string(ROOMSLAM_BINARY) +
                               " view " + options_.sequence.string() + " --width 640 --height 480 --screenshots " +
-                              shots.string() + " --keys 'n,n,n,s,t,s,1,s,q' > " + (dir_ / "log").string() + " 2>&1";
+                              shots.string() + " --keys 'p,n,n,n,s,t,s,1,s,q' > " + (dir_ / "log").string() + " 2>&1";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   ASSERT_EQ(WEXITSTATUS(status), 0) << testing::ReadText(dir_ / "log");
@@ -188,6 +236,58 @@ TEST_F(ViewerTest, TheRealWindowUnderXvfb) {
   EXPECT_EQ(pictures[0].filename().string().substr(0, 15), "roomslam-000003");  // three steps
   EXPECT_GT(testing::CompareImages(perspective, top).fraction, 0.02);  // the view changed
   EXPECT_GT(testing::CompareImages(top, no_cloud).fraction, 0.001);    // the cloud went away
+}
+
+// Clicks in the panes, as a user would make them: in the plan the 3D view turns to look at the
+// point, in the plot the viewer goes to the frame; `p` gives the scene the whole window.
+TEST_F(ViewerTest, ClicksInThePanesMoveTheViewAndTheFrame) {
+  if (std::system("command -v xvfb-run > /dev/null 2>&1") != 0) GTEST_SKIP() << "xvfb-run is not installed";
+  const fs::path shots = dir_ / "shots";
+  fs::create_directories(shots);
+  // 30 frames; a click in the plan's middle, one in the plot a third of the way along its
+  // x axis, then the panes hidden.
+  std::string keys;
+  for (int i = 0; i < 30; ++i) keys += "n,";
+  keys += "s,click:0.81/0.7,s,click:0.75/0.2,p,s,q";
+  const std::string command = "xvfb-run -a -s '-screen 0 800x600x24' " + std::string(ROOMSLAM_BINARY) +
+                              " view " + options_.sequence.string() + " --width 640 --height 480 --screenshots " +
+                              shots.string() + " --keys '" + keys + "' > " + (dir_ / "log").string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  const std::string log = testing::ReadText(dir_ / "log");
+  ASSERT_EQ(WEXITSTATUS(status), 0) << log;
+  double x = 0, y = 0;
+  const auto looks = log.find("the 3D view looks at (");
+  ASSERT_NE(looks, std::string::npos) << log;
+  ASSERT_EQ(std::sscanf(log.c_str() + looks, "the 3D view looks at (%lf, %lf)", &x, &y), 2) << log;
+  EXPECT_TRUE(std::isfinite(x) && std::isfinite(y) && std::fabs(x) < 20 && std::fabs(y) < 20) << log;
+  int frame = -1;
+  const auto went = log.find("viewer: frame ");
+  ASSERT_NE(went, std::string::npos) << log;
+  ASSERT_EQ(std::sscanf(log.c_str() + went, "viewer: frame %d", &frame), 1) << log;
+  EXPECT_GE(frame, 0);
+  EXPECT_LT(frame, 30);  // within the processed frames
+  std::vector<fs::path> pictures;
+  for (const auto& entry : fs::directory_iterator(shots)) pictures.push_back(entry.path());
+  std::sort(pictures.begin(), pictures.end());
+  ASSERT_EQ(pictures.size(), 3u) << log;
+  const ColorImage before = ReadColorImage(pictures[0]), centred = ReadColorImage(pictures[1]),
+                   alone = ReadColorImage(pictures[2]);
+  // The plan pane holds the map's green walls or blue trajectory; the plot its blue series.
+  auto coloured = [](const ColorImage& image, int u0, int u1, int v0, int v1) {
+    int count = 0;
+    for (int v = v0; v < v1; ++v) {
+      for (int u = u0; u < u1; ++u) {
+        const std::uint8_t* p = &image.rgb[(static_cast<std::size_t>(v) * image.width + u) * 3];
+        count += (p[2] > p[0] + 80 && p[2] > p[1] + 40) || (p[1] > p[0] + 60 && p[1] > p[2] + 40);
+      }
+    }
+    return count;
+  };
+  EXPECT_GT(coloured(before, 420, 640, 0, 270), 50);    // the plan, top right
+  EXPECT_GT(coloured(before, 420, 640, 290, 480), 20);  // the plot, bottom right
+  EXPECT_GT(testing::CompareImages(before, centred).fraction, 0.01);  // the 3D view moved
+  EXPECT_GT(testing::CompareImages(centred, alone).fraction, 0.05);   // the scene took the window
 }
 
 }  // namespace
