@@ -11,6 +11,7 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPropCollection.h>
+#include <vtkRenderer.h>
 #include <vtkProperty.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -18,6 +19,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -46,6 +48,7 @@ struct Rgbf {
 constexpr Rgbf kRealWall{0.08, 0.59, 0.24}, kVirtualWall{0.84, 0.16, 0.16};
 constexpr Rgbf kEstimate{0.12, 0.35, 0.78}, kOdometry{0.92, 0.55, 0.12}, kGroundTruth{0.45, 0.45, 0.45};
 constexpr Rgbf kRobot{0.1, 0.1, 0.1}, kGrid{0.9, 0.9, 0.9}, kText{0.12, 0.12, 0.12};
+constexpr Rgbf kInspect{0.85, 0.1, 0.75};  // what the inspector highlights
 constexpr double kWallHeight = 2.5;
 
 // The points as one poly-vertex cell, written straight into VTK's arrays (a few hundred
@@ -497,6 +500,24 @@ void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
   s.UpdateLayer(L::kHud, every_frame, [&](vtkRenderer* r) {
     if (layers.hud) r->AddActor2D(ScreenText(HudText(frame.hud), 0.01, 0.86, kText, 14));
   });
+  s.UpdateLayer(L::kInspection, every_frame, [&](vtkRenderer* r) {
+    const SceneInspection& inspection = frame.inspection;
+    if (inspection.text.empty()) return;
+    std::vector<std::vector<Eigen::Vector3d>> marks, ellipses, segments;
+    for (const Eigen::Vector2d& p : inspection.poses) {  // a small cross at each graph pose
+      marks.push_back({{p.x() - 0.08, p.y(), 0.06}, {p.x() + 0.08, p.y(), 0.06}});
+      marks.push_back({{p.x(), p.y() - 0.08, 0.06}, {p.x(), p.y() + 0.08, 0.06}});
+    }
+    for (const auto& e : inspection.ellipses) ellipses.push_back(Lifted(CovarianceEllipse(e.centre, e.covariance), 0.07));
+    for (const auto& segment : inspection.segments) segments.push_back(Lifted({segment[0], segment[1]}, 0.08));
+    if (!marks.empty()) r->AddActor(LinesActor(marks, kInspect, 2.0));
+    if (!ellipses.empty()) r->AddActor(LinesActor(ellipses, kInspect, 2.5));
+    if (!segments.empty()) r->AddActor(LinesActor(segments, kInspect, 6.0));
+    const auto text = ScreenText(inspection.text, 0.01, 0.62, kText, 13);
+    text->GetTextProperty()->SetBackgroundColor(1, 1, 1);
+    text->GetTextProperty()->SetBackgroundOpacity(0.85);
+    r->AddActor2D(text);
+  });
   s.UpdateLayer(L::kLegend, Signature().Add(layers.legend).Add(s.help).value(), [&](vtkRenderer* r) {
     if (layers.legend) {
       const std::pair<const char*, Rgbf> entries[] = {{"-- real wall", kRealWall},    {"-- virtual wall", kVirtualWall},
@@ -524,7 +545,9 @@ void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
       if (chunk.visible > 0) wanted.emplace_back(chunk.actor);
     }
   }
-  for (const L id : {L::kCloud, L::kTrajectories, L::kObjects, L::kRobot, L::kHud, L::kLegend}) append(id);
+  for (const L id : {L::kCloud, L::kTrajectories, L::kObjects, L::kRobot, L::kInspection, L::kHud, L::kLegend}) {
+    append(id);
+  }
   if (wanted != s.props) {
     for (const auto& prop : s.props) s.renderer->RemoveViewProp(prop);
     for (const auto& prop : wanted) s.renderer->AddViewProp(prop);
@@ -536,6 +559,35 @@ void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
 void SceneRenderer::AttachTo(vtkRenderWindow* window) { window->AddRenderer(internal_->renderer); }
 
 void SceneRenderer::AttachWidget(vtkAbstractWidget* widget) { widget->SetCurrentRenderer(internal_->renderer); }
+
+std::vector<Eigen::Vector2d> CovarianceEllipse(const Eigen::Vector2d& centre, const Eigen::Matrix2d& covariance,
+                                               int count) {
+  // 95 % of a 2D Gaussian lies within a Mahalanobis distance of sqrt(chi2_2(0.95)) = 2.448.
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (covariance + covariance.transpose()));
+  const Eigen::Vector2d axes = 2.4477 * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  std::vector<Eigen::Vector2d> points;
+  for (int i = 0; i <= count; ++i) {
+    const double a = 2.0 * M_PI * i / count;
+    points.push_back(centre + eigen.eigenvectors() * Eigen::Vector2d(axes.x() * std::cos(a), axes.y() * std::sin(a)));
+  }
+  return points;
+}
+
+std::optional<SceneRenderer::Ray> SceneRenderer::RayAt(int display_x, int display_y) const {
+  vtkRenderer* renderer = internal_->renderer;
+  if (!renderer->IsInViewport(display_x, display_y)) return std::nullopt;
+  double ends[2][4];
+  for (int i = 0; i < 2; ++i) {
+    renderer->SetDisplayPoint(display_x, display_y, i);
+    renderer->DisplayToWorld();
+    renderer->GetWorldPoint(ends[i]);
+    if (ends[i][3] == 0.0) return std::nullopt;
+    for (int k = 0; k < 3; ++k) ends[i][k] /= ends[i][3];
+  }
+  const Eigen::Vector3d near(ends[0][0], ends[0][1], ends[0][2]), far(ends[1][0], ends[1][1], ends[1][2]);
+  if ((far - near).norm() < 1e-12) return std::nullopt;
+  return Ray{near, (far - near).normalized()};
+}
 
 void SceneRenderer::SetViewport(double x0, double y0, double x1, double y1) {
   internal_->renderer->SetViewport(x0, y0, x1, y1);

@@ -3,7 +3,9 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <filesystem>
+#include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,23 @@ struct SceneHud {
   std::string status;  // "playing x2", "paused", ...
 };
 
+// What the viewer's inspector shows of a picked room, wall or object (or the robot): a text, the
+// places of the graph poses that measured it, and covariance ellipses.
+struct SceneInspection {
+  std::string text;  // empty: nothing picked
+  std::vector<Eigen::Vector2d> poses;  // map frame
+  struct Ellipse {
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();  // of a position, m^2: drawn at 95 %
+  };
+  std::vector<Ellipse> ellipses;
+  std::vector<std::array<Eigen::Vector2d, 2>> segments;  // a picked wall's side, drawn over it
+};
+
+// The 95 % ellipse of a 2D Gaussian position, as `count` points around `centre`.
+std::vector<Eigen::Vector2d> CovarianceEllipse(const Eigen::Vector2d& centre, const Eigen::Matrix2d& covariance,
+                                               int count = 48);
+
 struct SceneFrame {
   MapSnapshot map;
   CloudPoints cloud;        // the current frame's points, map frame
@@ -44,6 +63,7 @@ struct SceneFrame {
   Pose2 robot;
   SensorSetup sensor;       // the camera frustum is drawn from it
   SceneHud hud;
+  SceneInspection inspection;
 };
 
 // What is drawn; each layer can be toggled.
@@ -98,6 +118,12 @@ class SceneRenderer {
   void SetViewport(double x0, double y0, double x1, double y1);
   // Moves the camera, as it is turned, so that it looks at the floor point `at` (map frame).
   void CentreOn(const Eigen::Vector2d& at);
+  // The ray under a window position (pixels, origin bottom left) in the map frame: a point on
+  // it and its unit direction; nothing outside the scene's viewport.
+  struct Ray {
+    Eigen::Vector3d origin, direction;
+  };
+  std::optional<Ray> RayAt(int display_x, int display_y) const;
 
   // The camera as the user left it: Show() frames the scene anew, the viewer puts it back.
   struct Camera {

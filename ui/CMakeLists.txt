@@ -4,6 +4,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS RenderingCore RenderingOpenGL2 Interact
 add_library(roomslam_ui
   viewer.cc
   viewer_controller.cc
+  viewer_inspector.cc
   viewer_panes.cc
   viewer_session.cc)
 add_library(roomslam::ui ALIAS roomslam_ui)

@@ -19,12 +19,14 @@
 #include <cstdlib>
 #include <deque>
 #include <functional>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
 #include "core/common/atomic_file.h"
 #include "core/common/interrupt.h"
 #include "ui/viewer_controller.h"
+#include "ui/viewer_inspector.h"
 #include "ui/viewer_panes.h"
 #include "ui/viewer_session.h"
 
@@ -45,11 +47,23 @@ class KeyStyle : public vtkInteractorStyleTrackballCamera {
     if (on_key) on_key(GetInteractor()->GetKeySym());
   }
   void OnChar() override {}
+  // A press and release at the same place in the 3D view (no drag): a pick there.
+  std::function<void(int, int)> on_pick;
   void OnLeftButtonDown() override {
     const int* at = GetInteractor()->GetEventPosition();
     if (on_click && on_click(at[0], at[1])) return;
+    pressed_[0] = at[0], pressed_[1] = at[1];
     vtkInteractorStyleTrackballCamera::OnLeftButtonDown();
   }
+  void OnLeftButtonUp() override {
+    vtkInteractorStyleTrackballCamera::OnLeftButtonUp();
+    const int* at = GetInteractor()->GetEventPosition();
+    if (on_pick && std::abs(at[0] - pressed_[0]) <= 2 && std::abs(at[1] - pressed_[1]) <= 2) on_pick(at[0], at[1]);
+    pressed_[0] = pressed_[1] = -100;
+  }
+
+ private:
+  int pressed_[2] = {-100, -100};
 };
 
 // The 3D scene takes the left of the window; the floor plan (top) and the plot (bottom) the
@@ -81,6 +95,7 @@ class Viewer {
     auto style = vtkSmartPointer<KeyStyle>::New();
     style->on_key = [this](const std::string& key) { Apply(controller_.HandleKey(key)); };
     style->on_click = [this](int x, int y) { return Click(x, y); };
+    style->on_pick = [this](int x, int y) { PickInScene(x, y); };
     interactor_->SetInteractorStyle(style);
     interactor_->Initialize();
     MakeSlider();
@@ -161,7 +176,7 @@ class Viewer {
       const Eigen::Vector2d at = plan_pane_.frame.ToWorld(*pixel);
       scene_.CentreOn(at);
       std::printf("viewer: the 3D view looks at (%.2f, %.2f)\n", at.x(), at.y());
-      Redraw(false);
+      Inspect(PickInMap(shown_map_, at, shown_robot_ ? &*shown_robot_ : nullptr));
       return true;
     }
     if (const auto pixel = plot_.ToDrawing(x, y)) {
@@ -171,6 +186,20 @@ class Viewer {
       return true;
     }
     return false;
+  }
+
+  // A click in the 3D view that did not drag: what its ray meets.
+  void PickInScene(int x, int y) {
+    const auto ray = scene_.RayAt(x, y);
+    if (!ray) return;
+    Inspect(PickAlongRay(shown_map_, ray->origin, ray->direction, shown_robot_ ? &*shown_robot_ : nullptr));
+  }
+
+  void Inspect(const MapPick& pick) {
+    session_.Inspect(pick);
+    const std::string& text = session_.inspection().text;
+    std::printf("viewer: %s\n", text.empty() ? "nothing picked" : text.substr(0, text.find('\n')).c_str());
+    Redraw(false);
   }
 
   void Apply(const ViewerController::Effect& effect) {
@@ -203,7 +232,8 @@ class Viewer {
         double fx = 0.0, fy = 0.0;
         if (std::sscanf(key.c_str() + 6, "%lf/%lf", &fx, &fy) == 2) {
           const int* size = window_->GetSize();
-          Click(static_cast<int>(fx * size[0]), static_cast<int>(fy * size[1]));
+          const int x = static_cast<int>(fx * size[0]), y = static_cast<int>(fy * size[1]);
+          if (!Click(x, y)) PickInScene(x, y);  // as a click in the 3D view that does not drag
         }
       } else {
         Apply(controller_.HandleKey(key));
@@ -224,6 +254,9 @@ class Viewer {
     const SceneRenderer::Camera camera = scene_.SaveCamera();
     scene_.Show(frame, controller_.state().layers);
     if (!reset_camera && rendered_frames_ > 0) scene_.RestoreCamera(camera);
+    shown_map_ = frame.map;
+    shown_robot_.reset();
+    if (frame.has_robot) shown_robot_ = frame.robot.translation();
     if (controller_.state().panes) {
       plan_pane_ = BuildPlanPane(frame, plan_.width(), plan_.height());
       plan_.Show(plan_pane_.drawing);
@@ -273,6 +306,8 @@ class Viewer {
   DrawingPane plan_, plot_;
   PlanPane plan_pane_;
   PlotPane plot_pane_;
+  MapSnapshot shown_map_;                     // what picks are made in
+  std::optional<Eigen::Vector2d> shown_robot_;
   vtkSmartPointer<vtkRenderWindow> window_;
   vtkSmartPointer<vtkRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkSliderRepresentation2D> slider_rep_;

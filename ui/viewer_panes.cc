@@ -17,7 +17,22 @@ PlanPane BuildPlanPane(const SceneFrame& scene, int width, int height) {
   style.page_height_px = std::max(height, 64);
   style.margin_px = 12;
   style.legend = false;
-  return {BuildFloorPlan(input, style), FloorPlanFrameOf(input, style)};
+  PlanPane pane{BuildFloorPlan(input, style), FloorPlanFrameOf(input, style)};
+  // What the inspector highlights, over the plan as over the 3D scene.
+  const SceneInspection& inspection = scene.inspection;
+  const Color highlight{217, 26, 191};
+  auto line = [&](const std::vector<Eigen::Vector2d>& points, double width) {
+    PolylineElement e;
+    for (const Eigen::Vector2d& p : points) e.points.push_back(pane.frame.ToPixel(p));
+    e.stroke = {highlight, width, false};
+    pane.drawing.elements.push_back(std::move(e));
+  };
+  for (const auto& segment : inspection.segments) line({segment[0], segment[1]}, 5.0);
+  for (const auto& e : inspection.ellipses) line(CovarianceEllipse(e.centre, e.covariance), 1.8);
+  for (const Eigen::Vector2d& p : inspection.poses) {
+    pane.drawing.elements.push_back(CircleElement{pane.frame.ToPixel(p), 2.5, highlight, {highlight, 0.0}});
+  }
+  return pane;
 }
 
 PlotPane BuildPlotPane(const std::vector<FrameRecord>& records, int frames, int cursor, int width, int height) {

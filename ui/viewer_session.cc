@@ -1,5 +1,6 @@
 #include "ui/viewer_session.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include "core/frontend/floor_calibration.h"
 #include "core/frontend/object_detector.h"
 #include "core/io/map_json.h"
+#include "core/slam/slam_map.h"
 #include "render/scene_recorder.h"
 
 namespace roomslam {
@@ -103,6 +105,124 @@ bool ViewerSession::StepBack() {
 
 void ViewerSession::Seek(int frame) { cursor_ = std::clamp(frame, 0, processed() - 1); }
 
+namespace {
+
+std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
+  char text[160];
+  std::snprintf(text, sizeof(text), format, a, b, c);
+  return text;
+}
+
+// The 95 % ellipse's half axes, m.
+Eigen::Vector2d EllipseAxes(const Eigen::Matrix2d& covariance) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (covariance + covariance.transpose()));
+  return 2.4477 * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().reverse();
+}
+
+double Shoelace(const std::array<Eigen::Vector2d, 4>& polygon) {
+  double twice = 0.0;
+  for (int i = 0; i < 4; ++i) twice += polygon[i].x() * polygon[(i + 1) % 4].y() - polygon[(i + 1) % 4].x() * polygon[i].y();
+  return 0.5 * std::fabs(twice);
+}
+
+}  // namespace
+
+void ViewerSession::Inspect(const MapPick& pick) {
+  inspection_ = {};
+  if (pick.kind == MapPick::Kind::kNone) return;
+  const MapSnapshot& map = history_[cursor_].map;
+  const std::vector<Pose2> trajectory = slam_ ? slam_->Trajectory() : replay_trajectory_;
+  auto place = [&](const std::vector<int>& frames) {
+    for (const int f : frames) {
+      if (f >= 0 && f < static_cast<int>(trajectory.size())) inspection_.poses.push_back(trajectory[f].translation());
+    }
+  };
+  std::string& text = inspection_.text;
+  std::optional<LandmarkDetail> detail;
+  if (pick.kind == MapPick::Kind::kObject) {
+    const auto object = std::find_if(map.objects.begin(), map.objects.end(), [&](const auto& o) { return o.id == pick.id; });
+    if (object == map.objects.end()) return;
+    text = "object " + std::to_string(object->id) + ": " + object->class_name + ", room " + std::to_string(object->room) +
+           "\n" + Format("at (%.2f, %.2f) m", object->position.x(), object->position.y());
+    if (slam_) {
+      detail = slam_->InspectObject(pick.id);
+      if (detail->covariance) {
+        const Eigen::Vector2d axes = EllipseAxes(*detail->covariance);
+        text += "\n" + Format("95 %% ellipse %.3f x %.3f m", axes.x(), axes.y()) + ", from " + detail->covariance_source;
+        inspection_.ellipses.push_back({object->position, *detail->covariance});
+      }
+    } else {
+      text += "\n" + std::to_string(object->observations) + " observations (a replay keeps no covariances)";
+    }
+  } else if (pick.kind == MapPick::Kind::kWall || pick.kind == MapPick::Kind::kFreeWall) {
+    bool real = pick.kind == MapPick::Kind::kFreeWall;
+    double rho = 0.0, theta = 0.0;
+    for (const RoomSnapshot& room : map.rooms) {
+      for (const WallSnapshot& wall : room.walls) {
+        if (wall.id == pick.id && room.id == pick.room) real = wall.real, rho = wall.rho, theta = wall.theta;
+      }
+    }
+    for (const FreeWallSnapshot& wall : map.free_walls) {
+      if (wall.id == pick.id) rho = wall.rho, theta = wall.theta;
+    }
+    text = "wall " + std::to_string(pick.id) + ": " + (real ? "real" : "virtual (made up to close the room)") + ", " +
+           (pick.kind == MapPick::Kind::kFreeWall ? "a free wall of room " : "a side of room ") +
+           std::to_string(pick.room) + "\n" + Format("rho %.3f m, theta %.2f deg", rho, theta * 180.0 / M_PI);
+    inspection_.segments.push_back(pick.segment);
+    if (slam_) {
+      detail = slam_->InspectWall(pick.id);
+      if (detail->covariance) {
+        const Eigen::Matrix2d& c = *detail->covariance;
+        text += "\n" + Format("sd rho %.4f m, theta %.3f deg", std::sqrt(c(0, 0)), std::sqrt(c(1, 1)) * 180.0 / M_PI) +
+                ", from " + detail->covariance_source;
+      }
+    }
+  } else if (pick.kind == MapPick::Kind::kRoom) {
+    double area = 0.0;
+    int parts = 0, real = 0, sides = 0;
+    bool corridor = false;
+    for (const RoomSnapshot& room : map.rooms) {
+      if (room.id != pick.id) continue;
+      area += Shoelace(room.polygon);
+      ++parts;
+      corridor = room.corridor;
+      for (const WallSnapshot& wall : room.walls) real += wall.real, ++sides;
+    }
+    int objects = 0;
+    for (const ObjectSnapshot& o : map.objects) objects += o.room == pick.id;
+    text = "room " + std::to_string(pick.id) + (corridor ? " (corridor)" : "") + Format(": %.1f m^2", area) +
+           (parts > 1 ? " in " + std::to_string(parts) + " parts" : "") + "\n" + std::to_string(real) + " of " +
+           std::to_string(sides) + " sides real, " + std::to_string(objects) + " objects";
+    if (slam_ && pick.id < static_cast<int>(slam_->map().rooms.size())) {
+      std::vector<int> frames;
+      for (const int k : slam_->map().rooms[pick.id].keyframes) frames.push_back(slam_->map().keyframes[k].frame);
+      text += ", " + std::to_string(slam_->map().rooms[pick.id].visits) + " visits";
+      place(frames);
+      text += "\n" + std::to_string(frames.size()) + " graph poses, marked";
+    }
+  } else {
+    const Pose2& robot = trajectory[std::min<std::size_t>(cursor_, trajectory.size() - 1)];
+    text = "robot at frame " + std::to_string(cursor_) + "\n" +
+           Format("(%.2f, %.2f) m, heading %.1f deg", robot.x(), robot.y(), robot.theta() * 180.0 / M_PI);
+  }
+  if (detail && detail->found) {
+    text += "\n" + std::to_string(detail->observations) + " observations from the graph poses marked";
+    place(detail->frames);
+  }
+  // The robot's uncertainty beside whatever is inspected, while the shown frame is the newest.
+  if (slam_ && at_head()) {
+    if (const auto pose = slam_->RobotCovariance()) {
+      const Eigen::Matrix2d xy = pose->topLeftCorner<2, 2>();
+      const Eigen::Vector2d axes = EllipseAxes(xy);
+      inspection_.ellipses.push_back({trajectory.back().translation(), xy});
+      text += "\nrobot: " + Format("95 %% ellipse %.3f x %.3f m, sd heading %.2f deg", axes.x(), axes.y(),
+                                   std::sqrt((*pose)(2, 2)) * 180.0 / M_PI) +
+              "\n  (from the room's graph, its first graph pose of the visit held)";
+    }
+  }
+  text += "\n(the map now; click empty floor to clear)";
+}
+
 std::vector<FrameRecord> ViewerSession::Records() const {
   std::vector<FrameRecord> records;
   records.reserve(history_.size());
@@ -123,9 +243,11 @@ SceneFrame ViewerSession::Scene() const {
   const CloudPoints earlier = at_head() ? CloudPoints{}
                                         : DepthToCloud(sequence_.ReadDepth(frame), sequence_.ReadColor(frame),
                                                        sequence_.sensor(), kCloudStep);
-  return AssembleScene({&sequence_, entry.map, &entry.record, &trajectory, &dead_reckoning_,
-                        at_head() ? &newest_cloud_ : &earlier, &accumulator_,
-                        accumulator_.SizeAfter(entry.accumulated_adds)});
+  SceneFrame scene = AssembleScene({&sequence_, entry.map, &entry.record, &trajectory, &dead_reckoning_,
+                                    at_head() ? &newest_cloud_ : &earlier, &accumulator_,
+                                    accumulator_.SizeAfter(entry.accumulated_adds)});
+  scene.inspection = inspection_;
+  return scene;
 }
 
 }  // namespace roomslam

@@ -11,6 +11,7 @@
 #include "core/slam/room_slam.h"
 #include "render/scene.h"
 #include "ui/viewer.h"
+#include "ui/viewer_inspector.h"
 
 namespace roomslam {
 
@@ -41,6 +42,12 @@ class ViewerSession {
   SceneFrame Scene() const;
   // What was recorded of each processed frame (its graph size and times), in order.
   std::vector<FrameRecord> Records() const;
+
+  // The inspector: what a click picked in the shown frame's map, as the map holds it now (its
+  // observations, covariance and the graph poses that measured it; the robot's covariance
+  // beside it), shown in Scene() until the next pick. A pick of nothing clears it.
+  void Inspect(const MapPick& pick);
+  const SceneInspection& inspection() const { return inspection_; }
   double seconds_per_frame() const;
 
  private:
@@ -60,6 +67,7 @@ class ViewerSession {
   std::vector<HistoryEntry> history_;
   CloudAccumulator accumulator_;
   CloudPoints newest_cloud_;  // the newest processed frame's, robot frame: no second decode
+  SceneInspection inspection_;
   int cursor_ = -1;
 };
 

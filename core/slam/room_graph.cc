@@ -225,13 +225,19 @@ void GraphJob::Solve() {
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-LandmarkCovariances GraphJob::Covariances(int anchor) {
+LandmarkCovariances GraphJob::Covariances(int anchor, const std::vector<int>& poses) {
   LandmarkCovariances result;
   Data& d = *data_;
   if (d.poses.count(anchor)) d.problem.SetParameterBlockConstant(d.poses.at(anchor).data());
   std::vector<std::pair<const double*, const double*>> blocks;
   for (const auto& [w, p] : d.walls) blocks.emplace_back(p.data(), p.data());
   for (const auto& [o, p] : d.objects) blocks.emplace_back(p.data(), p.data());
+  std::vector<int> wanted;  // the asked-for poses the problem holds and may vary
+  for (const int k : poses) {
+    if (k == anchor || !d.poses.count(k) || d.constant_poses.count(k)) continue;
+    wanted.push_back(k);
+    blocks.emplace_back(d.poses.at(k).data(), d.poses.at(k).data());
+  }
   if (blocks.empty()) return result;
   ceres::Covariance::Options options;
   options.algorithm_type = ceres::SPARSE_QR;
@@ -245,6 +251,11 @@ LandmarkCovariances GraphJob::Covariances(int anchor) {
   };
   for (const auto& [w, p] : d.walls) result.walls[w] = get(p);
   for (const auto& [o, p] : d.objects) result.objects[o] = get(p);
+  for (const int k : wanted) {
+    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> c;
+    covariance.GetCovarianceBlock(d.poses.at(k).data(), d.poses.at(k).data(), c.data());
+    result.poses[k] = c;
+  }
   return result;
 }
 

@@ -47,6 +47,7 @@ Eigen::Vector3d OdometrySigma(const Pose2& motion, const MotionOptions& options)
 // Marginal covariances of landmarks, by wall and object id.
 struct LandmarkCovariances {
   std::map<int, Eigen::Matrix2d> walls, objects;
+  std::map<int, Eigen::Matrix3d> poses;  // the keyframes asked for, (x, y, theta)
 };
 
 class GraphJob {
@@ -63,7 +64,8 @@ class GraphJob {
   const GraphSummary& summary() const { return summary_; }
   // The marginal covariances of the job's walls and objects at its current estimate, keyframe
   // `anchor` held fixed (Ceres' Covariance). Empty when the problem is rank deficient.
-  LandmarkCovariances Covariances(int anchor);
+  // `poses`: keyframes of the job whose (x, y, theta) marginals are wanted too.
+  LandmarkCovariances Covariances(int anchor, const std::vector<int>& poses = {});
   int newest_keyframe() const { return newest_keyframe_; }
   const Pose2& newest_keyframe_before() const { return newest_before_; }
 

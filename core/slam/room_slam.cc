@@ -302,4 +302,71 @@ const RoomSlamStepInfo& RoomSlam::last_step() const { return impl_->info; }
 const SlamMap& RoomSlam::map() const { return impl_->map; }
 int RoomSlam::current_room() const { return impl_->current_room; }
 
+namespace {
+
+// The current room's graph's marginals (and its newest pose's), or nothing outside a room graph.
+std::optional<LandmarkCovariances> CurrentMarginals(const SlamMap& map, const GraphSelection& selection,
+                                                    const GraphOptions& options) {
+  if (selection.keyframes.empty()) return std::nullopt;
+  GraphJob job(map, selection, options);
+  LandmarkCovariances marginals = job.Covariances(selection.keyframes.front(), {selection.keyframes.back()});
+  if (marginals.walls.empty() && marginals.objects.empty() && marginals.poses.empty()) return std::nullopt;
+  return marginals;
+}
+
+template <typename Landmark>
+LandmarkDetail Detail(const SlamMap& map, const Landmark& landmark) {
+  LandmarkDetail detail;
+  detail.found = true;
+  detail.observations = landmark.observations;
+  for (const int k : landmark.observers) detail.frames.push_back(map.keyframes[k].frame);
+  if (landmark.prior_information.determinant() > 1e-12) {
+    detail.covariance = landmark.prior_information.inverse();
+    detail.covariance_source = "its room's last visit (prior)";
+  }
+  return detail;
+}
+
+}  // namespace
+
+LandmarkDetail RoomSlam::InspectObject(int id) {
+  Impl& s = *impl_;
+  s.ApplyFinished(/*wait=*/true);
+  if (id < 0 || id >= static_cast<int>(s.map.objects.size())) return {};
+  LandmarkDetail detail = Detail(s.map, s.map.objects[id]);
+  if (s.current_room >= 0 && s.options.backend.graph == GraphMode::kRoom) {
+    const auto marginals = CurrentMarginals(s.map, s.RoomSelection(s.current_room), s.options.graph());
+    if (marginals && marginals->objects.count(id)) {
+      detail.covariance = marginals->objects.at(id);
+      detail.covariance_source = "the current room's graph";
+    }
+  }
+  return detail;
+}
+
+LandmarkDetail RoomSlam::InspectWall(int id) {
+  Impl& s = *impl_;
+  s.ApplyFinished(/*wait=*/true);
+  if (id < 0 || id >= static_cast<int>(s.map.walls.size())) return {};
+  LandmarkDetail detail = Detail(s.map, s.map.walls[id]);
+  if (s.current_room >= 0 && s.options.backend.graph == GraphMode::kRoom) {
+    const auto marginals = CurrentMarginals(s.map, s.RoomSelection(s.current_room), s.options.graph());
+    if (marginals && marginals->walls.count(id)) {
+      detail.covariance = marginals->walls.at(id);
+      detail.covariance_source = "the current room's graph";
+    }
+  }
+  return detail;
+}
+
+std::optional<Eigen::Matrix3d> RoomSlam::RobotCovariance() {
+  Impl& s = *impl_;
+  s.ApplyFinished(/*wait=*/true);
+  if (s.current_room < 0 || s.options.backend.graph != GraphMode::kRoom) return std::nullopt;
+  const GraphSelection selection = s.RoomSelection(s.current_room);
+  const auto marginals = CurrentMarginals(s.map, selection, s.options.graph());
+  if (!marginals || !marginals->poses.count(selection.keyframes.back())) return std::nullopt;
+  return marginals->poses.at(selection.keyframes.back());
+}
+
 }  // namespace roomslam

@@ -34,7 +34,7 @@ struct SceneRenderer::Internal {
     std::uint64_t signature = 0;
     bool built = false;
   };
-  enum LayerId { kGrid, kRooms, kObjects, kTrajectories, kCloud, kRobot, kHud, kLegend, kLayerCount };
+  enum LayerId { kGrid, kRooms, kObjects, kTrajectories, kCloud, kRobot, kHud, kLegend, kInspection, kLayerCount };
   Layer layers[kLayerCount];
   // Replaces a layer's props by those `build` adds to a staging renderer, unless its signature
   // is unchanged; where the new props are alike the old one for one, the old actors are kept and

@@ -161,6 +161,77 @@ TEST_F(ViewerTest, ThePanesDrawThePlanAndThePlotOfTheShownFrame) {
   EXPECT_EQ(PlotPaneFrameAt(plot, -1e6), 0);
 }
 
+// Picking: what a floor point or a 3D ray picks in a map of one 4 m x 3 m room (sides 0 and 1
+// real), a chair and a free wall.
+TEST(MapPicking, TheRobotAnObjectAWallAFreeWallOrTheRoomUnderAClick) {
+  MapSnapshot map;
+  RoomSnapshot room;
+  room.id = 2;
+  room.polygon = {Eigen::Vector2d(4, 0), Eigen::Vector2d(4, 3), Eigen::Vector2d(0, 3), Eigen::Vector2d(0, 0)};
+  for (int k = 0; k < 4; ++k) room.walls[k] = {10 + k, 0.0, 0.0, k < 2, {}};
+  map.rooms.push_back(room);
+  map.objects.push_back({7, "chair", {1.0, 1.0}, 2, 5});
+  FreeWallSnapshot free;
+  free.id = 20;
+  free.room = 2;
+  free.from = {2.0, 1.0};
+  free.to = {2.0, 2.0};
+  map.free_walls.push_back(free);
+  const Eigen::Vector2d robot(3.0, 1.0);
+  using Kind = MapPick::Kind;
+  EXPECT_EQ(PickInMap(map, {3.1, 1.1}, &robot).kind, Kind::kRobot);
+  const MapPick chair = PickInMap(map, {1.2, 0.9}, &robot);
+  EXPECT_EQ(chair.kind, Kind::kObject);
+  EXPECT_EQ(chair.id, 7);
+  // Wall k runs from corner k-1 to corner k: wall 0 (id 10) from (0, 0) to (4, 0).
+  const MapPick wall = PickInMap(map, {2.5, 0.05});
+  EXPECT_EQ(wall.kind, Kind::kWall);
+  EXPECT_EQ(wall.id, 10);
+  EXPECT_EQ(wall.room, 2);
+  EXPECT_EQ(wall.segment[1], Eigen::Vector2d(4, 0));
+  EXPECT_EQ(PickInMap(map, {2.05, 1.5}).kind, Kind::kFreeWall);
+  const MapPick inside = PickInMap(map, {3.0, 2.2});
+  EXPECT_EQ(inside.kind, Kind::kRoom);
+  EXPECT_EQ(inside.id, 2);
+  EXPECT_EQ(PickInMap(map, {9.0, 9.0}).kind, Kind::kNone);
+  // From above and to the side: the ray passes the chair's box, though it meets the floor
+  // beyond it; a ray past everything meets the floor in the room.
+  const Eigen::Vector3d eye(1.0, -3.0, 3.0);
+  const MapPick seen = PickAlongRay(map, eye, (Eigen::Vector3d(1.0, 1.0, 0.25) - eye).normalized());
+  EXPECT_EQ(seen.kind, Kind::kObject);
+  EXPECT_EQ(PickAlongRay(map, eye, (Eigen::Vector3d(3.0, 2.2, 0.0) - eye).normalized()).kind, Kind::kRoom);
+  EXPECT_EQ(PickAlongRay(map, eye, Eigen::Vector3d(0, 0, 1)).kind, Kind::kNone);  // up, away from the floor
+}
+
+// The session's inspector on a live run: an object's graph poses and its covariance ellipse,
+// the robot's beside it; a pick of nothing clears it.
+TEST_F(ViewerTest, InspectingAnObjectMarksItsGraphPosesAndDrawsItsEllipse) {
+  ViewerSession session(options_);
+  while (session.StepForward()) {
+  }
+  const SceneFrame scene = session.Scene();
+  ASSERT_FALSE(scene.map.objects.empty());
+  const ObjectSnapshot& object = scene.map.objects.front();
+  session.Inspect(PickInMap(scene.map, object.position));
+  const SceneInspection& inspection = session.inspection();
+  EXPECT_EQ(inspection.text.rfind("object " + std::to_string(object.id) + ": " + object.class_name, 0), 0u)
+      << inspection.text;
+  EXPECT_NE(inspection.text.find("observations from the graph poses marked"), std::string::npos) << inspection.text;
+  EXPECT_GE(static_cast<int>(inspection.poses.size()), 1);
+  ASSERT_GE(inspection.ellipses.size(), 1u) << inspection.text;
+  EXPECT_EQ(inspection.ellipses[0].centre, object.position);
+  EXPECT_EQ(session.Scene().inspection.text, inspection.text);  // shown with the scene
+  const PlanPane plan = BuildPlanPane(session.Scene(), 400, 400);
+  int highlighted = 0;
+  for (const DrawingElement& element : plan.drawing.elements) {
+    const auto* circle = std::get_if<CircleElement>(&element);
+    highlighted += circle && circle->fill.r == 217 && circle->fill.b == 191;
+  }
+  EXPECT_EQ(highlighted, static_cast<int>(inspection.poses.size()));  // in the plan too
+  session.Inspect({});
+  EXPECT_TRUE(session.inspection().text.empty());
+}
+
 // `view OUT` on a finished run: the run's maps frame by frame, its final trajectory, nothing
 // computed again.
 TEST_F(ViewerTest, ReplaysAFinishedRunFromItsHistory) {
@@ -261,6 +332,11 @@ TEST_F(ViewerTest, ClicksInThePanesMoveTheViewAndTheFrame) {
   ASSERT_NE(looks, std::string::npos) << log;
   ASSERT_EQ(std::sscanf(log.c_str() + looks, "the 3D view looks at (%lf, %lf)", &x, &y), 2) << log;
   EXPECT_TRUE(std::isfinite(x) && std::isfinite(y) && std::fabs(x) < 20 && std::fabs(y) < 20) << log;
+  // The click inspected what is there: the plan's middle is in the room, or on what is in it.
+  const std::string picked = log.substr(log.find('\n', looks) + 1, 40);
+  EXPECT_TRUE(picked.rfind("viewer: room ", 0) == 0 || picked.rfind("viewer: object ", 0) == 0 ||
+              picked.rfind("viewer: wall ", 0) == 0 || picked.rfind("viewer: robot ", 0) == 0)
+      << log;
   int frame = -1;
   const auto went = log.find("viewer: frame ");
   ASSERT_NE(went, std::string::npos) << log;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -135,6 +138,75 @@ TEST_F(RoomSlamTest, ALeftRoomsVisitRetiresIntoLandmarkPriors) {
   for (std::size_t i = room.active_from; i < room.keyframes.size(); ++i) {
     EXPECT_FALSE(map.keyframes[room.keyframes[i]].retired);
   }
+}
+
+// The viewer's inspector: each landmark's observers as frames, and its marginal covariance,
+// from the current room's graph for that room's landmarks, else from the prior its room's last
+// visit left; the robot's newest graph pose's marginal.
+TEST_F(RoomSlamTest, TheInspectorGivesEachLandmarksObserversAndMarginal) {
+  const SlamMap& map = slam_->map();
+  const int current = slam_->current_room();
+  auto positive_and_small = [](const Eigen::Matrix2d& c, double max_sd) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(c);
+    return eigen.eigenvalues().minCoeff() > 0.0 && std::sqrt(eigen.eigenvalues().maxCoeff()) < max_sd;
+  };
+  int from_graph = 0, from_prior = 0, below_prior = 0;
+  std::vector<double> largest_sd;
+  for (const Object& object : map.objects) {
+    if (!map.Confirmed(object)) continue;
+    const LandmarkDetail detail = slam_->InspectObject(object.id);
+    ASSERT_TRUE(detail.found);
+    EXPECT_EQ(detail.observations, object.observations);
+    ASSERT_EQ(detail.frames.size(), object.observers.size());
+    EXPECT_TRUE(std::is_sorted(detail.frames.begin(), detail.frames.end())) << object.id;
+    for (std::size_t i = 0; i < detail.frames.size(); ++i) {
+      EXPECT_EQ(detail.frames[i], map.keyframes[object.observers[i]].frame);
+    }
+    ASSERT_TRUE(detail.covariance) << "object " << object.id;
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(*detail.covariance);
+    EXPECT_GT(eigen.eigenvalues().minCoeff(), 0.0) << "object " << object.id;
+    largest_sd.push_back(std::sqrt(eigen.eigenvalues().maxCoeff()));
+    if (detail.covariance_source == "the current room's graph") {
+      EXPECT_EQ(object.room, current);
+      ++from_graph;
+      // The graph holds the object's prior and more: its marginal is no larger than the prior's.
+      if (object.prior_information.determinant() > 1e-12) {
+        const Eigen::Matrix2d gain = object.prior_information.inverse() - *detail.covariance;
+        EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(gain).eigenvalues().minCoeff(), -1e-9) << object.id;
+        ++below_prior;
+      }
+    } else {
+      EXPECT_EQ(detail.covariance_source, "its room's last visit (prior)");
+      EXPECT_NE(object.room, current);
+      EXPECT_LT((*detail.covariance - object.prior_information.inverse()).norm(), 1e-12);
+      ++from_prior;
+    }
+  }
+  EXPECT_GT(from_graph, 0);
+  EXPECT_GT(from_prior, 0);
+  EXPECT_GT(below_prior, 0);
+  // Most objects are placed to within decimetres; one measured from few graph poses can have
+  // metres (here a dining table measured from 3: 2.9 m along its worse axis).
+  std::sort(largest_sd.begin(), largest_sd.end());
+  EXPECT_LT(largest_sd[largest_sd.size() / 2], 0.3);
+  int walls = 0;
+  for (const int w : map.rooms[current].walls) {
+    if (!map.walls[w].real) continue;
+    const LandmarkDetail detail = slam_->InspectWall(w);
+    ASSERT_TRUE(detail.found);
+    EXPECT_EQ(detail.frames.size(), map.walls[w].observers.size());
+    ASSERT_TRUE(detail.covariance) << "wall " << w;
+    EXPECT_EQ(detail.covariance_source, "the current room's graph");
+    EXPECT_TRUE(positive_and_small(*detail.covariance, 0.2)) << "wall " << w << "\n" << *detail.covariance;
+    ++walls;
+  }
+  EXPECT_GE(walls, 2);
+  const auto robot = slam_->RobotCovariance();
+  ASSERT_TRUE(robot);
+  EXPECT_TRUE(positive_and_small(robot->topLeftCorner<2, 2>(), 1.0)) << *robot;
+  EXPECT_GT((*robot)(2, 2), 0.0);
+  EXPECT_FALSE(slam_->InspectObject(-1).found);
+  EXPECT_FALSE(slam_->InspectWall(static_cast<int>(map.walls.size())).found);
 }
 
 TEST_F(RoomSlamTest, EveryGraphPoseHasItsFramesRoom) {
