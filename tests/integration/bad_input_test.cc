@@ -445,23 +445,19 @@ std::vector<Case> Cases() {
 
 class BadInput : public ::testing::TestWithParam<Case> {
  protected:
+  // The sequence, its bag and a run of it that every case copies: made once for all of them.
   static void SetUpTestSuite() {
-    dir_ = new TempDir;
-    WriteText(*dir_ / "box.json", testing::kBoxWorldJson);
-    const Outcome sim = RunRoomslam("simulate " + (*dir_ / "box.json").string() + " -o " +
-                                    (*dir_ / "seq").string() + " --width 64 --height 48 --rate 2 --bag " +
-                                    (*dir_ / "seq.bag").string());
-    ASSERT_EQ(sim.status, 0) << sim.output;
-    const Outcome run = RunRoomslam("run " + (*dir_ / "seq").string() + " -o " + (*dir_ / "previous").string());
-    ASSERT_EQ(run.status, 0) << run.output;
+    fixture_ = testing::SharedFixture("bad_input", [](const fs::path& dir) {
+      WriteText(dir / "box.json", testing::kBoxWorldJson);
+      const Outcome sim = RunRoomslam("simulate " + (dir / "box.json").string() + " -o " + (dir / "seq").string() +
+                                      " --width 64 --height 48 --rate 2 --bag " + (dir / "seq.bag").string());
+      ASSERT_EQ(sim.status, 0) << sim.output;
+      const Outcome run = RunRoomslam("run " + (dir / "seq").string() + " -o " + (dir / "previous").string());
+      ASSERT_EQ(run.status, 0) << run.output;
+    });
   }
-  static void TearDownTestSuite() {
-    delete dir_;
-    dir_ = nullptr;
-  }
-  static TempDir* dir_;
+  static inline fs::path fixture_;
 };
-TempDir* BadInput::dir_ = nullptr;
 
 // Every file below `folder` with its content.
 std::map<std::string, std::string> Contents(const fs::path& folder) {
@@ -477,9 +473,10 @@ TEST_P(BadInput, ExitsWithItsStatusNamesTheProblemAndLeavesOutAsItWas) {
   const Case& c = GetParam();
   TempDir dir;
   const fs::path seq = dir / "seq", out = dir / "out";
-  fs::copy(*dir_ / "seq", seq, fs::copy_options::recursive);
-  fs::copy(*dir_ / "previous", out, fs::copy_options::recursive);
-  fs::copy_file(*dir_ / "seq.bag", dir / "seq.bag");
+  ASSERT_TRUE(fs::exists(fixture_ / ".complete"));
+  fs::copy(fixture_ / "seq", seq, fs::copy_options::recursive);
+  fs::copy(fixture_ / "previous", out, fs::copy_options::recursive);
+  fs::copy_file(fixture_ / "seq.bag", dir / "seq.bag");
   const auto previous = Contents(out);
   c.setup(seq, dir.path());
   if (HasFailure()) return;

@@ -73,22 +73,25 @@ struct ReadGrid {
 // One simulated sequence and a run with every export, shared by the tests below.
 class Exports : public ::testing::Test {
  protected:
+  // Made once for all the tests' processes; they read it and write elsewhere.
   static void SetUpTestSuite() {
-    dir_ = new testing::TempDir;
-    const std::string world = std::string(ROOMSLAM_SOURCE_DIR) + "/assets/worlds/small_rooms.json";
-    ASSERT_EQ(RunRoomslam("simulate " + world + " -o " + (seq()).string() + " --width 160 --height 120 --rate 10").status, 0);
-    const testing::Outcome run = RunRoomslam("run " + seq().string() + " -o " + out().string() + " --cloud " +
-                                             (out() / "cloud.ply").string() + " --grid " + (out() / "grid.yaml").string() +
-                                             " --geojson " + (out() / "map.geojson").string());
-    ASSERT_EQ(run.status, 0) << run.output;
-    ASSERT_TRUE(Contains(run, "exported: " + (out() / "grid.pgm").string())) << run.output;
+    fixture_ = testing::SharedFixture("exports", [](const fs::path& dir) {
+      const std::string world = std::string(ROOMSLAM_SOURCE_DIR) + "/assets/worlds/small_rooms.json";
+      const fs::path seq = dir / "seq", out = dir / "out";
+      ASSERT_EQ(RunRoomslam("simulate " + world + " -o " + seq.string() + " --width 160 --height 120 --rate 10").status, 0);
+      const testing::Outcome run = RunRoomslam("run " + seq.string() + " -o " + out.string() + " --cloud " +
+                                               (out / "cloud.ply").string() + " --grid " + (out / "grid.yaml").string() +
+                                               " --geojson " + (out / "map.geojson").string());
+      ASSERT_EQ(run.status, 0) << run.output;
+      ASSERT_TRUE(Contains(run, "exported: " + (out / "grid.pgm").string())) << run.output;
+    });
   }
-  static void TearDownTestSuite() { delete dir_; }
-  static fs::path seq() { return *dir_ / "seq"; }
-  static fs::path out() { return *dir_ / "out"; }
-  static testing::TempDir* dir_;
+  void SetUp() override { ASSERT_TRUE(fs::exists(fixture_ / ".complete")); }
+  static fs::path seq() { return fixture_ / "seq"; }
+  static fs::path out() { return fixture_ / "out"; }
+  static inline fs::path fixture_;
+  testing::TempDir dir_;  // this test's own outputs
 };
-testing::TempDir* Exports::dir_ = nullptr;
 
 TEST_F(Exports, TheCloudReadsInPclWithTheFloorLevelAndTheWallsWhereTheMapHasThem) {
   pcl::PointCloud<pcl::PointXYZRGB> cloud;
@@ -156,7 +159,7 @@ TEST_F(Exports, GeoJsonHoldsEveryRoomWallAndObjectOfTheMap) {
 }
 
 TEST_F(Exports, ExportOfTheFinishedRunWritesTheSameMapAndBadRequestsExitTwo) {
-  const fs::path again = *dir_ / "again";
+  const fs::path again = dir_ / "again";
   const testing::Outcome exported = RunRoomslam("export " + out().string() + " --cloud " + (again / "cloud.pcd").string() +
                                                 " --grid " + (again / "grid.yaml").string() + " --geojson " +
                                                 (again / "map.geojson").string());
@@ -232,7 +235,7 @@ struct TheoraFile {
 };
 
 TEST_F(Exports, TheVideoHasEveryNthFrameOfTheRunAtTheSnapshotsSize) {
-  const fs::path video_out = *dir_ / "video";
+  const fs::path video_out = dir_ / "video";
   const testing::Outcome run = RunRoomslam("run " + seq().string() + " -o " + video_out.string() + " --video " +
                                            (video_out / "run.ogv").string() + " --video-every 25");
   ASSERT_EQ(run.status, 0) << run.output;
@@ -244,10 +247,10 @@ TEST_F(Exports, TheVideoHasEveryNthFrameOfTheRunAtTheSnapshotsSize) {
   const long expected = static_cast<long>((frames - 1) / 25 + 1);
   EXPECT_GE(video.frames, expected - 1);
   EXPECT_LE(video.frames, expected);
-  const auto bad = RunRoomslam("run " + seq().string() + " -o " + (*dir_ / "bad_video").string() + " --video x.mp4");
+  const auto bad = RunRoomslam("run " + seq().string() + " -o " + (dir_ / "bad_video").string() + " --video x.mp4");
   EXPECT_EQ(bad.status, 2);
   EXPECT_TRUE(Contains(bad, "Ogg Theora")) << bad.output;
-  EXPECT_FALSE(fs::exists(*dir_ / "bad_video"));
+  EXPECT_FALSE(fs::exists(dir_ / "bad_video"));
 }
 
 }  // namespace
