@@ -560,11 +560,25 @@ void SceneRenderer::AttachTo(vtkRenderWindow* window) { window->AddRenderer(inte
 
 void SceneRenderer::AttachWidget(vtkAbstractWidget* widget) { widget->SetCurrentRenderer(internal_->renderer); }
 
+namespace {
+
+// 95 % of a 2D Gaussian lies within a Mahalanobis distance of sqrt(chi2_2(0.95)) = 2.448.
+constexpr double kEllipse95 = 2.4477;
+
+Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> Principal(const Eigen::Matrix2d& covariance) {
+  return Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(0.5 * (covariance + covariance.transpose()));
+}
+
+}  // namespace
+
+Eigen::Vector2d CovarianceEllipseAxes(const Eigen::Matrix2d& covariance) {
+  return kEllipse95 * Principal(covariance).eigenvalues().cwiseMax(0.0).cwiseSqrt().reverse();  // eigenvalues come ascending
+}
+
 std::vector<Eigen::Vector2d> CovarianceEllipse(const Eigen::Vector2d& centre, const Eigen::Matrix2d& covariance,
                                                int count) {
-  // 95 % of a 2D Gaussian lies within a Mahalanobis distance of sqrt(chi2_2(0.95)) = 2.448.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (covariance + covariance.transpose()));
-  const Eigen::Vector2d axes = 2.4477 * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  const auto eigen = Principal(covariance);
+  const Eigen::Vector2d axes = kEllipse95 * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
   std::vector<Eigen::Vector2d> points;
   for (int i = 0; i <= count; ++i) {
     const double a = 2.0 * M_PI * i / count;

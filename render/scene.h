@@ -45,6 +45,8 @@ struct SceneInspection {
   std::vector<std::array<Eigen::Vector2d, 2>> segments;  // a picked wall's side, drawn over it
 };
 
+// The half axes of the 95 % ellipse of a 2D Gaussian position (m), the larger first.
+Eigen::Vector2d CovarianceEllipseAxes(const Eigen::Matrix2d& covariance);
 // The 95 % ellipse of a 2D Gaussian position, as `count` points around `centre`.
 std::vector<Eigen::Vector2d> CovarianceEllipse(const Eigen::Vector2d& centre, const Eigen::Matrix2d& covariance,
                                                int count = 48);

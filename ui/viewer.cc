@@ -65,11 +65,11 @@ class KeyStyle : public vtkInteractorStyleTrackballCamera {
  private:
   int pressed_[2] = {-100, -100};
 };
+vtkStandardNewMacro(KeyStyle);
 
 // The 3D scene takes the left of the window; the floor plan (top) and the plot (bottom) the
 // rest, when shown.
 constexpr double kSceneRight = 0.62, kPlotTop = 0.42;
-vtkStandardNewMacro(KeyStyle);
 
 // Everything one viewer window holds.
 class Viewer {

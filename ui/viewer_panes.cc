@@ -21,10 +21,10 @@ PlanPane BuildPlanPane(const SceneFrame& scene, int width, int height) {
   // What the inspector highlights, over the plan as over the 3D scene.
   const SceneInspection& inspection = scene.inspection;
   const Color highlight{217, 26, 191};
-  auto line = [&](const std::vector<Eigen::Vector2d>& points, double width) {
+  auto line = [&](const std::vector<Eigen::Vector2d>& points, double stroke_px) {
     PolylineElement e;
     for (const Eigen::Vector2d& p : points) e.points.push_back(pane.frame.ToPixel(p));
-    e.stroke = {highlight, width, false};
+    e.stroke = {highlight, stroke_px, false};
     pane.drawing.elements.push_back(std::move(e));
   };
   for (const auto& segment : inspection.segments) line({segment[0], segment[1]}, 5.0);

@@ -1,6 +1,5 @@
 #include "ui/viewer_session.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +8,7 @@
 #include "core/frontend/depth_cloud.h"
 #include "core/frontend/floor_calibration.h"
 #include "core/frontend/object_detector.h"
+#include "core/eval/map_evaluation.h"
 #include "core/io/map_json.h"
 #include "core/slam/slam_map.h"
 #include "render/scene_recorder.h"
@@ -113,18 +113,6 @@ std::string Format(const char* format, double a, double b = 0.0, double c = 0.0)
   return text;
 }
 
-// The 95 % ellipse's half axes, m.
-Eigen::Vector2d EllipseAxes(const Eigen::Matrix2d& covariance) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(0.5 * (covariance + covariance.transpose()));
-  return 2.4477 * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().reverse();
-}
-
-double Shoelace(const std::array<Eigen::Vector2d, 4>& polygon) {
-  double twice = 0.0;
-  for (int i = 0; i < 4; ++i) twice += polygon[i].x() * polygon[(i + 1) % 4].y() - polygon[(i + 1) % 4].x() * polygon[i].y();
-  return 0.5 * std::fabs(twice);
-}
-
 }  // namespace
 
 void ViewerSession::Inspect(const MapPick& pick) {
@@ -147,7 +135,7 @@ void ViewerSession::Inspect(const MapPick& pick) {
     if (slam_) {
       detail = slam_->InspectObject(pick.id);
       if (detail->covariance) {
-        const Eigen::Vector2d axes = EllipseAxes(*detail->covariance);
+        const Eigen::Vector2d axes = CovarianceEllipseAxes(*detail->covariance);
         text += "\n" + Format("95 %% ellipse %.3f x %.3f m", axes.x(), axes.y()) + ", from " + detail->covariance_source;
         inspection_.ellipses.push_back({object->position, *detail->covariance});
       }
@@ -183,7 +171,7 @@ void ViewerSession::Inspect(const MapPick& pick) {
     bool corridor = false;
     for (const RoomSnapshot& room : map.rooms) {
       if (room.id != pick.id) continue;
-      area += Shoelace(room.polygon);
+      area += PolygonArea({room.polygon.begin(), room.polygon.end()});
       ++parts;
       corridor = room.corridor;
       for (const WallSnapshot& wall : room.walls) real += wall.real, ++sides;
@@ -213,7 +201,7 @@ void ViewerSession::Inspect(const MapPick& pick) {
   if (slam_ && at_head()) {
     if (const auto pose = slam_->RobotCovariance()) {
       const Eigen::Matrix2d xy = pose->topLeftCorner<2, 2>();
-      const Eigen::Vector2d axes = EllipseAxes(xy);
+      const Eigen::Vector2d axes = CovarianceEllipseAxes(xy);
       inspection_.ellipses.push_back({trajectory.back().translation(), xy});
       text += "\nrobot: " + Format("95 %% ellipse %.3f x %.3f m, sd heading %.2f deg", axes.x(), axes.y(),
                                    std::sqrt((*pose)(2, 2)) * 180.0 / M_PI) +
