@@ -1,6 +1,7 @@
 #include "core/slam/room_slam.h"
 
 #include <cmath>
+#include <functional>
 
 #include "core/common/error.h"
 #include "core/slam/internal/room_slam_impl.h"
@@ -327,36 +328,42 @@ LandmarkDetail Detail(const SlamMap& map, const Landmark& landmark) {
   return detail;
 }
 
+// What InspectObject and InspectWall share: `landmarks` the map's objects or walls, `marginal`
+// which of the marginals are theirs, `marginals` the current room graph's (computed only for a
+// landmark that exists).
+template <typename Landmark>
+LandmarkDetail InspectLandmark(const SlamMap& map, const std::vector<Landmark>& landmarks, int id,
+                               std::map<int, Eigen::Matrix2d> LandmarkCovariances::*marginal,
+                               const std::function<std::optional<LandmarkCovariances>()>& marginals) {
+  if (id < 0 || id >= static_cast<int>(landmarks.size())) return {};
+  LandmarkDetail detail = Detail(map, landmarks[id]);
+  const auto current = marginals();
+  if (current && ((*current).*marginal).count(id)) {
+    detail.covariance = ((*current).*marginal).at(id);
+    detail.covariance_source = "the current room's graph";
+  }
+  return detail;
+}
+
 }  // namespace
+
+std::optional<LandmarkCovariances> RoomSlam::Impl::CurrentRoomMarginals() {
+  ApplyFinished(/*wait=*/true);
+  if (current_room < 0 || options.backend.graph != GraphMode::kRoom) return std::nullopt;
+  return CurrentMarginals(map, RoomSelection(current_room), options.graph());
+}
 
 LandmarkDetail RoomSlam::InspectObject(int id) {
   Impl& s = *impl_;
   s.ApplyFinished(/*wait=*/true);
-  if (id < 0 || id >= static_cast<int>(s.map.objects.size())) return {};
-  LandmarkDetail detail = Detail(s.map, s.map.objects[id]);
-  if (s.current_room >= 0 && s.options.backend.graph == GraphMode::kRoom) {
-    const auto marginals = CurrentMarginals(s.map, s.RoomSelection(s.current_room), s.options.graph());
-    if (marginals && marginals->objects.count(id)) {
-      detail.covariance = marginals->objects.at(id);
-      detail.covariance_source = "the current room's graph";
-    }
-  }
-  return detail;
+  return InspectLandmark(s.map, s.map.objects, id, &LandmarkCovariances::objects,
+                         [&s] { return s.CurrentRoomMarginals(); });
 }
 
 LandmarkDetail RoomSlam::InspectWall(int id) {
   Impl& s = *impl_;
   s.ApplyFinished(/*wait=*/true);
-  if (id < 0 || id >= static_cast<int>(s.map.walls.size())) return {};
-  LandmarkDetail detail = Detail(s.map, s.map.walls[id]);
-  if (s.current_room >= 0 && s.options.backend.graph == GraphMode::kRoom) {
-    const auto marginals = CurrentMarginals(s.map, s.RoomSelection(s.current_room), s.options.graph());
-    if (marginals && marginals->walls.count(id)) {
-      detail.covariance = marginals->walls.at(id);
-      detail.covariance_source = "the current room's graph";
-    }
-  }
-  return detail;
+  return InspectLandmark(s.map, s.map.walls, id, &LandmarkCovariances::walls, [&s] { return s.CurrentRoomMarginals(); });
 }
 
 std::optional<Eigen::Matrix3d> RoomSlam::RobotCovariance() {

@@ -89,6 +89,9 @@ struct RoomSlam::Impl {
   void RetireCurrentVisit(std::size_t keep_newest = 0);
   Pose2 PoseOf(const FrameAnchor& f) const;
   GraphSelection RoomSelection(int room_id) const;
+  // The current room graph's marginals for the inspector (a running optimisation waited for);
+  // nothing outside a room graph or when they cannot be computed.
+  std::optional<LandmarkCovariances> CurrentRoomMarginals();
   // The baseline: every graph pose, real wall and object in one graph, the first pose fixed.
   GraphSelection GlobalSelection() const;
   // Whether an object is measured from enough graph poses to be in the graphs and the map.
