@@ -15,7 +15,8 @@ add_library(roomslam_render
   scene.cc
   scene_recorder.cc
   trajectory_plot.cc
-  internal/offscreen_window.cc)
+  internal/offscreen_window.cc
+  internal/scene_labels.cc)
 add_library(roomslam::render ALIAS roomslam_render)
 target_link_libraries(roomslam_render
   PUBLIC roomslam::core

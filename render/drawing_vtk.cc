@@ -74,6 +74,19 @@ class DrawingItem : public vtkContextItem {
     return xy;
   }
 
+  // A stroke's points without those within half a pixel of the last one kept (the last point
+  // stays): the same line on screen, drawn from a trajectory's thousands of poses in a few
+  // hundred segments.
+  static std::vector<Eigen::Vector2d> Thinned(const std::vector<Eigen::Vector2d>& points) {
+    std::vector<Eigen::Vector2d> thin;
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      if (thin.empty() || i + 1 == points.size() || (points[i] - thin.back()).squaredNorm() >= 0.25) {
+        thin.push_back(points[i]);
+      }
+    }
+    return thin;
+  }
+
   static unsigned char Alpha(const Color& c) {
     return static_cast<unsigned char>(std::lround(255.0 * c.alpha));
   }
@@ -100,14 +113,21 @@ class DrawingItem : public vtkContextItem {
     if (e.stroke.width <= 0.0) return;
     std::vector<Eigen::Vector2d> outline = e.points;
     if (e.closed) outline.push_back(e.points.front());
+    outline = Thinned(outline);
     ApplyStroke(painter, e.stroke);
-    const auto pieces =
-        e.stroke.dashed ? Dashes(outline, e.stroke.width)
-                       : std::vector<std::vector<Eigen::Vector2d>>{outline};
-    for (const auto& piece : pieces) {
-      std::vector<float> xy = Flip(piece);
-      painter->DrawPoly(xy.data(), static_cast<int>(piece.size()));
+    if (!e.stroke.dashed) {
+      std::vector<float> xy = Flip(outline);
+      painter->DrawPoly(xy.data(), static_cast<int>(outline.size()));
+      return;
     }
+    // The dashes as the segments of one call: a call each costs more than its pixels.
+    std::vector<Eigen::Vector2d> segments;
+    for (const auto& dash : Dashes(outline, e.stroke.width)) {
+      for (std::size_t i = 1; i < dash.size(); ++i) segments.insert(segments.end(), {dash[i - 1], dash[i]});
+    }
+    if (segments.empty()) return;
+    std::vector<float> xy = Flip(segments);
+    painter->DrawLines(xy.data(), static_cast<int>(segments.size()));
   }
 
   void Draw(vtkContext2D* painter, const CircleElement& e) const {

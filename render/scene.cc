@@ -3,15 +3,19 @@
 #include <vtkActor.h>
 #include <vtkAbstractWidget.h>
 #include <vtkActor2D.h>
-#include <vtkBillboardTextActor3D.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkPoints.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkPropCollection.h>
+#include <vtkRenderStepsPass.h>
 #include <vtkRenderer.h>
+#include <vtkTranslucentPass.h>
 #include <vtkProperty.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -122,16 +126,8 @@ std::vector<Eigen::Vector3d> Lifted(const std::vector<Eigen::Vector2d>& points, 
   return lifted;
 }
 
-vtkSmartPointer<vtkBillboardTextActor3D> Label(const std::string& text, const Eigen::Vector3d& at,
-                                               Rgbf color, int size, bool bold = false) {
-  auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
-  label->SetInput(text.c_str());
-  label->SetPosition(at.x(), at.y(), at.z());
-  label->GetTextProperty()->SetFontSize(size);
-  label->GetTextProperty()->SetColor(color.r, color.g, color.b);
-  label->GetTextProperty()->SetBold(bold);
-  label->GetTextProperty()->SetJustificationToCentered();
-  return label;
+render_internal::SceneLabel Caption(const std::string& text, const Eigen::Vector3d& at, int size, bool bold = false) {
+  return {text, at, size, bold, {kText.r, kText.g, kText.b}};
 }
 
 vtkSmartPointer<vtkTextActor> ScreenText(const std::string& text, double x, double y, Rgbf color, int size,
@@ -152,25 +148,46 @@ vtkSmartPointer<vtkTextActor> ScreenText(const std::string& text, double x, doub
   return actor;
 }
 
-// A closed box outline and its faces for one object, sides `size`, standing on the floor.
-void AddObject(vtkRenderer* renderer, const ObjectSnapshot& object, bool label) {
-  const Rgb c = ObjectClassColor(object.class_name);
-  const Rgbf color{c.r / 255.0, c.g / 255.0, c.b / 255.0};
-  const double h = 0.25, z0 = 0.0, z1 = 0.5;
-  const Eigen::Vector2d p = object.position;
-  std::vector<std::vector<Eigen::Vector3d>> faces;
-  const Eigen::Vector2d corners[4] = {p + Eigen::Vector2d(-h, -h), p + Eigen::Vector2d(h, -h),
-                                      p + Eigen::Vector2d(h, h), p + Eigen::Vector2d(-h, h)};
-  for (int k = 0; k < 4; ++k) {
-    const Eigen::Vector2d a = corners[k], b = corners[(k + 1) % 4];
-    faces.push_back({{a.x(), a.y(), z0}, {b.x(), b.y(), z0}, {b.x(), b.y(), z1}, {a.x(), a.y(), z1}});
+// The objects as boxes standing on the floor, sides 0.5 m, in their class's colour: one actor
+// for all of them (a draw call each costs a software renderer more than their faces).
+vtkSmartPointer<vtkActor> ObjectsActor(const MapSnapshot& map) {
+  constexpr double h = 0.25, z0 = 0.0, z1 = 0.5;
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  auto faces = vtkSmartPointer<vtkCellArray>::New();
+  auto colors = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colors->SetNumberOfComponents(3);
+  for (const ObjectSnapshot& object : map.objects) {
+    const Rgb c = ObjectClassColor(object.class_name);
+    const unsigned char rgb[3] = {c.r, c.g, c.b};
+    const Eigen::Vector2d p = object.position;
+    const Eigen::Vector2d corners[4] = {p + Eigen::Vector2d(-h, -h), p + Eigen::Vector2d(h, -h),
+                                        p + Eigen::Vector2d(h, h), p + Eigen::Vector2d(-h, h)};
+    vtkIdType bottom[4], top[4];
+    for (int k = 0; k < 4; ++k) {
+      bottom[k] = points->InsertNextPoint(corners[k].x(), corners[k].y(), z0);
+      top[k] = points->InsertNextPoint(corners[k].x(), corners[k].y(), z1);
+    }
+    for (int k = 0; k < 4; ++k) {
+      const vtkIdType side[4] = {bottom[k], bottom[(k + 1) % 4], top[(k + 1) % 4], top[k]};
+      faces->InsertNextCell(4, side);
+      colors->InsertNextTypedTuple(rgb);
+    }
+    faces->InsertNextCell(4, top);
+    colors->InsertNextTypedTuple(rgb);
   }
-  faces.push_back(Lifted({corners[0], corners[1], corners[2], corners[3]}, z1));
-  renderer->AddActor(LinesActor(faces, color, 1.0, 1.0, true));
-  if (label) renderer->AddActor(Label(object.class_name, {p.x(), p.y(), z1 + 0.25}, kText, 13));
+  auto data = vtkSmartPointer<vtkPolyData>::New();
+  data->SetPoints(points);
+  data->SetPolys(faces);
+  data->GetCellData()->SetScalars(colors);
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(data);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->LightingOff();
+  return actor;
 }
 
-void AddRooms(vtkRenderer* renderer, const MapSnapshot& map) {
+void AddRooms(vtkRenderer* renderer, const MapSnapshot& map, std::vector<render_internal::SceneLabel>* labels) {
   std::vector<std::vector<Eigen::Vector3d>> real, virtual_walls, real_faces, current_fill, other_fill, corridor_fill;
   for (const RoomSnapshot& room : map.rooms) {
     std::vector<Eigen::Vector2d> polygon(room.polygon.begin(), room.polygon.end());
@@ -191,7 +208,7 @@ void AddRooms(vtkRenderer* renderer, const MapSnapshot& map) {
     Eigen::Vector2d centre = Eigen::Vector2d::Zero();
     for (const auto& p : room.polygon) centre += p / 4.0;
     const std::string text = "R" + std::to_string(room.id) + (room.corridor ? " corridor" : "");
-    if (room.part == 0) renderer->AddActor(Label(text, {centre.x(), centre.y(), 0.1}, kText, 15, true));
+    if (room.part == 0) labels->push_back(Caption(text, {centre.x(), centre.y(), 0.1}, 15, true));
   }
   // Free walls (a diagonal wall, a half wall): the part that was seen, standing up in the
   // current room.
@@ -279,12 +296,44 @@ void SceneRenderer::Internal::Frame() {
     camera->SetViewUp(0, 0, 1);
     camera->SetViewAngle(50);
   }
-  renderer->ResetCameraClippingRange();
+  ResetClippingRange();
+}
+
+void SceneRenderer::Internal::ResetClippingRange() {
+  // What the scene can hold: the framed extent from below the floor to above the labels, and
+  // the clouds' points, from bounds VTK keeps until the points change. VTK's own reset asks
+  // every prop for its bounds on every call.
+  double bounds[6] = {low.x(), high.x(), low.y(), high.y(), -0.5, kWallHeight + 1.0};
+  const auto grow = [&bounds](const double* b) {
+    for (int axis = 0; axis < 3; ++axis) {
+      bounds[2 * axis] = std::min(bounds[2 * axis], b[2 * axis]);
+      bounds[2 * axis + 1] = std::max(bounds[2 * axis + 1], b[2 * axis + 1]);
+    }
+  };
+  for (const Chunk& chunk : chunks) {
+    if (chunk.visible > 0) grow(chunk.data->GetPoints()->GetBounds());  // kept until the points change
+  }
+  for (const auto& prop : layers[kCloud].props) grow(prop->GetBounds());
+  renderer->ResetCameraClippingRange(bounds);
 }
 
 SceneRenderer::SceneRenderer() : internal_(std::make_unique<Internal>()) {
   internal_->renderer = vtkSmartPointer<vtkRenderer>::New();
   internal_->renderer->SetBackground(1.0, 1.0, 1.0);
+  // Translucent props (the current room's glass walls) are blended in the order drawn. VTK
+  // 9.1's default for them, order-independent translucency, renders them into framebuffers of
+  // the whole viewport and composites those: with a software renderer that costs a fixed 10 ms
+  // a redraw as soon as one translucent prop is shown, more than a hundred thousand points.
+  auto steps = vtkSmartPointer<vtkRenderStepsPass>::New();
+  steps->SetTranslucentPass(vtkSmartPointer<vtkTranslucentPass>::New());
+  internal_->renderer->SetPass(steps);
+  // The labels follow the camera: they are placed just before each render.
+  auto place = vtkSmartPointer<vtkCallbackCommand>::New();
+  place->SetClientData(internal_.get());
+  place->SetCallback([](vtkObject* caller, unsigned long, void* internal, void*) {
+    static_cast<Internal*>(internal)->labels.Place(static_cast<vtkRenderer*>(caller));
+  });
+  internal_->renderer->AddObserver(vtkCommand::StartEvent, place);
 }
 
 SceneRenderer::~SceneRenderer() = default;
@@ -359,14 +408,6 @@ bool Recycle(vtkProp* into, vtkProp* from) {
     old_actor->GetProperty()->DeepCopy(new_actor->GetProperty());
     return true;
   }
-  auto* old_label = vtkBillboardTextActor3D::SafeDownCast(into);
-  auto* new_label = vtkBillboardTextActor3D::SafeDownCast(from);
-  if (old_label && new_label) {
-    if (std::string(old_label->GetInput()) != new_label->GetInput()) old_label->SetInput(new_label->GetInput());
-    old_label->SetPosition(new_label->GetPosition());
-    old_label->GetTextProperty()->ShallowCopy(new_label->GetTextProperty());
-    return true;
-  }
   auto* old_text = vtkTextActor::SafeDownCast(into);
   auto* new_text = vtkTextActor::SafeDownCast(from);
   if (old_text && new_text) {
@@ -384,6 +425,7 @@ template <typename Build>
 void SceneRenderer::Internal::UpdateLayer(LayerId id, std::uint64_t signature, Build build) {
   Layer& layer = layers[id];
   if (layer.built && layer.signature == signature) return;
+  layer_labels[id].clear();
   vtkSmartPointer<vtkRenderer> staging = vtkSmartPointer<vtkRenderer>::New();
   build(staging.GetPointer());
   std::vector<vtkSmartPointer<vtkProp>> fresh;
@@ -439,6 +481,31 @@ void SceneRenderer::Internal::ShowAccumulated(const CloudPoints* cloud, std::siz
   }
 }
 
+void SceneRenderer::Internal::ReplaceProps(std::vector<vtkSmartPointer<vtkProp>> wanted) {
+  // vtkRenderer::RemoveViewProp releases a prop's graphics resources (its points on the card,
+  // its textures): only props that go are removed that way. Those that stay are put in the new
+  // order in the renderer's collection itself, so that nothing is sent to the card again.
+  const auto held = [](const std::vector<vtkSmartPointer<vtkProp>>& props, vtkProp* prop) {
+    return std::find(props.begin(), props.end(), prop) != props.end();
+  };
+  for (const auto& prop : props) {
+    if (!held(wanted, prop)) renderer->RemoveViewProp(prop);
+  }
+  std::vector<vtkSmartPointer<vtkProp>> others;  // the viewer's widgets: they stay, after the scene
+  vtkPropCollection* collection = renderer->GetViewProps();
+  collection->InitTraversal();
+  while (vtkProp* prop = collection->GetNextProp()) {
+    if (!held(props, prop)) others.emplace_back(prop);
+  }
+  collection->RemoveAllItems();
+  for (const auto& prop : wanted) {
+    collection->AddItem(prop);
+    if (!held(props, prop)) prop->AddConsumer(renderer);
+  }
+  for (const auto& prop : others) collection->AddItem(prop);
+  props = std::move(wanted);
+}
+
 void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
   Internal& s = *internal_;
   using L = Internal::LayerId;
@@ -475,12 +542,17 @@ void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
     r->AddActor(LinesActor(grid, kGrid, 1.0));
   });
   s.UpdateLayer(L::kRooms, Signature().Add(layers.rooms).Add(RoomsSignature(frame.map)).value(), [&](vtkRenderer* r) {
-    if (layers.rooms) AddRooms(r, frame.map);
+    if (layers.rooms) AddRooms(r, frame.map, &s.layer_labels[L::kRooms]);
   });
   s.UpdateLayer(L::kObjects, Signature().Add(layers.objects).Add(ObjectsSignature(frame.map, layers.labels)).value(),
                 [&](vtkRenderer* r) {
-                  if (!layers.objects) return;
-                  for (const ObjectSnapshot& object : frame.map.objects) AddObject(r, object, layers.labels);
+                  if (!layers.objects || frame.map.objects.empty()) return;
+                  r->AddActor(ObjectsActor(frame.map));
+                  if (!layers.labels) return;
+                  for (const ObjectSnapshot& object : frame.map.objects) {
+                    const Eigen::Vector3d at(object.position.x(), object.position.y(), 0.75);
+                    s.layer_labels[L::kObjects].push_back(Caption(object.class_name, at, 13));
+                  }
                 });
   const bool accumulated = layers.accumulated && frame.accumulated && frame.accumulated_count > 0;
   if (accumulated) s.ShowAccumulated(frame.accumulated, frame.accumulated_count, frame.accumulated_version);
@@ -532,6 +604,11 @@ void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
     if (!s.help.empty()) r->AddActor2D(ScreenText(s.help, 0.5, 0.5, kText, 14, true));
   });
 
+  // The rooms' and the objects' labels, all in one actor.
+  std::vector<render_internal::SceneLabel> labels = s.layer_labels[L::kRooms];
+  labels.insert(labels.end(), s.layer_labels[L::kObjects].begin(), s.layer_labels[L::kObjects].end());
+  s.labels.Set(std::move(labels));
+
   // Into the renderer in a fixed order (the translucent fills blend in the order drawn); only
   // this scene's props go: widgets that the viewer put into the renderer stay.
   std::vector<vtkSmartPointer<vtkProp>> wanted;
@@ -545,14 +622,11 @@ void SceneRenderer::Show(const SceneFrame& frame, const SceneLayers& layers) {
       if (chunk.visible > 0) wanted.emplace_back(chunk.actor);
     }
   }
-  for (const L id : {L::kCloud, L::kTrajectories, L::kObjects, L::kRobot, L::kInspection, L::kHud, L::kLegend}) {
-    append(id);
-  }
-  if (wanted != s.props) {
-    for (const auto& prop : s.props) s.renderer->RemoveViewProp(prop);
-    for (const auto& prop : wanted) s.renderer->AddViewProp(prop);
-    s.props = std::move(wanted);
-  }
+  for (const L id : {L::kCloud, L::kTrajectories, L::kObjects, L::kRobot, L::kInspection}) append(id);
+  if (s.labels.size() > 0) wanted.emplace_back(s.labels.actor());
+  append(L::kHud);
+  append(L::kLegend);
+  if (wanted != s.props) s.ReplaceProps(std::move(wanted));
   s.Frame();
 }
 
@@ -616,7 +690,7 @@ void SceneRenderer::CentreOn(const Eigen::Vector2d& at) {
   const double dx = at.x() - focal[0], dy = at.y() - focal[1];
   camera->SetFocalPoint(at.x(), at.y(), focal[2]);
   camera->SetPosition(position[0] + dx, position[1] + dy, position[2]);
-  internal_->renderer->ResetCameraClippingRange();
+  internal_->ResetClippingRange();
 }
 
 SceneRenderer::Camera SceneRenderer::SaveCamera() const {
@@ -635,7 +709,7 @@ void SceneRenderer::RestoreCamera(const Camera& camera) {
   active->SetFocalPoint(camera.focal_point);
   active->SetViewUp(camera.view_up);
   active->SetParallelScale(camera.parallel_scale);
-  internal_->renderer->ResetCameraClippingRange();
+  internal_->ResetClippingRange();
 }
 
 struct SceneRenderer::Internal::Video {

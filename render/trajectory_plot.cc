@@ -22,6 +22,27 @@ PolylineElement Line(std::vector<Eigen::Vector2d> points, Color color, double wi
   return e;
 }
 
+// A series line with more points than pixel columns, thinned to the first, lowest, highest and
+// last point of each column in their order: the same line at the picture's resolution, with at
+// most four points a column (x is non-decreasing along a series).
+std::vector<Eigen::Vector2d> ThinToColumns(const std::vector<Eigen::Vector2d>& pixels) {
+  std::vector<Eigen::Vector2d> thin;
+  for (std::size_t begin = 0; begin < pixels.size();) {
+    const double column = std::floor(pixels[begin].x());
+    std::size_t end = begin, low = begin, high = begin;
+    for (; end < pixels.size() && std::floor(pixels[end].x()) == column; ++end) {
+      if (pixels[end].y() < pixels[low].y()) low = end;
+      if (pixels[end].y() > pixels[high].y()) high = end;
+    }
+    std::size_t kept[4] = {begin, std::min(low, high), std::max(low, high), end - 1};
+    for (int i = 0; i < 4; ++i) {
+      if (i == 0 || kept[i] != kept[i - 1]) thin.push_back(pixels[kept[i]]);
+    }
+    begin = end;
+  }
+  return thin;
+}
+
 std::string Format(double value) {
   if (std::fabs(value) < 1e-9) return "0";
   char text[32];
@@ -118,7 +139,7 @@ Drawing BuildTrajectoryPlot(const AteResult& estimate, const AteResult* odometry
   auto series = [&](const AteResult& r, Color color) {
     std::vector<Eigen::Vector2d> pixels;
     for (std::size_t k = 0; k < r.errors.size(); ++k) pixels.push_back(errors(r.timestamps[k] - t0, r.errors[k]));
-    if (pixels.size() >= 2) d.elements.push_back(Line(std::move(pixels), color, 1.5));
+    if (pixels.size() >= 2) d.elements.push_back(Line(ThinToColumns(pixels), color, 1.5));
   };
   if (odometry) series(*odometry, kOdometry);
   series(estimate, kEstimate);
@@ -172,7 +193,7 @@ Drawing BuildLineChart(const std::string& title, const std::string& x_label, con
     for (const auto& s : all) {
       std::vector<Eigen::Vector2d> pixels;
       for (std::size_t k = 0; k < s.values.size() && k < x.size(); ++k) pixels.push_back(p(x[k], s.values[k]));
-      if (pixels.size() >= 2) d.elements.push_back(Line(std::move(pixels), s.color, 1.3));
+      if (pixels.size() >= 2) d.elements.push_back(Line(ThinToColumns(pixels), s.color, 1.3));
       entries.push_back({s.name, s.color});
     }
     Legend(&d, g.left + (g.compact ? 0.3 : 530.0 / 860.0) * g.width, top_px - 8, entries);

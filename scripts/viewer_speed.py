@@ -2,6 +2,7 @@
 """The viewer's redraw rate against the floor of its renderer (issue 13, README "Measured").
 
     scripts/viewer_speed.py [--work DIR] [--points 250000] [--width 1280 --height 800] [--seconds 15] [--rounds 3]
+                            [--hide-panes]
 
 1. Writes the soak's corridor world (scripts/soak.py) with enough rooms that the accumulated
    cloud holds --points points, simulates it at 160x120 and 10 Hz and maps it with --history.
@@ -41,6 +42,7 @@ def main():
     parser.add_argument("--height", type=int, default=800)
     parser.add_argument("--seconds", type=float, default=15.0)
     parser.add_argument("--rounds", type=int, default=3)
+    parser.add_argument("--hide-panes", action="store_true", help="press p first: the 3D view alone")
     args = parser.parse_args()
     os.makedirs(args.work, exist_ok=True)
     seq, out = os.path.join(args.work, "seq"), os.path.join(args.work, "out")
@@ -64,6 +66,8 @@ def main():
     start = min(start, frames - int(args.seconds * 10 * 4) - 10)
     print(f"viewer speed: {frames} frames, {total} points in view at the end; playing from frame {start}", flush=True)
     keys = f"t,space,plus,plus,wait:{args.seconds},q"  # top-down, every point in the frame; playing at x4
+    if args.hide_panes:
+        keys = "p," + keys
     # Viewer and floor in turns, --rounds times: the medians are compared, so that load from
     # elsewhere on the machine falls on both.
     viewer_rates, floor_rates, points = [], [], 0
@@ -81,7 +85,7 @@ def main():
     rate, floor_rate = statistics.median(viewer_rates), statistics.median(floor_rates)
     print(f"viewer speed: median of {args.rounds}: the viewer redraws at {rate:.1f} per second, the floor at "
           f"{floor_rate:.1f}: the floor is {floor_rate / rate:.2f} times the viewer's rate ({points} points, "
-          f"{args.width} x {args.height})")
+          f"{args.width} x {args.height}, panes {'hidden' if args.hide_panes else 'shown'})")
 
 if __name__ == "__main__":
     main()

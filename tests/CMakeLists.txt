@@ -55,7 +55,7 @@ roomslam_add_test(core_eval_test LABEL core
   SOURCES core/eval/trajectory_error_test.cc core/eval/map_evaluation_test.cc
   LIBS roomslam::core)
 roomslam_add_test(render_test LABEL render
-  SOURCES render/floorplan_test.cc render/svg_test.cc render/scene_test.cc
+  SOURCES render/floorplan_test.cc render/svg_test.cc render/scene_test.cc render/line_chart_test.cc
           render/floorplan_baseline_test.cc
   LIBS roomslam::render)
 roomslam_add_test(cli_test LABEL integration

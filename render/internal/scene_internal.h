@@ -12,6 +12,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include "render/internal/scene_labels.h"
 #include "render/scene.h"
 
 namespace roomslam {
@@ -36,6 +37,9 @@ struct SceneRenderer::Internal {
   };
   enum LayerId { kGrid, kRooms, kObjects, kTrajectories, kCloud, kRobot, kHud, kLegend, kInspection, kLayerCount };
   Layer layers[kLayerCount];
+  // The labels a layer's last build made (rooms, objects), drawn together by `labels`.
+  std::vector<render_internal::SceneLabel> layer_labels[kLayerCount];
+  render_internal::SceneLabels labels;
   // Replaces a layer's props by those `build` adds to a staging renderer, unless its signature
   // is unchanged; where the new props are alike the old one for one, the old actors are kept and
   // given the new data (Recycle in scene.cc), so the renderer's props stay as they were.
@@ -51,6 +55,9 @@ struct SceneRenderer::Internal {
   };
   std::vector<Chunk> chunks;
   std::vector<vtkSmartPointer<vtkProp>> props;  // what the last Show() put into the renderer
+  // Makes `wanted` the renderer's scene props, in that order: the props that stay keep what the
+  // graphics card holds for them.
+  void ReplaceProps(std::vector<vtkSmartPointer<vtkProp>> wanted);
   std::uint64_t shows = 0;                       // Show() calls: the signature of what changes each frame
   const CloudPoints* accumulated_source = nullptr;
   std::uint64_t accumulated_version = 0;
@@ -59,6 +66,7 @@ struct SceneRenderer::Internal {
   struct Video;
   std::unique_ptr<Video> video;
   void Frame();  // places the camera for the current view
+  void ResetClippingRange();  // near and far planes around what the scene can hold
   void UseOffscreen(int width, int height);  // the offscreen window of this size, made once
   ~Internal();
 };

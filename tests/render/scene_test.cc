@@ -93,6 +93,37 @@ TEST_F(SceneImages, TogglingALayerRemovesItFromThePicture) {
             CountPixels(full, Magenta) / 10);
 }
 
+// The labels (drawn together, placed before each render) stand where their rooms and objects
+// are: the dark text pixels are there, and go with the layers.
+TEST_F(SceneImages, LabelsStandOverTheirRoomsAndObjects) {
+  const SceneFrame frame = KnownScene();
+  SceneLayers only_labels;
+  only_labels.legend = only_labels.hud = only_labels.robot = only_labels.grid = false;
+  only_labels.cloud = only_labels.estimate = only_labels.odometry = only_labels.groundtruth = false;
+  const auto dark = [](int r, int g, int b) { return r < 90 && g < 90 && b < 90; };
+  // Rooms off: only the objects' labels. The chair's (over x = 1) is in the left half of the
+  // picture, the sofa's (x = 5.5) in the right half.
+  SceneLayers objects = only_labels;
+  objects.rooms = false;
+  const ColorImage with_objects = Render(frame, objects, SceneView::kTopDown, "object_labels.png");
+  int left = 0, right = 0;
+  for (int y = 0; y < with_objects.height; ++y) {
+    for (int x = 0; x < with_objects.width; ++x) {
+      const std::size_t i = 3 * (static_cast<std::size_t>(y) * with_objects.width + x);
+      if (dark(with_objects.rgb[i], with_objects.rgb[i + 1], with_objects.rgb[i + 2])) ++(x < with_objects.width / 2 ? left : right);
+    }
+  }
+  EXPECT_GT(left, 20);
+  EXPECT_GT(right, 20);
+  SceneLayers no_labels = objects;
+  no_labels.labels = false;
+  EXPECT_LT(CountPixels(Render(frame, no_labels, SceneView::kTopDown, "no_labels.png"), +dark), 5);
+  // The rooms' names come with the rooms.
+  SceneLayers rooms = no_labels;
+  rooms.rooms = true;
+  EXPECT_GT(CountPixels(Render(frame, rooms, SceneView::kTopDown, "room_labels.png"), +dark), 40);
+}
+
 TEST_F(SceneImages, AStepChangesWhatIsDrawn) {
   SceneFrame frame = KnownScene();
   const ColorImage before = Render(frame, SceneLayers{}, SceneView::kTopDown, "before.png");
