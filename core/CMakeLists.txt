@@ -43,7 +43,7 @@ endfunction()
 
 roomslam_layer(common
   SOURCES common/assets.cc common/atomic_file.cc common/error.cc common/interrupt.cc common/object_class.cc
-          common/output_lock.cc common/pose2.cc
+          common/output_lock.cc common/polygon.cc common/pose2.cc
           common/progress.cc common/random.cc ${bundled_assets_cc})
 roomslam_layer(types
   SOURCES types/wall_line.cc

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/common/object_class.h"
+#include "core/common/polygon.h"
 #include "core/eval/map_evaluation.h"
 
 namespace roomslam {
@@ -292,12 +293,11 @@ void AddRoomLabels(const std::vector<RoomSnapshot>& rooms, const FloorPlanFrame&
 }  // namespace
 
 double FloorPlanAngle(const MapSnapshot& map) {
-  // Directions modulo 90 degrees as unit vectors at four times the angle, weighted by length.
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  // The seen pieces' directions modulo 90 degrees, weighted by length.
+  QuarterTurnMean mean;
   auto add = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
     const Eigen::Vector2d along = b - a;
-    const double angle = 4.0 * std::atan2(along.y(), along.x());
-    sum += along.norm() * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    mean.Add(std::atan2(along.y(), along.x()), along.norm());
   };
   for (const RoomSnapshot& room : map.rooms) {
     for (const WallSnapshot& wall : room.walls) {
@@ -307,8 +307,7 @@ double FloorPlanAngle(const MapSnapshot& map) {
   for (const FreeWallSnapshot& wall : map.free_walls) {
     for (const WallPiece& piece : wall.seen) add(piece[0], piece[1]);
   }
-  if (sum.norm() < 1e-9) return 0.0;
-  return 0.25 * std::atan2(sum.y(), sum.x());
+  return mean.Mean().value_or(0.0);
 }
 
 FloorPlanFrame FloorPlanFrameOf(const FloorPlanInput& input, const FloorPlanStyle& style) {

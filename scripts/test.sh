@@ -2,10 +2,11 @@
 # Installs what is missing, builds everything and runs the whole test suite with CTest.
 #   scripts/test.sh [CTEST ARGS...]             the Release build in build/
 #   scripts/test.sh --sanitize [CTEST ARGS...]  clang-14 with AddressSanitizer and
-#                                               UndefinedBehaviorSanitizer, in build-sanitize/:
-#                                               the whole suite
-#   scripts/test.sh --sanitize-unit [ARGS...]   the same on the unit tests only (label core),
-#                                               building only what they need (CI)
+#                                               UndefinedBehaviorSanitizer, in build-asan/ (no
+#                                               fuzzing hooks): the whole suite, hours
+#   scripts/test.sh --sanitize-unit [ARGS...]   the same sanitizers on the unit tests only (label
+#                                               core), in build-sanitize/, which the fuzz targets
+#                                               share, building only what they need (CI)
 #   scripts/test.sh --thread [CTEST ARGS...]    ThreadSanitizer, in build-tsan/, on the test of
 #                                               the background optimiser (the one other thread)
 set -euo pipefail
@@ -16,10 +17,10 @@ case "$mode" in
   --sanitize)
     shift
     # Everything the suite runs, the executable its integration tests call included.
-    "$root/scripts/sanitize_build.sh" all
+    "$root/scripts/sanitize_build.sh" --no-fuzz all
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-    ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$(nproc)" "$@"
+    ctest --test-dir "$root/build-asan" --output-on-failure --parallel "$(nproc)" "$@"
     ;;
   --sanitize-unit)
     shift

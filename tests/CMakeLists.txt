@@ -21,7 +21,7 @@ endfunction()
 
 roomslam_add_test(core_common_test LABEL core
   SOURCES core/common/pose2_test.cc core/common/random_test.cc core/common/atomic_file_test.cc
-          core/common/object_class_test.cc
+          core/common/object_class_test.cc core/common/polygon_test.cc
   LIBS roomslam::common)
 roomslam_add_test(core_types_test LABEL core
   SOURCES core/types/wall_line_test.cc

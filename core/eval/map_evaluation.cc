@@ -23,12 +23,6 @@ std::vector<Eigen::Vector2d> CounterClockwise(std::vector<Eigen::Vector2d> polyg
 
 }  // namespace
 
-double PolygonArea(const std::vector<Eigen::Vector2d>& polygon) {
-  double twice = 0.0;
-  for (std::size_t i = 0; i < polygon.size(); ++i) twice += Cross(polygon[i], polygon[(i + 1) % polygon.size()]);
-  return 0.5 * std::fabs(twice);
-}
-
 double ConvexIntersectionArea(const std::vector<Eigen::Vector2d>& a_in, const std::vector<Eigen::Vector2d>& b_in) {
   std::vector<Eigen::Vector2d> subject = CounterClockwise(a_in);
   const std::vector<Eigen::Vector2d> clip = CounterClockwise(b_in);
@@ -49,19 +43,6 @@ double ConvexIntersectionArea(const std::vector<Eigen::Vector2d>& a_in, const st
     subject = std::move(output);
   }
   return subject.size() >= 3 ? PolygonArea(subject) : 0.0;
-}
-
-bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& point) {
-  bool inside = false;
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[j];
-    if ((a.y() > point.y()) != (b.y() > point.y()) &&
-        point.x() < (b.x() - a.x()) * (point.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
 }
 
 double CoveredShare(const std::vector<Eigen::Vector2d>& polygon,

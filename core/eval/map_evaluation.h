@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/polygon.h"  // PolygonArea, PolygonContains: the evaluation's own tools too
 #include "core/io/world.h"
 #include "core/types/map_snapshot.h"
 
@@ -39,9 +40,6 @@ Eigen::Matrix3d FitMapToWorld(const std::vector<Eigen::Vector2d>& estimate,
 // True objects marked clutter are left out: no detector class, nothing to map.
 MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eigen::Matrix3d& map_to_world);
 
-// Whether a point lies inside a simple polygon (any shape; even-odd rule).
-bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& point);
-
 // The share of `polygon`'s area inside the union of `cover`'s polygons (any shapes), sampled on
 // a grid of `step` metres.
 double CoveredShare(const std::vector<Eigen::Vector2d>& polygon,
@@ -49,6 +47,5 @@ double CoveredShare(const std::vector<Eigen::Vector2d>& polygon,
 
 // The area shared by two convex polygons (Sutherland-Hodgman clipping).
 double ConvexIntersectionArea(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b);
-double PolygonArea(const std::vector<Eigen::Vector2d>& polygon);
 
 }  // namespace roomslam

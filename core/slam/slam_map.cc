@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "core/common/object_class.h"
+#include "core/common/polygon.h"
 
 namespace roomslam {
 namespace {
@@ -132,16 +133,7 @@ std::vector<std::array<int, 4>> SlamMap::Parts(const Room& room) const {
 
 bool SlamMap::Contains(const Room& room, const Eigen::Vector2d& point) const {
   const auto corners = Corners(room);
-  bool inside = false;
-  for (int i = 0, j = 3; i < 4; j = i++) {
-    const Eigen::Vector2d& a = corners[i];
-    const Eigen::Vector2d& b = corners[j];
-    if ((a.y() > point.y()) != (b.y() > point.y()) &&
-        point.x() < (b.x() - a.x()) * (point.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
+  return PolygonContains({corners.begin(), corners.end()}, point);
 }
 
 double SlamMap::InwardDistance(const Room& room, int k, const Eigen::Vector2d& point) const {
@@ -282,14 +274,11 @@ void Wall::Absorb(const Wall& other) {
 }
 
 std::optional<double> SlamMap::DominantDirection() const {
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  QuarterTurnMean mean;
   for (const Wall& wall : walls) {
-    if (!wall.real || !wall.seen) continue;
-    const double angle = 4.0 * wall.line.theta;
-    sum += wall.SeenLength() * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+    if (wall.real && wall.seen) mean.Add(wall.line.theta, wall.SeenLength());
   }
-  if (sum.norm() <= 1e-9) return std::nullopt;
-  return 0.25 * std::atan2(sum.y(), sum.x());
+  return mean.Mean();
 }
 
 void Object::VoteClass(const std::string& name) {
