@@ -16,6 +16,7 @@
 #include <vtkTexturedActor2D.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 
 namespace roomslam::render_internal {
@@ -46,12 +47,17 @@ void SceneLabels::Set(std::vector<SceneLabel> labels) {
 }
 
 void SceneLabels::Rasterise() {
-  // Each text rendered alone, then stacked in one RGBA image, a row of texels between them so
-  // that neighbours never bleed into each other.
+  // Each text rendered alone, then stacked in columns of one RGBA image, a row or column of
+  // texels between neighbours so that they never bleed into each other. A column is at most
+  // kColumnHeight texels high, so that a building's thousands of labels (a 500-room map holds
+  // about 1,500) stay within the texture size every OpenGL implementation takes; VTK would
+  // otherwise shrink a larger image to fit, blurring every label.
+  constexpr int kColumnHeight = 2048;
   vtkTextRenderer* renderer = vtkTextRenderer::GetInstance();
   std::vector<vtkSmartPointer<vtkImageData>> images;
   cells_.clear();
   int width = 1, height = 1;
+  int column_x = 0, column_width = 0, column_y = 1;
   for (const SceneLabel& label : labels_) {
     vtkNew<vtkTextProperty> property;
     property->SetFontSize(label.size);
@@ -64,10 +70,17 @@ void SceneLabels::Rasterise() {
     if (!renderer || label.text.empty() || !renderer->RenderString(property, vtkStdString(label.text), image, dims, 72)) {
       dims[0] = dims[1] = 0;
     }
+    if (column_y + dims[1] + 1 > kColumnHeight && column_y > 1) {  // the next column
+      column_x += column_width + 1;
+      column_width = 0;
+      column_y = 1;
+    }
     images.push_back(image);
-    cells_.push_back({0, height, dims[0], dims[1]});
-    width = std::max(width, dims[0]);
-    height += dims[1] + 1;
+    cells_.push_back({column_x, column_y, dims[0], dims[1]});
+    column_width = std::max(column_width, dims[0]);
+    column_y += dims[1] + 1;
+    width = std::max(width, column_x + column_width);
+    height = std::max(height, column_y);
   }
   atlas_->SetDimensions(width, height, 1);
   atlas_->AllocateScalars(VTK_UNSIGNED_CHAR, 4);

@@ -124,6 +124,31 @@ TEST_F(SceneImages, LabelsStandOverTheirRoomsAndObjects) {
   EXPECT_GT(CountPixels(Render(frame, rooms, SceneView::kTopDown, "room_labels.png"), +dark), 40);
 }
 
+// A building's worth of labels (1,600, more than one column of the labels' texture holds) is
+// drawn, the last in the list (standing in the top right) as well as the first.
+TEST_F(SceneImages, ThousandsOfLabelsAreAllDrawn) {
+  SceneFrame frame;
+  for (int i = 0; i < 1600; ++i) {
+    frame.map.objects.push_back({i, "table " + std::to_string(i), {2.0 * (i % 40), 2.0 * (i / 40)}, 0, 3});
+  }
+  SceneLayers layers;
+  layers.legend = layers.hud = layers.grid = false;
+  const ColorImage image = Render(frame, layers, SceneView::kTopDown, "many_labels.png");
+  const auto dark = [&](int x0, int x1, int y0, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const std::size_t i = 3 * (static_cast<std::size_t>(y) * image.width + x);
+        n += image.rgb[i] < 90 && image.rgb[i + 1] < 90 && image.rgb[i + 2] < 90;
+      }
+    }
+    return n;
+  };
+  const int w = image.width, h = image.height;
+  EXPECT_GT(dark(0, w / 2, h / 2, h), 200);  // the first objects' labels: bottom left
+  EXPECT_GT(dark(w / 2, w, 0, h / 2), 200);  // the last ones': top right
+}
+
 TEST_F(SceneImages, AStepChangesWhatIsDrawn) {
   SceneFrame frame = KnownScene();
   const ColorImage before = Render(frame, SceneLayers{}, SceneView::kTopDown, "before.png");
