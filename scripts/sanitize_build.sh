@@ -5,7 +5,7 @@
 #                                           (every object carries libFuzzer's coverage hooks);
 #                                           scripts/fuzz.sh and CI's unit tests share it
 #   sanitize_build.sh --no-fuzz TARGETS...  build-asan/: the same sanitizers without the coverage
-#                                           hooks, about three times faster to run (the whole
+#                                           hooks, about twice as fast to run (the whole
 #                                           suite, scripts/test.sh --sanitize)
 #   sanitize_build.sh --thread TARGETS...   build-tsan/: ThreadSanitizer
 set -euo pipefail
