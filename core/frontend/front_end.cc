@@ -34,23 +34,27 @@ double Overlap(const Detection& a, const Detection& b) {
 }
 
 // The farthest reading (on the floor plane) of every column a degree apart, read every fifth of
-// a degree down the column.
+// a degree down the column. Read row by row, in memory order: column by column, every reading
+// was a cache miss.
 std::vector<Eigen::Vector2d> FarPoints(const frontend_internal::Frame& frame, const CameraIntrinsics& camera) {
-  const int width = static_cast<int>(frame.cloud.width), height = static_cast<int>(frame.cloud.height);
+  const int width = frame.width, height = frame.height;
   const int column_step = std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(kDegree))));
   const int row_step = std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(0.2 * kDegree))));
-  std::vector<Eigen::Vector2d> points;
-  for (int u = column_step / 2; u < width; u += column_step) {
-    double farthest = -1.0;
-    Eigen::Vector2d far = Eigen::Vector2d::Zero();
-    for (int v = 0; v < height; v += row_step) {
-      const std::size_t i = static_cast<std::size_t>(v) * width + u;
-      if (frame.depth_m[i] <= 0.0f) continue;
-      const auto& p = frame.cloud.points[i];
-      const double d = static_cast<double>(p.x) * p.x + static_cast<double>(p.y) * p.y;
-      if (d > farthest) farthest = d, far = {p.x, p.y};
+  const int columns = width > column_step / 2 ? (width - 1 - column_step / 2) / column_step + 1 : 0;
+  std::vector<double> farthest(static_cast<std::size_t>(columns), -1.0);
+  std::vector<Eigen::Vector2d> far(static_cast<std::size_t>(columns), Eigen::Vector2d::Zero());
+  for (int v = 0; v < height; v += row_step) {
+    for (int c = 0; c < columns; ++c) {
+      const std::size_t i = static_cast<std::size_t>(v) * width + column_step / 2 + c * column_step;
+      if (!frame.Valid(i)) continue;
+      const Eigen::Vector3f p = frame.Point(i);
+      const double d = static_cast<double>(p.x()) * p.x() + static_cast<double>(p.y()) * p.y();
+      if (d > farthest[c]) farthest[c] = d, far[c] = {p.x(), p.y()};
     }
-    if (farthest > 0.0) points.push_back(far);
+  }
+  std::vector<Eigen::Vector2d> points;
+  for (int c = 0; c < columns; ++c) {
+    if (farthest[c] > 0.0) points.push_back(far[c]);
   }
   return points;
 }
@@ -87,7 +91,7 @@ FrontEnd::~FrontEnd() = default;
 FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& color,
                                  const std::vector<Detection>& detections, int cloud_step) {
   Impl& s = *impl_;
-  s.builder.Build(depth, color, &s.frame);
+  s.builder.Build(depth, &s.frame);
   const int width = depth.width, height = depth.height;
   FrontEndOutput out;
 
@@ -158,12 +162,17 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
     }
   }
   if (cloud_step > 0) {
+    const bool has_color = color.width == width && color.height == height;
     for (int v = 0; v < height; v += cloud_step) {
       for (int u = 0; u < width; u += cloud_step) {
-        const auto& p = s.frame.cloud.points[static_cast<std::size_t>(v) * width + u];
-        if (!std::isfinite(p.x)) continue;
-        out.cloud.xyz.emplace_back(p.x, p.y, p.z);
-        out.cloud.rgb.push_back({p.r, p.g, p.b});
+        const std::size_t i = static_cast<std::size_t>(v) * width + u;
+        if (!s.frame.Valid(i)) continue;
+        out.cloud.xyz.push_back(s.frame.Point(i));
+        if (has_color) {
+          out.cloud.rgb.push_back({color.rgb[3 * i], color.rgb[3 * i + 1], color.rgb[3 * i + 2]});
+        } else {
+          out.cloud.rgb.push_back({0, 0, 0});
+        }
       }
     }
   }

@@ -27,11 +27,11 @@ bool InBox(const Detection& box, int u, int v) {
 // within `candidate`'s cuboid; 0 if there are none.
 double DepthInColumns(const Frame& frame, const ObjectCandidate& candidate, int u_from, int u_to, int v_from,
                       int v_to) {
-  const int width = static_cast<int>(frame.cloud.width), height = static_cast<int>(frame.cloud.height);
+  const int width = frame.width, height = frame.height;
   std::vector<double> depths;
   for (int v = std::max(0, v_from); v <= std::min(height - 1, v_to); ++v) {
     for (int u = std::max(0, u_from); u <= std::min(width - 1, u_to); ++u) {
-      const float z = frame.depth_m[static_cast<std::size_t>(v) * width + u];
+      const float z = frame.Depth(static_cast<std::size_t>(v) * width + u);
       if (z >= candidate.front - 0.05 && z <= candidate.front + candidate.depth_m) depths.push_back(z);
     }
   }
@@ -46,7 +46,7 @@ double HiddenBeside(const Frame& frame, const ObjectCandidate& candidate,
   const double box_width = box.x_max - box.x_min, box_height = box.y_max - box.y_min;
   if (box_width <= 0.0 || box_height <= 0.0) return 0.0;
   const double metres_per_pixel = candidate.width_m / box_width;
-  const int probe = std::max(3, static_cast<int>(frame.cloud.width) / 60);
+  const int probe = std::max(3, frame.width / 60);
   const int border = static_cast<int>(std::ceil(candidate.border_px));
   double hidden_px = 0.0;
   for (const int side : {-1, 1}) {
@@ -78,7 +78,7 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
                                                    const std::vector<const Detection*>& others,
                                                    const ObjectMeasurementOptions& options) {
   if (box.score < options.min_score) return std::nullopt;
-  const int width = static_cast<int>(frame.cloud.width), height = static_cast<int>(frame.cloud.height);
+  const int width = frame.width, height = frame.height;
   const double min_box = camera.PixelsForAngle(options.min_box_deg * kDegree);
   if (box.x_max - box.x_min < min_box || box.y_max - box.y_min < min_box) return std::nullopt;
   // The box's inner part: its jittered sides and the background around the object stay out.
@@ -102,23 +102,27 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
   c.v1 = std::clamp(static_cast<int>(std::floor(box.y_max - margin_v)), 0, height - 1);
   if (c.u1 < c.u0 || c.v1 < c.v0) return std::nullopt;
   std::vector<double> own_depths;
+  // The walls' normals, once: a wall's sine and cosine for every pixel cost more than the rest.
+  std::vector<std::pair<Eigen::Vector2d, double>> wall_lines;
+  for (const WallMeasurement& w : walls) wall_lines.emplace_back(w.line.normal(), w.line.rho);
   const int step = SampleStep(camera, options);
   for (int v = c.v0; v <= c.v1; v += step) {
     for (int u = c.u0; u <= c.u1; u += step) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
-      if (frame.depth_m[i] <= 0.0f) continue;
-      const auto& p = frame.cloud.points[i];
-      if (p.z < 0.03f) continue;  // the floor is not the object
-      bool on_wall = false;       // nor is the wall behind it (not in the paper)
-      for (const WallMeasurement& w : walls) {
-        on_wall = on_wall || std::fabs(w.line.SignedDistance({p.x, p.y})) < options.wall_exclusion_m;
+      if (!frame.Valid(i)) continue;
+      const Eigen::Vector3f p = frame.Point(i);
+      if (p.z() < 0.03f) continue;  // the floor is not the object
+      bool on_wall = false;         // nor is the wall behind it (not in the paper)
+      const Eigen::Vector2d xy(p.x(), p.y());
+      for (const auto& [normal, rho] : wall_lines) {
+        on_wall = on_wall || std::fabs(normal.dot(xy) - rho) < options.wall_exclusion_m;
       }
       if (on_wall) continue;
       c.pixels.push_back(i);
-      c.depths.push_back(frame.depth_m[i]);
+      c.depths.push_back(frame.Depth(i));
       bool shared = false;
       for (const Detection* o : others) shared = shared || InBox(*o, u, v);
-      if (!shared) own_depths.push_back(frame.depth_m[i]);
+      if (!shared) own_depths.push_back(frame.Depth(i));
     }
   }
   if (static_cast<int>(c.pixels.size()) < options.min_points) return std::nullopt;
@@ -155,7 +159,7 @@ namespace {
 // the box to a little outside it are probed, since the box's sides are only known to a few
 // pixels. A nearer object inside the box is left out by CollectVisiblePoints instead.
 bool SideHidden(const Frame& frame, const ObjectCandidate& candidate) {
-  const int width = static_cast<int>(frame.cloud.width);
+  const int width = frame.width;
   const int probe = std::max(3, width / 60);
   for (const int side : {-1, 1}) {
     const double edge = side < 0 ? candidate.box.x_min : candidate.box.x_max;
@@ -165,7 +169,7 @@ bool SideHidden(const Frame& frame, const ObjectCandidate& candidate) {
       int nearer = 0, rows = 0;
       for (int v = candidate.v0; v <= candidate.v1; ++v, ++rows) {
         const std::size_t i = static_cast<std::size_t>(v) * width + u;
-        const float z = frame.depth_m[i];
+        const float z = frame.Depth(i);
         nearer += z > 0.0f && z < candidate.front - 0.15;
       }
       if (rows > 0 && nearer > 0.3 * rows) return true;
@@ -183,7 +187,7 @@ struct VisiblePoints {
 
 VisiblePoints CollectVisiblePoints(const Frame& frame, const ObjectCandidate& candidate,
                                    const std::vector<const ObjectCandidate*>& occluders) {
-  const int width = static_cast<int>(frame.cloud.width);
+  const int width = frame.width;
   VisiblePoints visible;
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   for (std::size_t k = 0; k < candidate.pixels.size(); ++k) {
@@ -193,9 +197,9 @@ VisiblePoints CollectVisiblePoints(const Frame& frame, const ObjectCandidate& ca
     bool occluded = false;
     for (const ObjectCandidate* o : occluders) occluded = occluded || o->Claims(candidate.pixels[k], width, depth);
     if (occluded) continue;
-    const auto& p = frame.cloud.points[candidate.pixels[k]];
-    visible.xy.emplace_back(p.x, p.y);
-    visible.heights.push_back(p.z);
+    const Eigen::Vector3f p = frame.Point(candidate.pixels[k]);
+    visible.xy.emplace_back(p.x(), p.y());
+    visible.heights.push_back(p.z());
     sum += visible.xy.back();
   }
   if (!visible.xy.empty()) visible.centroid = sum / static_cast<int>(visible.xy.size());

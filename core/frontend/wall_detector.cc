@@ -96,8 +96,7 @@ bool Near(const WallLine& a, const WallLine& b, const WallDetectorOptions& optio
 
 std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<std::uint8_t>& mask,
                                          const CameraIntrinsics& camera, const WallDetectorOptions& options) {
-  const auto& cloud = frame.cloud;
-  const int height = static_cast<int>(cloud.height), width = static_cast<int>(cloud.width);
+  const int height = frame.height, width = frame.width;
   // Columns at a fixed angular spacing: a row yields as many points at 640x480 as at 320x240,
   // so that min_inliers and the RANSAC iterations mean the same at any image size.
   const int step = std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(options.column_spacing_deg * kDegree))));
@@ -112,10 +111,10 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
     std::vector<Eigen::Vector2d> points;
     for (int u = 0; u < width; u += step) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
-      const pcl::PointXYZRGB& p = cloud.points[i];
-      if (!std::isfinite(p.x) || (!mask.empty() && mask[i])) continue;
-      if (p.z < options.min_point_height_m || p.z > options.max_point_height_m) continue;
-      points.emplace_back(p.x, p.y);
+      if (!frame.Valid(i) || (!mask.empty() && mask[i])) continue;
+      const Eigen::Vector3f p = frame.Point(i);
+      if (p.z() < options.min_point_height_m || p.z() > options.max_point_height_m) continue;
+      points.emplace_back(p.x(), p.y());
     }
     FitRow(v, std::move(points), options, &lines);
   }

@@ -1,11 +1,11 @@
 #pragma once
 
-// Private to the core's .cc files and tests: the front-end's PCL types.
+// Private to the core's .cc files and tests: the front-end's organised cloud and its steps.
 
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
+#include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -16,22 +16,42 @@
 
 namespace roomslam::frontend_internal {
 
-// The organised cloud of one depth image, in the robot base frame; a pixel without a valid
-// reading holds NaN coordinates. `depth_m` keeps the optical-axis depth of every pixel (0 = none).
+// The organised cloud of one depth image, in the robot base frame, read where it is asked
+// for: the front-end reads a few rows, its boxes and a sparse grid, so converting a whole
+// 640x480 image (and filling a 10 MB cloud) every frame cost more than everything it does with
+// it. `Depth` is a pixel's optical-axis depth (0 = no valid reading), `Point` its base-frame
+// point. The frame refers to the depth image it was built from, which must outlive it.
 struct Frame {
-  pcl::PointCloud<pcl::PointXYZRGB> cloud;
-  std::vector<float> depth_m;
+  int width = 0, height = 0;
+  const std::uint16_t* raw = nullptr;  // the depth image's pixels
+  int valid_from = 1, valid_to = 0;    // the raw values within the cloud's depth range
+  float scale = 0.0f;                  // metres per raw unit
+  std::shared_ptr<const std::vector<Eigen::Vector3f>> rays;  // per pixel: the base-frame direction of depth 1 m
+  Eigen::Vector3f origin = Eigen::Vector3f::Zero();           // the camera in the base frame
+
+  float Depth(std::size_t pixel) const {
+    const int d = raw[pixel];
+    return d >= valid_from && d <= valid_to ? static_cast<float>(d) * scale : 0.0f;
+  }
+  bool Valid(std::size_t pixel) const {
+    const int d = raw[pixel];
+    return d >= valid_from && d <= valid_to;
+  }
+  // The base-frame point of a valid pixel.
+  Eigen::Vector3f Point(std::size_t pixel) const { return origin + Depth(pixel) * (*rays)[pixel]; }
 };
 
 class CloudBuilder {
  public:
   CloudBuilder(const SensorSetup& sensor, const CloudOptions& options);
-  void Build(const DepthImage& depth, const ColorImage& color, Frame* frame) const;
+  // Checks the image's size against the camera's; the frame refers to `depth`.
+  void Build(const DepthImage& depth, Frame* frame) const;
 
  private:
   SensorSetup sensor_;
-  CloudOptions options_;
-  std::vector<Eigen::Vector3f> rays_;  // per pixel: the base-frame direction of depth 1 m
+  float scale_ = 0.0f;
+  int valid_from_ = 1, valid_to_ = 0;
+  std::shared_ptr<const std::vector<Eigen::Vector3f>> rays_;
 };
 
 // Paper, Section III-D. `mask` marks pixels to ignore (inside object boxes); it may be empty.

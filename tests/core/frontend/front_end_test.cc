@@ -227,7 +227,7 @@ struct TwoCandidates {
 TwoCandidates Candidates(const Rendered& r, const SensorSetup& sensor) {
   TwoCandidates c;
   c.table = BoxOf(r, 0, "dining table"), c.chair = BoxOf(r, 1, "chair");
-  frontend_internal::CloudBuilder(sensor, CloudOptions{}).Build(r.depth, r.color, &c.frame);
+  frontend_internal::CloudBuilder(sensor, CloudOptions{}).Build(r.depth, &c.frame);
   const ObjectMeasurementOptions options;
   c.table_points = frontend_internal::CollectObjectPoints(c.frame, c.table, sensor.camera, {}, {&c.chair}, options);
   c.chair_points = frontend_internal::CollectObjectPoints(c.frame, c.chair, sensor.camera, {}, {&c.table}, options);
