@@ -14,9 +14,71 @@ using json_util::JsonNode;
 
 HistoryWriter::HistoryWriter(const std::filesystem::path& path) : path_(path), out_(path, std::ios::binary) {
   if (!out_) throw std::runtime_error("could not write " + path.string());
+  worker_ = std::thread([this] { Work(); });
+}
+
+HistoryWriter::~HistoryWriter() {
+  {
+    std::lock_guard lock(mutex_);
+    queue_.clear();
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+void HistoryWriter::RethrowFailure() {
+  if (!failure_.empty()) throw std::runtime_error(failure_);
 }
 
 void HistoryWriter::Add(HistoryFrame frame) {
+  std::unique_lock lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < kQueuedFrames || !failure_.empty(); });
+  RethrowFailure();
+  queue_.push_back(std::move(frame));
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void HistoryWriter::Close() {
+  {
+    std::lock_guard lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  std::lock_guard lock(mutex_);
+  RethrowFailure();
+  out_.close();
+  if (!out_) throw std::runtime_error("could not write " + path_.string());
+}
+
+void HistoryWriter::Work() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    changed_.wait(lock, [&] { return closing_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // closing, all written
+    HistoryFrame frame = std::move(queue_.front());
+    queue_.pop_front();
+    lock.unlock();
+    changed_.notify_all();  // room in the queue
+    std::string failure;
+    try {
+      Write(frame);
+    } catch (const std::exception& error) {
+      failure = error.what();
+    }
+    lock.lock();
+    if (!failure.empty()) {
+      failure_ = failure;
+      queue_.clear();
+      changed_.notify_all();
+      return;
+    }
+  }
+}
+
+void HistoryWriter::Write(const HistoryFrame& frame) {
   const FrameRecord& r = frame.record;
   Json line = {{"frame", r.frame},
                {"timestamp", r.timestamp},
@@ -35,11 +97,6 @@ void HistoryWriter::Add(HistoryFrame frame) {
     }
   }
   out_ << line.dump() << '\n';
-  if (!out_) throw std::runtime_error("could not write " + path_.string());
-}
-
-void HistoryWriter::Close() {
-  out_.close();
   if (!out_) throw std::runtime_error("could not write " + path_.string());
 }
 

@@ -1,9 +1,13 @@
 #pragma once
 
+#include <condition_variable>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/types/frame_record.h"
@@ -20,18 +24,37 @@ struct HistoryFrame {
   std::shared_ptr<const MapSnapshot> map;
 };
 
-// Writes history.jsonl a line at a time, keeping the map only where it changed.
+// Writes history.jsonl a line at a time, keeping the map only where it changed. The lines are
+// made and written in a thread of the writer's own, off the run's hot path; at most
+// kQueuedFrames wait for it (Add waits while that many do).
 class HistoryWriter {
  public:
+  static constexpr std::size_t kQueuedFrames = 64;
+
   explicit HistoryWriter(const std::filesystem::path& path);
-  // Throws std::runtime_error when the file cannot be written.
+  ~HistoryWriter();  // without Close(): stops the thread, and what was queued is not written
+  HistoryWriter(const HistoryWriter&) = delete;
+  HistoryWriter& operator=(const HistoryWriter&) = delete;
+
+  // Throws std::runtime_error when the file could not be written (an earlier frame's failure).
   void Add(HistoryFrame frame);
+  // Writes what is queued and closes the file; throws as Add does.
   void Close();
 
  private:
+  void Write(const HistoryFrame& frame);
+  void Work();
+  void RethrowFailure();  // with mutex_ held
+
   std::filesystem::path path_;
   std::ofstream out_;
   std::string last_map_;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<HistoryFrame> queue_;
+  bool closing_ = false;
+  std::string failure_;  // why writing failed, once it has
+  std::thread worker_;
 };
 
 // Reads history.jsonl; every line must parse and frames must increase. Errors name the file and

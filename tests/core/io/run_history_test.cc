@@ -39,6 +39,33 @@ TEST(RunHistory, KeepsTheMapOnlyWhereItChangedAndReadsItBackForEveryFrame) {
   EXPECT_EQ(frames[3].map, frames[4].map) << "an unchanged map is shared, not copied";
 }
 
+// The lines are written in the writer's thread, more frames than it queues, in order.
+TEST(RunHistory, ManyFramesAreWrittenInOrder) {
+  testing::TempDir dir;
+  HistoryWriter writer(dir / "history.jsonl");
+  const int count = 5 * static_cast<int>(HistoryWriter::kQueuedFrames);
+  for (int i = 0; i < count; ++i) writer.Add({{i, 0.1 * i, Pose2(), 0, 1, 0, 0.0, 0.0}, MapWithObjects(i / 50 + 1)});
+  writer.Close();
+  const std::vector<HistoryFrame> frames = ReadRunHistory(dir / "history.jsonl");
+  ASSERT_EQ(static_cast<int>(frames.size()), count);
+  for (int i = 0; i < count; ++i) {
+    ASSERT_EQ(frames[i].record.frame, i);
+    EXPECT_EQ(static_cast<int>(frames[i].map->objects.size()), i / 50 + 1);
+  }
+}
+
+// A file that cannot take the lines (a full disk) fails the run, from Add or from Close.
+TEST(RunHistory, AFullDiskIsAnError) {
+  if (!std::filesystem::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  EXPECT_THROW(
+      {
+        HistoryWriter writer("/dev/full");
+        for (int i = 0; i < 2000; ++i) writer.Add({{i, 0.1 * i, Pose2(), 0, 1, 0, 0.0, 0.0}, MapWithObjects(i % 7 + 1)});
+        writer.Close();
+      },
+      std::runtime_error);
+}
+
 TEST(RunHistory, BadLinesNameTheFileAndLine) {
   testing::TempDir dir;
   const auto expect_error = [&](const std::string& text, const std::string& where) {
