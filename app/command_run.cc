@@ -54,6 +54,14 @@ void AddSequenceOptions(CLI::App* command, RunJob* job) {
   command->add_flag("--history", job->history,
                    "also write OUT/history.jsonl, every frame's record and map, so that `view OUT` replays the run");
   AddExportFlags(command, &job->exports);
+  command->add_option("--read-ahead", job->run.read_ahead,
+                      "frames read and decoded ahead in a second thread (0: each in turn, in the main thread; "
+                      "the results are the same)")
+      ->capture_default_str();
+  command->add_option("--read-threads", job->run.read_threads, "threads decoding the frames read ahead")
+      ->capture_default_str();
+  command->add_flag("--profile-stages", job->profile_stages,
+                    "print where each frame's time went: decoding, front-end, back-end, outputs");
 }
 
 // Prints what a run did; an interrupted run then throws Interrupted, for main()'s exit status.
@@ -89,6 +97,7 @@ void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
   std::printf("also written: %s/trajectory.txt, map.json, stats.csv\n", out.c_str());
   for (const auto& file : job.exports.Files()) std::printf("exported: %s\n", file.c_str());
   if (!job.video.empty()) std::printf("video: %s\n", job.video.c_str());
+  if (!summary.stage_profile.empty()) std::printf("%s", summary.stage_profile.c_str());
   std::fflush(stdout);
   if (summary.interrupted_by) throw Interrupted{summary.interrupted_by};
 }

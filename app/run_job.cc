@@ -1,6 +1,7 @@
 #include "app/run_job.h"
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <cstdio>
 #include <memory>
 
@@ -13,6 +14,7 @@
 #include "core/io/world.h"
 #include "core/frontend/object_detector.h"
 #include "core/pipeline/run.h"
+#include "core/pipeline/stage_profile.h"
 #include "core/slam/room_slam.h"
 #include "core/slam/slam_options.h"
 #include "render/floorplan.h"
@@ -89,6 +91,8 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   if (job.snapshot_every < 0) throw InputError("--snapshot-every", 0, "must be >= 0");
   if (job.video_every < 1) throw InputError("--video-every", 0, "must be >= 1");
   if (job.video_fps < 1 || job.video_fps > 120) throw InputError("--video-fps", 0, "must be between 1 and 120");
+  if (job.run.read_ahead < 0 || job.run.read_ahead > 64) throw InputError("--read-ahead", 0, "must be between 0 and 64");
+  if (job.run.read_threads < 1 || job.run.read_threads > 16) throw InputError("--read-threads", 0, "must be between 1 and 16");
   if (!job.video.empty()) CheckVideoPath(job.video);
   job.exports.Check();
   StagingFolder::CheckReplaceable(job.output, Replaceable(job));  // before any work
@@ -148,7 +152,8 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
       history->Add({record, std::make_shared<const MapSnapshot>(current.Snapshot())});
     };
   }
-  RunResult result = RunEstimator(sequence, estimator.get(), observer);
+  RunResult result = RunEstimator(sequence, estimator.get(), observer, job.run);
+  const auto outputs_start = std::chrono::steady_clock::now();
   if (renderer) renderer->CloseVideo();
   if (history) history->Close();
   result.map.source_sequence = fs::absolute(job.sequence).lexically_normal().string();
@@ -207,6 +212,10 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
     summary.map_evaluation = EvaluateMap(result.map, world, alignment->map_to_world);
   }
   staging.Commit();
+  if (job.profile_stages) {
+    summary.stage_profile = FormatStageProfile(
+        result, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - outputs_start).count());
+  }
   return summary;
 }
 

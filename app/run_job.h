@@ -29,6 +29,8 @@ struct RunJob {
   MapExports exports;            // --cloud, --grid, --geojson
   TrajectoryFrame trajectory_frame = TrajectoryFrame::kBase;
   bool calibrate_floor = false;  // find the camera's height, pitch and roll from the floor first
+  RunOptions run;                // frames decoded ahead (--read-ahead)
+  bool profile_stages = false;   // print where each frame's time went
   std::string title;
   // Entries of the output folder that are not this run's but are carried into the new set
   // (the demo's sequence, which it simulates inside its output).
@@ -49,6 +51,7 @@ struct RunJobSummary {
   int rooms = 0, objects = 0;
   std::optional<double> ate_rmse_m, odometry_ate_rmse_m;
   std::optional<MapEvaluation> map_evaluation;  // when the sequence has its world.json
+  std::string stage_profile;  // with profile_stages: FormatStageProfile's table
 };
 
 // Writes the outputs into a staging folder and swaps it in at the end (StagingFolder), so that

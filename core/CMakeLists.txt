@@ -83,7 +83,7 @@ roomslam_layer(io
           io/map_export.cc io/run_history.cc
           io/map_json.cc io/sensor.cc io/sequence.cc io/text_table.cc io/tum_trajectory.cc io/world.cc
   LAYERS roomslam::types roomslam::common nlohmann_json::nlohmann_json
-  PRIVATE ${OpenCV_LIBS} roomslam_rosbag)
+  PRIVATE ${OpenCV_LIBS} roomslam_rosbag Threads::Threads)
 target_include_directories(roomslam_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 roomslam_layer(sim
   SOURCES sim/profile.cc sim/raycaster.cc sim/robot_path.cc sim/sensor_models.cc sim/simulator.cc
@@ -106,8 +106,9 @@ roomslam_layer(slam
   LAYERS roomslam::frontend roomslam::io roomslam::types roomslam::common
   PRIVATE Ceres::ceres Threads::Threads)
 roomslam_layer(pipeline
-  SOURCES pipeline/map_cloud.cc pipeline/run.cc
-  LAYERS roomslam::slam roomslam::io roomslam::types roomslam::common)
+  SOURCES pipeline/frame_reader.cc pipeline/map_cloud.cc pipeline/run.cc pipeline/stage_profile.cc
+  LAYERS roomslam::slam roomslam::io roomslam::types roomslam::common
+  PRIVATE Threads::Threads)
 
 # All of the core, for the programs and tests that use several layers.
 add_library(roomslam_core INTERFACE)

@@ -7,8 +7,9 @@
 #   scripts/test.sh --sanitize-unit [ARGS...]   the same sanitizers on the unit tests only (label
 #                                               core), in build-sanitize/, which the fuzz targets
 #                                               share, building only what they need (CI)
-#   scripts/test.sh --thread [CTEST ARGS...]    ThreadSanitizer, in build-tsan/, on the test of
-#                                               the background optimiser (the one other thread)
+#   scripts/test.sh --thread [CTEST ARGS...]    ThreadSanitizer, in build-tsan/, on the tests of
+#                                               the background optimiser, the frame reader's
+#                                               workers and the history writer
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 mode="${1:-}"
@@ -25,16 +26,16 @@ case "$mode" in
   --sanitize-unit)
     shift
     "$root/scripts/sanitize_build.sh" core_common_test core_types_test core_io_test core_sim_test core_eval_test \
-      core_frontend_test core_slam_test
+      core_frontend_test core_slam_test core_pipeline_test
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
     ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$(nproc)" -L core "$@"
     ;;
   --thread)
     shift
-    "$root/scripts/sanitize_build.sh" --thread slam_accuracy_test
+    "$root/scripts/sanitize_build.sh" --thread slam_accuracy_test core_pipeline_test core_io_test
     export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$root/tests/sanitizers/tsan.supp"
-    ctest --test-dir "$root/build-tsan" --output-on-failure --parallel "$(nproc)" -R 'SlamBackground' "$@"
+    ctest --test-dir "$root/build-tsan" --output-on-failure --parallel "$(nproc)" -R 'SlamBackground|FrameReader|RunHistory' "$@"
     ;;
   *)
     "$root/scripts/build.sh" -DROOMSLAM_BUILD_TESTS=ON

@@ -48,8 +48,12 @@ roomslam_add_test(slam_accuracy_test LABEL integration COST 100
 roomslam_add_test(profile_accuracy_test LABEL integration COST 100
   SOURCES integration/profile_accuracy_test.cc
   LIBS roomslam::core)
+roomslam_add_test(core_pipeline_test LABEL core
+  SOURCES core/pipeline/frame_reader_test.cc
+  LIBS roomslam::core ${OpenCV_LIBS})
 roomslam_add_test(core_sim_test LABEL core
   SOURCES core/sim/raycaster_test.cc core/sim/sensor_models_test.cc core/sim/simulator_test.cc
+          core/sim/world_generator_test.cc
   LIBS roomslam::sim)
 roomslam_add_test(core_eval_test LABEL core
   SOURCES core/eval/trajectory_error_test.cc core/eval/map_evaluation_test.cc

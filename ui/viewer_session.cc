@@ -39,6 +39,7 @@ ViewerSession::ViewerSession(const ViewerOptions& options)
     const SlamOptions slam = ViewerSlamOptions(options);
     slam_ = std::make_unique<RoomSlam>(slam, sequence_.sensor(), MakeObjectDetector(slam.detector, sequence_));
   }
+  reader_ = std::make_unique<FrameReader>(sequence_, RunOptions{}.read_ahead, RunOptions{}.read_threads);
   StepForward();  // the first frame
 }
 
@@ -74,9 +75,11 @@ bool ViewerSession::StepForward() {
     return true;
   }
   if (processed() >= frames()) return false;
-  const SequenceFrame& frame = sequence_.frames()[processed()];
-  const DepthImage depth = sequence_.ReadDepth(frame);
-  const ColorImage color = sequence_.ReadColor(frame);
+  const DecodedFrame* decoded = reader_->Next();
+  ROOMSLAM_CHECK(decoded && decoded->frame->index == processed());
+  const SequenceFrame& frame = *decoded->frame;
+  const DepthImage& depth = decoded->depth;
+  const ColorImage& color = decoded->color;
   HistoryEntry entry;
   if (slam_) {
     const StepResult step = slam_->Step({&frame, &depth, &color});

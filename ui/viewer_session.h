@@ -7,6 +7,7 @@
 #include "core/frontend/cloud_accumulator.h"
 #include "core/io/run_history.h"
 #include "core/io/sequence.h"
+#include "core/pipeline/frame_reader.h"
 #include "core/pipeline/run.h"
 #include "core/slam/room_slam.h"
 #include "render/scene.h"
@@ -21,6 +22,8 @@ namespace roomslam {
 class ViewerSession {
  public:
   explicit ViewerSession(const ViewerOptions& options);
+  ViewerSession(const ViewerSession&) = delete;  // its frame reader holds on to its sequence
+  ViewerSession& operator=(const ViewerSession&) = delete;
 
   int frames() const { return replaying() ? static_cast<int>(replay_.size()) : static_cast<int>(sequence_.frames().size()); }
   bool replaying() const { return slam_ == nullptr; }
@@ -60,6 +63,7 @@ class ViewerSession {
   void LoadReplay(const std::filesystem::path& run);
 
   Sequence sequence_;
+  std::unique_ptr<FrameReader> reader_;  // the frames, decoded ahead of StepForward
   std::unique_ptr<RoomSlam> slam_;  // none when replaying a finished run
   std::vector<HistoryFrame> replay_;
   std::vector<Pose2> replay_trajectory_;  // the run's final trajectory

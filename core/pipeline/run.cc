@@ -1,5 +1,6 @@
 #include "core/pipeline/run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include "core/common/interrupt.h"
 #include "core/common/progress.h"
 #include "core/io/map_json.h"
+#include "core/pipeline/frame_reader.h"
 
 namespace roomslam {
 
@@ -17,29 +19,43 @@ FrameRecord MakeFrameRecord(const SequenceFrame& frame, const StepResult& step) 
 }
 
 RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
-                       const StepObserver& observer) {
+                       const StepObserver& observer, const RunOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const auto milliseconds = [](Clock::time_point since) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+  };
   RunResult result;
   result.method = estimator->Name();
-  const auto& frames = sequence.frames();
-  Progress progress("run " + estimator->Name(), static_cast<long>(frames.size()));
-  DepthImage depth;
-  ColorImage color;
-  for (const SequenceFrame& frame : frames) {
-    if (InterruptRequested()) {
-      result.interrupted_by = InterruptSignal();
-      break;
-    }
+  Progress progress("run " + estimator->Name(), static_cast<long>(sequence.frames().size()));
+  const auto loop_start = Clock::now();
+  {
     // Every frame's images are decoded and checked, whatever the estimator reads of them, so
     // that a bad image is reported (exit 2) before any output is written.
-    sequence.ReadDepth(frame, &depth);
-    sequence.ReadColor(frame, &color);
-    const FrameInput input{&frame, &depth, &color};
-    const StepResult step = estimator->Step(input);
-    const FrameRecord record = MakeFrameRecord(frame, step);
-    result.frames.push_back(record);
-    if (observer) observer(record, input, *estimator);
-    progress.Update(frame.index + 1);
+    FrameReader reader(sequence, static_cast<std::size_t>(std::max(0, options.read_ahead)), options.read_threads);
+    while (true) {
+      if (InterruptRequested()) {
+        result.interrupted_by = InterruptSignal();
+        break;
+      }
+      const auto frame_start = Clock::now();
+      const DecodedFrame* decoded = reader.Next();
+      if (!decoded) break;
+      const SequenceFrame& frame = *decoded->frame;
+      const FrameInput input{&frame, &decoded->depth, &decoded->color};
+      const StepResult step = estimator->Step(input);
+      FrameRecord record = MakeFrameRecord(frame, step);
+      record.decode_ms = decoded->decode_ms;
+      record.wait_ms = decoded->wait_ms;
+      const auto output_start = Clock::now();
+      if (observer) observer(record, input, *estimator);
+      progress.Update(frame.index + 1);
+      record.output_ms = milliseconds(output_start);
+      record.frame_ms = milliseconds(frame_start);
+      result.frames.push_back(record);
+    }
   }
+  result.loop_ms = milliseconds(loop_start);
+  const auto finish_start = Clock::now();
   estimator->Finish();
   // The trajectory after every optimisation, not the poses as they were known online.
   const std::vector<Pose2> trajectory = estimator->Trajectory();
@@ -48,6 +64,7 @@ RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
   }
   result.map = estimator->Snapshot();
   result.map.partial = result.interrupted_by != 0;
+  result.finish_ms = milliseconds(finish_start);
   return result;
 }
 

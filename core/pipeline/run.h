@@ -19,6 +19,15 @@ struct RunResult {
   std::vector<FrameRecord> frames;
   MapSnapshot map;  // map.partial: stopped early
   int interrupted_by = 0;  // the signal that stopped the run before its last frame, or 0
+  double loop_ms = 0.0;    // the frames, from the first read to the last frame's outputs
+  double finish_ms = 0.0;  // the estimator's work after the last frame (Finish, trajectory, map)
+};
+
+struct RunOptions {
+  // Frames read and decoded ahead in a worker thread (FrameReader); 0 decodes each frame in the
+  // calling thread just before it is processed. The results are the same either way.
+  int read_ahead = 4;
+  int read_threads = 2;  // the workers decoding them, each its own frames
 };
 
 // Called after every frame with the frame's record, its input and the estimator (snapshots).
@@ -28,7 +37,7 @@ using StepObserver = std::function<void(const FrameRecord&, const FrameInput&, c
 // request (core/common/interrupt.h) stops it before the next frame: the result then holds the
 // frames processed so far, finished and optimised as at the end, marked partial.
 RunResult RunEstimator(const Sequence& sequence, Estimator* estimator,
-                       const StepObserver& observer = {});
+                       const StepObserver& observer = {}, const RunOptions& options = {});
 
 // Odometry alone composed with eq. (3) from the origin, for every frame: the baseline that
 // RoomSLAM improves on.
