@@ -20,11 +20,13 @@
 #include "core/common/error.h"
 #include "core/eval/trajectory_error.h"
 #include "core/frontend/object_detector.h"
+#include "core/io/world.h"
 #include "core/pipeline/run.h"
 #include "core/sim/simulator.h"
 #include "core/sim/world_generator.h"
 #include "core/slam/room_graph.h"
 #include "core/slam/room_slam.h"
+#include "render/floorplan.h"
 
 namespace roomslam::app {
 namespace {
@@ -42,11 +44,17 @@ struct Measured {
   int largest_nodes = 0, largest_edges = 0;
   double chi2_per_dof = 0.0;  // the whole graph at the final estimate (0: no graph)
   long peak_rss_kb = 0;
+  // Per frame (means): decoding in the reader threads, the main thread's wait for it, the
+  // per-frame outputs, the main thread's whole frame; then the work after the last frame.
+  double decode_ms = 0.0, wait_ms = 0.0, output_ms = 0.0, frame_ms = 0.0;
+  double loop_ms = 0.0, finish_ms = 0.0, write_ms = 0.0;
+  double duration_s = 0.0;  // the sequence's own length in time
   bool ok = false;
 };
 
-Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, GraphMode graph) {
+Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, GraphMode graph, const fs::path& output) {
   Measured m;
+  fs::create_directories(output);
   const Sequence sequence = Sequence::Open(sequence_folder, {});
   std::unique_ptr<Estimator> run;
   SlamOptions options;
@@ -61,12 +69,31 @@ Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, Graph
   }
   const auto start = Clock::now();
   const RunResult result = RunEstimator(sequence, run.get());
+  // The peak memory of the mapping, before the floor plan's renderer loads its libraries.
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  m.peak_rss_kb = usage.ru_maxrss;
+  // What `run` writes after the last frame, into a folder that goes again.
+  const auto write_start = Clock::now();
+  WriteRunOutputs(output, result, sequence);
+  FloorPlanInput plan;
+  plan.map = result.map;
+  for (const FrameRecord& f : result.frames) plan.estimate.push_back(f.pose.translation());
+  WriteFloorPlan(output / "floorplan.png", output / "floorplan.svg", plan);
+  m.write_ms = std::chrono::duration<double, std::milli>(Clock::now() - write_start).count();
   m.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   m.frames = static_cast<int>(result.frames.size());
+  m.loop_ms = result.loop_ms;
+  m.finish_ms = result.finish_ms;
+  if (m.frames > 1) m.duration_s = result.frames.back().timestamp - result.frames.front().timestamp;
   int optimisations = 0;
   for (const FrameRecord& f : result.frames) {
     m.backend_total_ms += f.backend_ms;
     m.frontend_total_ms += f.frontend_ms;
+    m.decode_ms += f.decode_ms / m.frames;
+    m.wait_ms += f.wait_ms / m.frames;
+    m.output_ms += f.output_ms / m.frames;
+    m.frame_ms += f.frame_ms / m.frames;
     optimisations += f.backend_ms > 0.0;
     m.largest_nodes = std::max(m.largest_nodes, f.nodes);
     m.largest_edges = std::max(m.largest_edges, f.edges);
@@ -77,15 +104,12 @@ Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, Graph
     m.ate_m = ComputeAte(sequence.groundtruth(), TrajectoryInGroundTruthFrame(result, sequence.sensor())).rmse;
   }
   if (slam) m.chi2_per_dof = EvaluateWholeGraph(slam->map(), options.graph()).Chi2PerDegreeOfFreedom();
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  m.peak_rss_kb = usage.ru_maxrss;
   m.ok = true;
   return m;
 }
 
 // Runs Measure() in a child process: the peak resident memory is then the configuration's own.
-Measured MeasureInChild(const fs::path& sequence, EstimatorKind estimator, GraphMode graph) {
+Measured MeasureInChild(const fs::path& sequence, EstimatorKind estimator, GraphMode graph, const fs::path& output) {
   int pipe_fds[2];
   if (pipe(pipe_fds) != 0) throw std::runtime_error("bench: pipe failed");
   std::fflush(stdout);
@@ -95,7 +119,8 @@ Measured MeasureInChild(const fs::path& sequence, EstimatorKind estimator, Graph
     close(pipe_fds[0]);
     Measured m;
     try {
-      m = Measure(sequence, estimator, graph);
+      m = Measure(sequence, estimator, graph, output);
+      fs::remove_all(output);
     } catch (const std::exception& error) {
       std::fprintf(stderr, "roomslam bench: %s\n", error.what());
     }
@@ -137,17 +162,51 @@ std::vector<int> ParseRooms(const std::string& list) {
   return rooms;
 }
 
+// Where a RoomSLAM run's time goes, a frame at a time: the table of `run --profile-stages`.
+std::string StageTable(const Measured& m) {
+  const double per_frame_after = (m.finish_ms + m.write_ms) / std::max(1, m.frames);
+  const double all_stages = m.loop_ms / std::max(1, m.frames) + per_frame_after;
+  const double period_ms = m.frames > 1 ? 1000.0 * m.duration_s / (m.frames - 1) : 0.0;
+  char text[1600];
+  std::snprintf(text, sizeof(text),
+                "\nStages of the RoomSLAM run, per frame (means; decoding runs ahead in reader threads, so the "
+                "main thread only waits for what they have not finished):\n\n"
+                "| decode (reader threads) | waited for decode | front-end | back-end | per-frame outputs | whole "
+                "frame | finish and outputs after the last frame | all stages | frame period | times real time |\n"
+                "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n"
+                "| %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.3f ms | %.3f ms (%.0f ms in all) | %.3f ms | "
+                "%.1f ms | %.1f |\n",
+                m.decode_ms, m.wait_ms, m.frontend_total_ms / std::max(1, m.frames), m.backend_per_frame_ms, m.output_ms,
+                m.frame_ms, per_frame_after, m.finish_ms + m.write_ms, all_stages, period_ms,
+                all_stages > 0.0 ? period_ms / all_stages : 0.0);
+  return text;
+}
+
+// Above this many rooms the global graph is left out of the scaling table: it re-optimises the
+// whole map at every optimisation, so its cost per frame grows with the map (9.8 ms a frame at
+// 80 rooms, 46 times the per-room graphs, README "Baselines in one run and scaling"), and a
+// floor of several hundred rooms would take hours.
+constexpr int kMaxGlobalGraphRooms = 100;
+
 }  // namespace
 
 Command AddBenchCommand(CLI::App& parent) {
   auto* command = parent.add_subcommand(
-      "bench", "baselines in the same run (odometry, per-room graphs, one global graph) and back-end scaling");
+      "bench", "baselines in the same run (odometry, per-room graphs, one global graph), where a run's time goes, "
+               "and back-end scaling");
   struct Settings {
-    std::string sequence, output, rooms, work;
+    std::string sequence, output, rooms, work, world = "demo";
+    int width = 320, height = 240;
+    double rate = 10.0;
   };
   auto s = std::make_shared<Settings>();
-  command->add_option("SEQ", s->sequence, "sequence folder (default: the demo world, simulated at 320x240, 10 Hz)");
-  command->add_option("--rooms", s->rooms, "also scale: generated floors with these room counts, e.g. 5,20,80");
+  command->add_option("SEQ", s->sequence, "sequence folder (default: --world simulated at --width x --height, --rate)");
+  command->add_option("--world", s->world, "the world simulated without SEQ: a bundled one's name or a world file")
+      ->capture_default_str();
+  command->add_option("--width", s->width, "its image width")->capture_default_str();
+  command->add_option("--height", s->height, "its image height")->capture_default_str();
+  command->add_option("--rate", s->rate, "its frame rate, Hz")->capture_default_str();
+  command->add_option("--rooms", s->rooms, "also scale: generated floors with these room counts, e.g. 5,20,80,500");
   command->add_option("-o,--output", s->output, "write the report (markdown) here too");
   command->add_option("--work", s->work, "folder for simulated sequences (default: a temporary one, removed)");
   return {command, [s] {
@@ -160,33 +219,50 @@ Command AddBenchCommand(CLI::App& parent) {
             fs::path sequence = s->sequence;
             if (sequence.empty()) {
               SimulatorOptions simulator;
-              simulator.width = 320, simulator.height = 240, simulator.rate_hz = 10.0;
-              const World world = ParseWorld(std::string(BundledAsset("worlds/demo.json")), "worlds/demo.json");
-              sequence = work / "demo";
+              simulator.width = s->width, simulator.height = s->height, simulator.rate_hz = s->rate;
+              World world;
+              if (fs::path(s->world).extension() == ".json") {
+                world = LoadWorld(s->world);
+              } else if (const auto bundled = FindBundledAsset("worlds/" + s->world + ".json")) {
+                world = ParseWorld(std::string(*bundled), "worlds/" + s->world + ".json");
+              } else {
+                std::string known;
+                for (const std::string_view name : BundledAssetNames()) {
+                  const fs::path asset(name);
+                  if (asset.parent_path() == "worlds") known += (known.empty() ? "" : ", ") + asset.stem().string();
+                }
+                throw InputError("--world", 0, "no bundled world '" + s->world + "' (bundled: " + known +
+                                                   "; a world file's name ends in .json)");
+              }
+              sequence = work / fs::path(s->world).stem();
               const SimulationSummary sim = Simulate(world, sequence, simulator);
               char line[256];
-              std::snprintf(line, sizeof(line), "Simulator: %d frames of the demo world at 320x240 in %.1f s, %.0f frames per second.\n\n",
-                            sim.frames, sim.seconds, sim.frames / sim.seconds);
+              std::snprintf(line, sizeof(line), "Simulator: %d frames of the %s world at %dx%d, %.0f Hz, in %.1f s, %.0f frames per second.\n\n",
+                            sim.frames, world.name.c_str(), s->width, s->height, s->rate, sim.seconds, sim.frames / sim.seconds);
               report += line;
             }
             report += "| " + sequence.filename().string() +
                       " | ATE | back-end total | back-end per frame | per optimisation | largest graph (nodes / edges) | chi2 / dof | frames per second | peak memory |\n";
             report += "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-            const Measured odometry = MeasureInChild(sequence, EstimatorKind::kOdometry, GraphMode::kRoom);
-            const Measured room = MeasureInChild(sequence, EstimatorKind::kRoomSlam, GraphMode::kRoom);
-            const Measured global = MeasureInChild(sequence, EstimatorKind::kRoomSlam, GraphMode::kGlobal);
+            const fs::path scratch = work / "outputs";
+            const Measured odometry = MeasureInChild(sequence, EstimatorKind::kOdometry, GraphMode::kRoom, scratch);
+            const Measured room = MeasureInChild(sequence, EstimatorKind::kRoomSlam, GraphMode::kRoom, scratch);
+            const Measured global = MeasureInChild(sequence, EstimatorKind::kRoomSlam, GraphMode::kGlobal, scratch);
             report += Row("odometry alone", odometry) + Row("RoomSLAM, per-room graphs", room) +
                       Row("same front-end, one global graph", global);
-            char line[256];
+            char line[512];
             std::snprintf(line, sizeof(line),
                           "\nFront-end (detection, cloud, walls, objects): %.0f frames per second (%.2f ms a frame). "
                           "Global graph / per-room back-end time: %.1fx.\n",
                           room.frames / (room.frontend_total_ms / 1000.0), room.frontend_total_ms / room.frames,
                           global.backend_total_ms / std::max(1e-9, room.backend_total_ms));
             report += line;
+            report += StageTable(room);
             if (!rooms.empty()) {
               report += "\n| rooms | frames | back-end per frame, per-room | global | ratio | largest graph, per-room | global | peak memory, per-room | global |\n";
               report += "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+              std::vector<std::pair<int, Measured>> per_room;
+              bool global_left_out = false;
               for (const int n : rooms) {
                 GeneratedWorldOptions generated;
                 generated.rooms = n;
@@ -194,15 +270,39 @@ Command AddBenchCommand(CLI::App& parent) {
                 SimulatorOptions simulator;
                 simulator.width = 160, simulator.height = 120, simulator.rate_hz = 5.0, simulator.speed_m_per_s = 0.8;
                 const fs::path folder = work / ("rooms_" + std::to_string(n));
-                Simulate(GenerateCorridorWorld(generated), folder, simulator);
-                const Measured r = MeasureInChild(folder, EstimatorKind::kRoomSlam, GraphMode::kRoom);
-                const Measured g = MeasureInChild(folder, EstimatorKind::kRoomSlam, GraphMode::kGlobal);
-                std::snprintf(line, sizeof(line), "| %d | %d | %.3f ms | %.3f ms | %.1fx | %d | %d | %.1f MB | %.1f MB |\n", n,
-                              r.frames, r.backend_per_frame_ms, g.backend_per_frame_ms,
-                              g.backend_per_frame_ms / std::max(1e-9, r.backend_per_frame_ms), r.largest_nodes,
-                              g.largest_nodes, r.peak_rss_kb / 1024.0, g.peak_rss_kb / 1024.0);
+                Simulate(GenerateFloorWorld(generated), folder, simulator);
+                const Measured r = MeasureInChild(folder, EstimatorKind::kRoomSlam, GraphMode::kRoom, scratch);
+                per_room.emplace_back(n, r);
+                if (n <= kMaxGlobalGraphRooms) {
+                  const Measured g = MeasureInChild(folder, EstimatorKind::kRoomSlam, GraphMode::kGlobal, scratch);
+                  std::snprintf(line, sizeof(line), "| %d | %d | %.3f ms | %.3f ms | %.1fx | %d | %d | %.1f MB | %.1f MB |\n",
+                                n, r.frames, r.backend_per_frame_ms, g.backend_per_frame_ms,
+                                g.backend_per_frame_ms / std::max(1e-9, r.backend_per_frame_ms), r.largest_nodes,
+                                g.largest_nodes, r.peak_rss_kb / 1024.0, g.peak_rss_kb / 1024.0);
+                } else {
+                  global_left_out = true;
+                  std::snprintf(line, sizeof(line), "| %d | %d | %.3f ms | left out | - | %d | - | %.1f MB | - |\n", n,
+                                r.frames, r.backend_per_frame_ms, r.largest_nodes, r.peak_rss_kb / 1024.0);
+                }
                 report += line;
                 std::fputs(line, stderr);  // progress for long runs
+              }
+              if (global_left_out) {
+                std::snprintf(line, sizeof(line),
+                              "\nThe global graph is left out above %d rooms: it re-optimises the whole map every time, "
+                              "so its cost per frame grows with the map, and such a floor would take hours.\n",
+                              kMaxGlobalGraphRooms);
+                report += line;
+              }
+              if (per_room.size() >= 2) {
+                const auto& [n0, first] = per_room.front();
+                const auto& [n1, last] = per_room.back();
+                std::snprintf(line, sizeof(line),
+                              "\nPer-room back-end per frame at %d rooms / at %d rooms: %.2fx. Peak memory grows %.3f MB "
+                              "a room from %d rooms to %d.\n",
+                              n1, n0, last.backend_per_frame_ms / std::max(1e-9, first.backend_per_frame_ms),
+                              n1 == n0 ? 0.0 : (last.peak_rss_kb - first.peak_rss_kb) / 1024.0 / (n1 - n0), n0, n1);
+                report += line;
               }
             }
             if (temporary) fs::remove_all(work);

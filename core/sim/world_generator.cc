@@ -1,6 +1,7 @@
 #include "core/sim/world_generator.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -58,8 +59,10 @@ std::vector<PlacedRoom> PlaceRooms(const GeneratedWorldOptions& o, Random* rando
   return rooms;
 }
 
-// Corridor side walls, with the doorways; closed ends.
-void AddCorridor(const std::vector<PlacedRoom>& rooms, double half, double length, World* world) {
+// Corridor side walls, with the doorways; closed ends, or ends with a doorway into the next
+// corridor.
+void AddCorridor(const std::vector<PlacedRoom>& rooms, double half, double length, World* world,
+                 const std::string& name = "corridor", bool open_start = false, bool open_end = false) {
   for (const bool north : {true, false}) {
     const double y = north ? half : -half;
     double from = 0.0;
@@ -70,9 +73,9 @@ void AddCorridor(const std::vector<PlacedRoom>& rooms, double half, double lengt
     }
     AddWall(world, {from, y}, {length, y});
   }
-  AddWall(world, {0.0, -half}, {0.0, half});
-  AddWall(world, {length, -half}, {length, half});
-  world->rooms.push_back({"corridor", {{0, -half}, {length, -half}, {length, half}, {0, half}}});
+  AddWall(world, {0.0, -half}, {0.0, half}, open_start ? half - 0.5 : -1, half + 0.5);
+  AddWall(world, {length, -half}, {length, half}, open_end ? half - 0.5 : -1, half + 0.5);
+  world->rooms.push_back({name, {{0, -half}, {length, -half}, {length, half}, {0, half}}});
 }
 
 // A room's far wall and side walls (shared walls are drawn once per room; two coincident
@@ -157,6 +160,49 @@ World GenerateCorridorWorld(const GeneratedWorldOptions& o) {
   AddCorridor(rooms, half, length, &world);
   for (std::size_t i = 0; i < rooms.size(); ++i) AddRoom(rooms[i], static_cast<int>(i), half, o, &random, &world);
   world.path = CorridorPath(rooms, half, o);
+  if (o.rotation_rad != 0.0) RotateWorld(o.rotation_rad, &world);
+  return world;
+}
+
+World GenerateFloorWorld(const GeneratedWorldOptions& o) {
+  const int per_corridor = std::max(1, o.rooms_per_corridor);
+  if (o.rooms <= per_corridor) return GenerateCorridorWorld(o);
+  Random random(o.seed);
+  World world;
+  world.name = "floor_" + std::to_string(o.rooms) + "_rooms";
+  const double half = 0.5 * o.corridor_width_m;
+  const int corridors = (o.rooms + per_corridor - 1) / per_corridor;
+  double x = 0.0;  // where this corridor starts
+  double last_start = 0.0;
+  for (int c = 0; c < corridors; ++c) {
+    GeneratedWorldOptions block = o;
+    block.rooms = std::min(per_corridor, o.rooms - c * per_corridor);
+    block.return_along_corridor = false;
+    double end_x = 0.0;
+    const std::vector<PlacedRoom> rooms = PlaceRooms(block, &random, &end_x);
+    const double length = end_x + 1.0;
+    World part;
+    AddCorridor(rooms, half, length, &part, "corridor " + std::to_string(c), c > 0, c + 1 < corridors);
+    for (std::size_t i = 0; i < rooms.size(); ++i) {
+      AddRoom(rooms[i], c * per_corridor + static_cast<int>(i), half, block, &random, &part);
+    }
+    std::vector<Eigen::Vector2d> path = CorridorPath(rooms, half, block);
+    if (c > 0) path.erase(path.begin());  // on from the last corridor's doorway, along the middle
+    const Eigen::Vector2d shift(x, 0.0);
+    for (auto& w : part.walls) w.from += shift, w.to += shift;
+    for (auto& obj : part.objects) obj.position += shift;
+    for (auto& room : part.rooms) {
+      for (auto& p : room.polygon) p += shift;
+    }
+    for (auto& p : path) p += shift;
+    world.walls.insert(world.walls.end(), part.walls.begin(), part.walls.end());
+    world.objects.insert(world.objects.end(), part.objects.begin(), part.objects.end());
+    world.rooms.insert(world.rooms.end(), part.rooms.begin(), part.rooms.end());
+    world.path.insert(world.path.end(), path.begin(), path.end());
+    last_start = x;
+    x += length;
+  }
+  if (o.return_along_corridor) world.path.push_back({last_start + 1.5, 0.0});
   if (o.rotation_rad != 0.0) RotateWorld(o.rotation_rad, &world);
   return world;
 }

@@ -19,8 +19,16 @@ struct GeneratedWorldOptions {
   int objects_per_room = 3;
   double rotation_rad = 0.0;  // the whole floor turned about the start
   bool return_along_corridor = true;
+  int rooms_per_corridor = 10;  // GenerateFloorWorld: a corridor holds at most this many rooms
 };
 
 World GenerateCorridorWorld(const GeneratedWorldOptions& options);
+
+// A larger floor: corridors of at most rooms_per_corridor rooms each (as GenerateCorridorWorld
+// makes them, the rooms off both sides), joined end to end through doorways in their end walls.
+// The path visits every room of one corridor, goes on into the next, and at the end drives back
+// along the last corridor (a corridor revisit). Up to rooms_per_corridor rooms it is
+// GenerateCorridorWorld's floor.
+World GenerateFloorWorld(const GeneratedWorldOptions& options);
 
 }  // namespace roomslam

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 #include <string>
 
 #include "core/common/pose2.h"
@@ -365,7 +366,44 @@ TEST_F(CliSequence, BenchComparesTheBaselinesInOneRun) {
   for (const char* row : {"| odometry alone |", "| RoomSLAM, per-room graphs |", "| same front-end, one global graph |"}) {
     EXPECT_TRUE(Contains(bench, row)) << bench.output;
   }
+  // Where the RoomSLAM run's time went, and against the sequence's own frame period.
+  EXPECT_TRUE(Contains(bench, "| decode (reader threads) | waited for decode | front-end | back-end |")) << bench.output;
+  EXPECT_TRUE(Contains(bench, "times real time")) << bench.output;
   EXPECT_EQ(RunRoomslam("bench " + seq_.string() + " --rooms 5,x").status, 2);
+  const Outcome unknown = RunRoomslam("bench --world nosuch");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_TRUE(Contains(unknown, "no bundled world 'nosuch'")) << unknown.output;
+}
+
+// Frames read ahead in threads or each in turn: the same outputs, byte for byte; the stages of
+// the run on request.
+TEST_F(CliSequence, ReadingAheadChangesNoOutput) {
+  const Outcome sequential = RunRoomslam("run " + seq_.string() + " -o " + (dir_ / "a").string() + " --read-ahead 0");
+  ASSERT_EQ(sequential.status, 0) << sequential.output;
+  const Outcome ahead = RunRoomslam("run " + seq_.string() + " -o " + (dir_ / "b").string() +
+                                    " --read-ahead 3 --read-threads 3 --profile-stages");
+  ASSERT_EQ(ahead.status, 0) << ahead.output;
+  for (const char* file : {"trajectory.txt", "map.json", "floorplan.svg"}) {
+    EXPECT_EQ(testing::ReadText(dir_ / "a" / file), testing::ReadText(dir_ / "b" / file)) << file;
+  }
+  // stats.csv differs only in the times.
+  const auto without_times = [](const std::string& csv) {
+    std::string kept;
+    std::stringstream lines(csv);
+    for (std::string line; std::getline(lines, line);) kept += line.substr(0, line.rfind(',', line.rfind(',') - 1)) + "\n";
+    return kept;
+  };
+  EXPECT_EQ(without_times(testing::ReadText(dir_ / "a" / "stats.csv")), without_times(testing::ReadText(dir_ / "b" / "stats.csv")));
+  for (const char* row : {"decode (reader thread)", "waited for decode", "front-end", "back-end", "whole frame", "frames per second"}) {
+    EXPECT_TRUE(Contains(ahead, row)) << row << "\n" << ahead.output;
+  }
+  EXPECT_FALSE(Contains(sequential, "whole frame")) << "stages only when asked";
+  for (const char* bad : {" --read-ahead -1", " --read-ahead 65", " --read-threads 0"}) {
+    const Outcome o = RunRoomslam("run " + seq_.string() + " -o " + (dir_ / "c").string() + bad);
+    EXPECT_EQ(o.status, 2) << bad << "\n" << o.output;
+    EXPECT_TRUE(Contains(o, std::string(bad).substr(1, std::string(bad).find(' ', 1) - 1))) << o.output;
+    EXPECT_FALSE(fs::exists(dir_ / "c")) << bad;
+  }
 }
 
 TEST_F(CliSequence, BadDepthImageFailsWithStatusTwoAndWritesNoOutput) {
