@@ -198,6 +198,7 @@ Command AddBenchCommand(CLI::App& parent) {
     std::string sequence, output, rooms, work, world = "demo";
     int width = 320, height = 240;
     double rate = 10.0;
+    int rooms_per_corridor = GeneratedWorldOptions{}.rooms_per_corridor;
   };
   auto s = std::make_shared<Settings>();
   command->add_option("SEQ", s->sequence, "sequence folder (default: --world simulated at --width x --height, --rate)");
@@ -207,10 +208,16 @@ Command AddBenchCommand(CLI::App& parent) {
   command->add_option("--height", s->height, "its image height")->capture_default_str();
   command->add_option("--rate", s->rate, "its frame rate, Hz")->capture_default_str();
   command->add_option("--rooms", s->rooms, "also scale: generated floors with these room counts, e.g. 5,20,80,500");
+  command->add_option("--rooms-per-corridor", s->rooms_per_corridor,
+                      "the generated floors' corridors hold this many rooms each, joined end to end")
+      ->capture_default_str();
   command->add_option("-o,--output", s->output, "write the report (markdown) here too");
   command->add_option("--work", s->work, "folder for simulated sequences (default: a temporary one, removed)");
   return {command, [s] {
             const std::vector<int> rooms = s->rooms.empty() ? std::vector<int>{} : ParseRooms(s->rooms);
+            if (s->rooms_per_corridor < 1 || s->rooms_per_corridor > 1000) {
+              throw InputError("--rooms-per-corridor", 0, "must be between 1 and 1000");
+            }
             const bool temporary = s->work.empty();
             const fs::path work = temporary ? fs::temp_directory_path() / ("roomslam-bench-" + std::to_string(getpid()))
                                             : fs::path(s->work);
@@ -266,6 +273,7 @@ Command AddBenchCommand(CLI::App& parent) {
               for (const int n : rooms) {
                 GeneratedWorldOptions generated;
                 generated.rooms = n;
+                generated.rooms_per_corridor = s->rooms_per_corridor;
                 generated.seed = 100 + static_cast<std::uint64_t>(n);
                 SimulatorOptions simulator;
                 simulator.width = 160, simulator.height = 120, simulator.rate_hz = 5.0, simulator.speed_m_per_s = 0.8;

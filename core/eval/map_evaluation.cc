@@ -45,18 +45,43 @@ double ConvexIntersectionArea(const std::vector<Eigen::Vector2d>& a_in, const st
   return subject.size() >= 3 ? PolygonArea(subject) : 0.0;
 }
 
+namespace {
+
+struct Bounds {
+  Eigen::Vector2d low, high;
+  bool Meets(const Bounds& other) const {
+    return (low.array() <= other.high.array()).all() && (other.low.array() <= high.array()).all();
+  }
+};
+
+// Empty for no corners: it meets nothing.
+Bounds BoundsOf(const std::vector<Eigen::Vector2d>& polygon) {
+  const double inf = std::numeric_limits<double>::infinity();
+  Bounds b{Eigen::Vector2d(inf, inf), Eigen::Vector2d(-inf, -inf)};
+  for (const auto& p : polygon) b.low = b.low.cwiseMin(p), b.high = b.high.cwiseMax(p);
+  return b;
+}
+
+}  // namespace
+
 double CoveredShare(const std::vector<Eigen::Vector2d>& polygon,
-                    const std::vector<std::vector<Eigen::Vector2d>>& cover, double step) {
+                    const std::vector<std::vector<Eigen::Vector2d>>& all_cover, double step) {
   if (polygon.size() < 3) return 0.0;
-  Eigen::Vector2d low = polygon[0], high = polygon[0];
-  for (const auto& p : polygon) low = low.cwiseMin(p), high = high.cwiseMax(p);
+  const Bounds bounds = BoundsOf(polygon);
+  const Eigen::Vector2d low = bounds.low, high = bounds.high;
+  // Only the cover polygons whose bounds meet the polygon's can hold its samples: at hundreds
+  // of rooms, testing every sample against every room took most of a run's time.
+  std::vector<const std::vector<Eigen::Vector2d>*> cover;
+  for (const auto& c : all_cover) {
+    if (BoundsOf(c).Meets(bounds)) cover.push_back(&c);
+  }
   int samples = 0, covered = 0;
   for (double y = low.y() + 0.5 * step; y < high.y(); y += step) {
     for (double x = low.x() + 0.5 * step; x < high.x(); x += step) {
       const Eigen::Vector2d p(x, y);
       if (!PolygonContains(polygon, p)) continue;
       ++samples;
-      covered += std::any_of(cover.begin(), cover.end(), [&](const auto& c) { return PolygonContains(c, p); });
+      covered += std::any_of(cover.begin(), cover.end(), [&](const auto* c) { return PolygonContains(*c, p); });
     }
   }
   return samples > 0 ? static_cast<double>(covered) / samples : 0.0;
@@ -83,8 +108,11 @@ MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eige
     for (const auto& corner : room.polygon) polygon.push_back(to_world(corner));
     polygons.push_back(polygon);
   }
+  std::vector<Bounds> bounds;
+  for (const auto& polygon : polygons) bounds.push_back(BoundsOf(polygon));
   for (std::size_t i = 0; i < polygons.size(); ++i) {
     for (std::size_t j = i + 1; j < polygons.size(); ++j) {
+      if (!bounds[i].Meets(bounds[j])) continue;  // no overlap
       const double smaller = std::min(PolygonArea(polygons[i]), PolygonArea(polygons[j]));
       if (smaller <= 1e-9) continue;
       const double overlap = ConvexIntersectionArea(polygons[i], polygons[j]) / smaller;

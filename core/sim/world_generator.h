@@ -19,7 +19,10 @@ struct GeneratedWorldOptions {
   int objects_per_room = 3;
   double rotation_rad = 0.0;  // the whole floor turned about the start
   bool return_along_corridor = true;
-  int rooms_per_corridor = 10;  // GenerateFloorWorld: a corridor holds at most this many rooms
+  // GenerateFloorWorld: a corridor holds at most this many rooms. As many as the smallest floor
+  // of `bench --rooms` by default, so that a large floor repeats what a small one is made of
+  // and its cost per frame compares like with like.
+  int rooms_per_corridor = 5;
 };
 
 World GenerateCorridorWorld(const GeneratedWorldOptions& options);

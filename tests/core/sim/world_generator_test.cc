@@ -46,13 +46,14 @@ TEST(WorldGenerator, AFloorIsCorridorsJoinedEndToEnd) {
   // The path reaches the last corridor and comes back along it, not along the whole floor.
   double far = 0.0;
   for (const auto& p : world.path) far = std::max(far, p.x());
-  EXPECT_GT(far, 2 * 10 * options.min_room_width_m / 2);
+  EXPECT_GT(far, 2 * 10 * options.min_room_width_m / 2);  // two full corridors before the last
   EXPECT_GT(world.path.back().x(), far / 2);
 }
 
 TEST(WorldGenerator, UpToOneCorridorsRoomsAFloorIsTheCorridorWorld) {
   GeneratedWorldOptions options;
   options.rooms = 6;
+  options.rooms_per_corridor = 6;
   const World floor = GenerateFloorWorld(options), corridor = GenerateCorridorWorld(options);
   ASSERT_EQ(floor.walls.size(), corridor.walls.size());
   EXPECT_EQ(floor.path, corridor.path);
