@@ -69,6 +69,7 @@ Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, Graph
   }
   const auto start = Clock::now();
   const RunResult result = RunEstimator(sequence, run.get());
+  m.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();  // the frames and the finish
   // The peak memory of the mapping, before the floor plan's renderer loads its libraries.
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
@@ -81,7 +82,6 @@ Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, Graph
   for (const FrameRecord& f : result.frames) plan.estimate.push_back(f.pose.translation());
   WriteFloorPlan(output / "floorplan.png", output / "floorplan.svg", plan);
   m.write_ms = std::chrono::duration<double, std::milli>(Clock::now() - write_start).count();
-  m.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   m.frames = static_cast<int>(result.frames.size());
   m.loop_ms = result.loop_ms;
   m.finish_ms = result.finish_ms;
