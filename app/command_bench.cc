@@ -22,6 +22,7 @@
 #include "core/frontend/object_detector.h"
 #include "core/io/world.h"
 #include "core/pipeline/run.h"
+#include "core/pipeline/stage_profile.h"
 #include "core/sim/simulator.h"
 #include "core/sim/world_generator.h"
 #include "core/slam/room_graph.h"
@@ -86,14 +87,15 @@ Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, Graph
   m.loop_ms = result.loop_ms;
   m.finish_ms = result.finish_ms;
   if (m.frames > 1) m.duration_s = result.frames.back().timestamp - result.frames.front().timestamp;
+  // The stages' means, as `run --profile-stages` prints them: decode, wait, front-end, back-end,
+  // per-frame outputs, whole frame.
+  const std::vector<StageTime> stages = StageTimes(result);
+  m.decode_ms = stages[0].mean_ms, m.wait_ms = stages[1].mean_ms;
+  m.output_ms = stages[4].mean_ms, m.frame_ms = stages[5].mean_ms;
   int optimisations = 0;
   for (const FrameRecord& f : result.frames) {
     m.backend_total_ms += f.backend_ms;
     m.frontend_total_ms += f.frontend_ms;
-    m.decode_ms += f.decode_ms / m.frames;
-    m.wait_ms += f.wait_ms / m.frames;
-    m.output_ms += f.output_ms / m.frames;
-    m.frame_ms += f.frame_ms / m.frames;
     optimisations += f.backend_ms > 0.0;
     m.largest_nodes = std::max(m.largest_nodes, f.nodes);
     m.largest_edges = std::max(m.largest_edges, f.edges);
