@@ -53,7 +53,8 @@ struct Measured {
   bool ok = false;
 };
 
-Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, GraphMode graph, const fs::path& output) {
+Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, GraphMode graph, const fs::path& output,
+                 const RunOptions& run_options) {
   Measured m;
   fs::create_directories(output);
   const Sequence sequence = Sequence::Open(sequence_folder, {});
@@ -69,7 +70,7 @@ Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, Graph
     run = std::move(room_slam);
   }
   const auto start = Clock::now();
-  const RunResult result = RunEstimator(sequence, run.get());
+  const RunResult result = RunEstimator(sequence, run.get(), {}, run_options);
   m.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();  // the frames and the finish
   // The peak memory of the mapping, before the floor plan's renderer loads its libraries.
   rusage usage{};
@@ -89,9 +90,9 @@ Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, Graph
   if (m.frames > 1) m.duration_s = result.frames.back().timestamp - result.frames.front().timestamp;
   // The stages' means, as `run --profile-stages` prints them: decode, wait, front-end, back-end,
   // per-frame outputs, whole frame.
-  const std::vector<StageTime> stages = StageTimes(result);
-  m.decode_ms = stages[0].mean_ms, m.wait_ms = stages[1].mean_ms;
-  m.output_ms = stages[4].mean_ms, m.frame_ms = stages[5].mean_ms;
+  const RunStages stages = StageTimes(result);
+  m.decode_ms = stages.decode.mean_ms, m.wait_ms = stages.waited.mean_ms;
+  m.output_ms = stages.outputs.mean_ms, m.frame_ms = stages.frame.mean_ms;
   int optimisations = 0;
   for (const FrameRecord& f : result.frames) {
     m.backend_total_ms += f.backend_ms;
@@ -111,7 +112,8 @@ Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, Graph
 }
 
 // Runs Measure() in a child process: the peak resident memory is then the configuration's own.
-Measured MeasureInChild(const fs::path& sequence, EstimatorKind estimator, GraphMode graph, const fs::path& output) {
+Measured MeasureInChild(const fs::path& sequence, EstimatorKind estimator, GraphMode graph, const fs::path& output,
+                        const RunOptions& run_options = {}) {
   int pipe_fds[2];
   if (pipe(pipe_fds) != 0) throw std::runtime_error("bench: pipe failed");
   std::fflush(stdout);
@@ -121,7 +123,7 @@ Measured MeasureInChild(const fs::path& sequence, EstimatorKind estimator, Graph
     close(pipe_fds[0]);
     Measured m;
     try {
-      m = Measure(sequence, estimator, graph, output);
+      m = Measure(sequence, estimator, graph, output, run_options);
       fs::remove_all(output);
     } catch (const std::exception& error) {
       std::fprintf(stderr, "roomslam bench: %s\n", error.what());
@@ -189,6 +191,109 @@ std::string StageTable(const Measured& m) {
 // 80 rooms, 46 times the per-room graphs, README "Baselines in one run and scaling"), and a
 // floor of several hundred rooms would take hours.
 constexpr int kMaxGlobalGraphRooms = 100;
+
+// Back-end scaling over generated floors. Every floor is simulated first; then its per-room runs
+// are repeated, in rounds over the floors, until each has covered as many frames as the largest
+// floor's one run (at most kMaxScalingRuns runs): a 5-room floor is about 800 frames and 160
+// optimisations, too few for a mean that holds from one run to the next. The runs read frames
+// in the main thread (read-ahead 0): no reader thread then takes a core from the back-end while
+// it is timed, which on two cores made the same floor's figure vary by half.
+constexpr int kMaxScalingRuns = 8;
+
+struct FloorRuns {
+  int rooms = 0;
+  fs::path folder;
+  Measured first;  // the first run: frames, graph size, peak memory
+  Measured global;
+  int runs = 0;
+  long frames = 0;  // over all runs, as is backend_ms
+  double backend_ms = 0.0;
+  double PerFrame() const { return backend_ms / std::max(1L, frames); }
+  void Add(const Measured& m) {
+    if (runs++ == 0) first = m;
+    frames += m.frames;
+    backend_ms += m.backend_total_ms;
+  }
+};
+
+std::string ScalingReport(const std::vector<int>& rooms, int rooms_per_corridor, const fs::path& work,
+                          const fs::path& scratch) {
+  std::vector<FloorRuns> floors;
+  for (const int n : rooms) {
+    GeneratedWorldOptions generated;
+    generated.rooms = n;
+    generated.rooms_per_corridor = rooms_per_corridor;
+    generated.seed = 100 + static_cast<std::uint64_t>(n);
+    SimulatorOptions simulator;
+    simulator.width = 160, simulator.height = 120, simulator.rate_hz = 5.0, simulator.speed_m_per_s = 0.8;
+    FloorRuns floor;
+    floor.rooms = n;
+    floor.folder = work / ("rooms_" + std::to_string(n));
+    Simulate(GenerateFloorWorld(generated), floor.folder, simulator);
+    floors.push_back(floor);
+  }
+  RunOptions sequential;
+  sequential.read_ahead = 0;
+  long largest = 0;
+  for (int round = 0; round < kMaxScalingRuns; ++round) {
+    for (FloorRuns& floor : floors) {
+      if (round > 0 && floor.frames >= largest) continue;
+      floor.Add(MeasureInChild(floor.folder, EstimatorKind::kRoomSlam, GraphMode::kRoom, scratch, sequential));
+      if (round == 0) largest = std::max(largest, floor.frames);
+      std::fprintf(stderr, "bench: %d rooms, per-room graphs, run %d: %.3f ms a frame\n", floor.rooms, floor.runs,
+                   floor.PerFrame());  // progress for long runs
+    }
+  }
+  bool global_left_out = false;
+  for (FloorRuns& floor : floors) {
+    if (floor.rooms > kMaxGlobalGraphRooms) {
+      global_left_out = true;
+      continue;
+    }
+    floor.global = MeasureInChild(floor.folder, EstimatorKind::kRoomSlam, GraphMode::kGlobal, scratch, sequential);
+    std::fprintf(stderr, "bench: %d rooms, one global graph: %.3f ms a frame\n", floor.rooms,
+                 floor.global.backend_per_frame_ms);
+  }
+  std::string report =
+      "\n| rooms | frames | per-room runs | back-end per frame, per-room | global | ratio | largest graph, per-room | "
+      "global | peak memory, per-room | global |\n| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  char line[512];
+  for (const FloorRuns& floor : floors) {
+    const Measured& r = floor.first;
+    if (floor.rooms <= kMaxGlobalGraphRooms) {
+      const Measured& g = floor.global;
+      std::snprintf(line, sizeof(line), "| %d | %d | %d | %.3f ms | %.3f ms | %.1fx | %d | %d | %.1f MB | %.1f MB |\n",
+                    floor.rooms, r.frames, floor.runs, floor.PerFrame(), g.backend_per_frame_ms,
+                    g.backend_per_frame_ms / std::max(1e-9, floor.PerFrame()), r.largest_nodes, g.largest_nodes,
+                    r.peak_rss_kb / 1024.0, g.peak_rss_kb / 1024.0);
+    } else {
+      std::snprintf(line, sizeof(line), "| %d | %d | %d | %.3f ms | left out | - | %d | - | %.1f MB | - |\n",
+                    floor.rooms, r.frames, floor.runs, floor.PerFrame(), r.largest_nodes, r.peak_rss_kb / 1024.0);
+    }
+    report += line;
+  }
+  report += "\nEach floor's per-room runs were repeated until they covered as many frames as the largest floor "
+            "(at most " + std::to_string(kMaxScalingRuns) + " runs), frames read in the main thread.\n";
+  if (global_left_out) {
+    std::snprintf(line, sizeof(line),
+                  "\nThe global graph is left out above %d rooms: it re-optimises the whole map every time, "
+                  "so its cost per frame grows with the map, and such a floor would take hours.\n",
+                  kMaxGlobalGraphRooms);
+    report += line;
+  }
+  if (floors.size() >= 2) {
+    const FloorRuns& first = floors.front();
+    const FloorRuns& last = floors.back();
+    const int n0 = first.rooms, n1 = last.rooms;
+    std::snprintf(line, sizeof(line),
+                  "\nPer-room back-end per frame at %d rooms / at %d rooms: %.2fx. Peak memory grows %.3f MB "
+                  "a room from %d rooms to %d.\n",
+                  n1, n0, last.PerFrame() / std::max(1e-9, first.PerFrame()),
+                  n1 == n0 ? 0.0 : (last.first.peak_rss_kb - first.first.peak_rss_kb) / 1024.0 / (n1 - n0), n0, n1);
+    report += line;
+  }
+  return report;
+}
 
 }  // namespace
 
@@ -267,54 +372,7 @@ Command AddBenchCommand(CLI::App& parent) {
                           global.backend_total_ms / std::max(1e-9, room.backend_total_ms));
             report += line;
             report += StageTable(room);
-            if (!rooms.empty()) {
-              report += "\n| rooms | frames | back-end per frame, per-room | global | ratio | largest graph, per-room | global | peak memory, per-room | global |\n";
-              report += "| --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
-              std::vector<std::pair<int, Measured>> per_room;
-              bool global_left_out = false;
-              for (const int n : rooms) {
-                GeneratedWorldOptions generated;
-                generated.rooms = n;
-                generated.rooms_per_corridor = s->rooms_per_corridor;
-                generated.seed = 100 + static_cast<std::uint64_t>(n);
-                SimulatorOptions simulator;
-                simulator.width = 160, simulator.height = 120, simulator.rate_hz = 5.0, simulator.speed_m_per_s = 0.8;
-                const fs::path folder = work / ("rooms_" + std::to_string(n));
-                Simulate(GenerateFloorWorld(generated), folder, simulator);
-                const Measured r = MeasureInChild(folder, EstimatorKind::kRoomSlam, GraphMode::kRoom, scratch);
-                per_room.emplace_back(n, r);
-                if (n <= kMaxGlobalGraphRooms) {
-                  const Measured g = MeasureInChild(folder, EstimatorKind::kRoomSlam, GraphMode::kGlobal, scratch);
-                  std::snprintf(line, sizeof(line), "| %d | %d | %.3f ms | %.3f ms | %.1fx | %d | %d | %.1f MB | %.1f MB |\n",
-                                n, r.frames, r.backend_per_frame_ms, g.backend_per_frame_ms,
-                                g.backend_per_frame_ms / std::max(1e-9, r.backend_per_frame_ms), r.largest_nodes,
-                                g.largest_nodes, r.peak_rss_kb / 1024.0, g.peak_rss_kb / 1024.0);
-                } else {
-                  global_left_out = true;
-                  std::snprintf(line, sizeof(line), "| %d | %d | %.3f ms | left out | - | %d | - | %.1f MB | - |\n", n,
-                                r.frames, r.backend_per_frame_ms, r.largest_nodes, r.peak_rss_kb / 1024.0);
-                }
-                report += line;
-                std::fputs(line, stderr);  // progress for long runs
-              }
-              if (global_left_out) {
-                std::snprintf(line, sizeof(line),
-                              "\nThe global graph is left out above %d rooms: it re-optimises the whole map every time, "
-                              "so its cost per frame grows with the map, and such a floor would take hours.\n",
-                              kMaxGlobalGraphRooms);
-                report += line;
-              }
-              if (per_room.size() >= 2) {
-                const auto& [n0, first] = per_room.front();
-                const auto& [n1, last] = per_room.back();
-                std::snprintf(line, sizeof(line),
-                              "\nPer-room back-end per frame at %d rooms / at %d rooms: %.2fx. Peak memory grows %.3f MB "
-                              "a room from %d rooms to %d.\n",
-                              n1, n0, last.backend_per_frame_ms / std::max(1e-9, first.backend_per_frame_ms),
-                              n1 == n0 ? 0.0 : (last.peak_rss_kb - first.peak_rss_kb) / 1024.0 / (n1 - n0), n0, n1);
-                report += line;
-              }
-            }
+            if (!rooms.empty()) report += ScalingReport(rooms, s->rooms_per_corridor, work, scratch);
             if (temporary) fs::remove_all(work);
             std::fputs(report.c_str(), stdout);
             if (!s->output.empty()) WriteFileAtomically(s->output, report);

@@ -14,6 +14,20 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 mode="${1:-}"
 "$root/scripts/setup.sh"
+
+# LeakSanitizer's tracer now and then crashes while it stops a process's threads at exit
+# ("Tracer caught signal 11", "LeakSanitizer has encountered a fatal error": google/sanitizers
+# issue 1353): the leak check itself failed, no leak was reported. The tests that failed are
+# then run once more, saying so; a test that fails for any other reason fails again there.
+sanitized_ctest() {
+  local dir="$1"
+  shift
+  ctest --test-dir "$dir" --output-on-failure "$@" && return 0
+  grep -q "LeakSanitizer has encountered a fatal error" "$dir/Testing/Temporary/LastTest.log" || return 1
+  echo "test.sh: LeakSanitizer's tracer crashed above (google/sanitizers issue 1353, not a leak); the failed tests once more"
+  ctest --test-dir "$dir" --output-on-failure --rerun-failed "$@"
+}
+
 case "$mode" in
   --sanitize)
     shift
@@ -21,7 +35,7 @@ case "$mode" in
     "$root/scripts/sanitize_build.sh" --no-fuzz all
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-    ctest --test-dir "$root/build-asan" --output-on-failure --parallel "$(nproc)" "$@"
+    sanitized_ctest "$root/build-asan" --parallel "$(nproc)" "$@"
     ;;
   --sanitize-unit)
     shift
@@ -29,7 +43,7 @@ case "$mode" in
       core_frontend_test core_slam_test core_pipeline_test
     export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
     export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-    ctest --test-dir "$root/build-sanitize" --output-on-failure --parallel "$(nproc)" -L core "$@"
+    sanitized_ctest "$root/build-sanitize" --parallel "$(nproc)" -L core "$@"
     ;;
   --thread)
     shift

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <functional>
+#include <vector>
 
 namespace roomslam {
 namespace {
@@ -26,9 +27,9 @@ StageTime Summarise(const std::string& stage, const std::vector<FrameRecord>& fr
 
 }  // namespace
 
-std::vector<StageTime> StageTimes(const RunResult& result) {
+RunStages StageTimes(const RunResult& result) {
   const auto& f = result.frames;
-  return {Summarise("decode (reader thread)", f, [](const FrameRecord& r) { return r.decode_ms; }),
+  return {Summarise("decode (reader threads)", f, [](const FrameRecord& r) { return r.decode_ms; }),
           Summarise("waited for decode", f, [](const FrameRecord& r) { return r.wait_ms; }),
           Summarise("front-end", f, [](const FrameRecord& r) { return r.frontend_ms; }),
           Summarise("back-end", f, [](const FrameRecord& r) { return r.backend_ms; }),
@@ -39,9 +40,10 @@ std::vector<StageTime> StageTimes(const RunResult& result) {
 std::string FormatStageProfile(const RunResult& result, double outputs_ms) {
   std::string text = "stage                     mean ms  median ms  p95 ms   total s\n";
   char line[160];
-  for (const StageTime& t : StageTimes(result)) {
-    std::snprintf(line, sizeof(line), "%-24s %8.3f %10.3f %7.3f %9.2f\n", t.stage.c_str(), t.mean_ms, t.median_ms,
-                  t.p95_ms, t.total_s);
+  const RunStages stages = StageTimes(result);
+  for (const StageTime* t : stages.InOrder()) {
+    std::snprintf(line, sizeof(line), "%-24s %8.3f %10.3f %7.3f %9.2f\n", t->stage.c_str(), t->mean_ms, t->median_ms,
+                  t->p95_ms, t->total_s);
     text += line;
   }
   const double frames = static_cast<double>(result.frames.size());

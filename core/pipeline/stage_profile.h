@@ -1,7 +1,7 @@
 #pragma once
 
+#include <array>
 #include <string>
-#include <vector>
 
 #include "core/pipeline/run.h"
 
@@ -13,9 +13,15 @@ struct StageTime {
   double mean_ms = 0.0, median_ms = 0.0, p95_ms = 0.0, total_s = 0.0;
 };
 
-// The stages of a run's frames: decoding (the reader's thread), waiting for it, front-end,
-// back-end, per-frame outputs, and the main thread's whole frame.
-std::vector<StageTime> StageTimes(const RunResult& result);
+// The stages of a run's frames: decoding (the reader threads), the main thread's wait for it,
+// front-end, back-end, per-frame outputs, and the main thread's whole frame.
+struct RunStages {
+  StageTime decode, waited, frontend, backend, outputs, frame;
+  // In the order `run --profile-stages` prints them.
+  std::array<const StageTime*, 6> InOrder() const { return {&decode, &waited, &frontend, &backend, &outputs, &frame}; }
+};
+
+RunStages StageTimes(const RunResult& result);
 
 // `run --profile-stages`: the stages as a table, then the loop's frame rate and the time after
 // the last frame (the estimator's finish, and `outputs_ms` spent writing the outputs).

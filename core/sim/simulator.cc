@@ -114,8 +114,13 @@ Pose2 NoisyOdometryStep(const Pose2& true_step, double scale, Random* random) {
   const double sigma_t = scale * 0.02 * d;
   const double sigma_r = scale * (0.05 * a + 0.01 * d);
   const double bias = scale * 0.005 * d;
-  return Pose2(true_step.x() + random->Gaussian(sigma_t), true_step.y() + random->Gaussian(sigma_t),
-               true_step.theta() + random->Gaussian(sigma_r) + bias);
+  // One draw per statement: the order in which a call's arguments are evaluated is left to the
+  // compiler (GCC took the last first, clang the first), and a seed must give the same sequence
+  // from either. This is the order GCC's builds drew in, so their sequences stay as they were.
+  const double theta_noise = random->Gaussian(sigma_r);
+  const double y_noise = random->Gaussian(sigma_t);
+  const double x_noise = random->Gaussian(sigma_t);
+  return Pose2(true_step.x() + x_noise, true_step.y() + y_noise, true_step.theta() + theta_noise + bias);
 }
 
 double DepthNoiseSigma(double z) { return DepthNoiseSigma(z, DepthModel{}); }

@@ -394,7 +394,7 @@ TEST_F(CliSequence, ReadingAheadChangesNoOutput) {
     return kept;
   };
   EXPECT_EQ(without_times(testing::ReadText(dir_ / "a" / "stats.csv")), without_times(testing::ReadText(dir_ / "b" / "stats.csv")));
-  for (const char* row : {"decode (reader thread)", "waited for decode", "front-end", "back-end", "whole frame", "frames per second"}) {
+  for (const char* row : {"decode (reader threads)", "waited for decode", "front-end", "back-end", "whole frame", "frames per second"}) {
     EXPECT_TRUE(Contains(ahead, row)) << row << "\n" << ahead.output;
   }
   EXPECT_FALSE(Contains(sequential, "whole frame")) << "stages only when asked";

@@ -3,13 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <functional>
-#include <vector>
 #include <cmath>
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <vector>
 
+#include "core/common/assets.h"
 #include "core/common/error.h"
 #include "core/io/image.h"
 #include "core/io/sequence.h"
+#include "core/sim/profile.h"
 #include "tests/test_util.h"
 
 namespace roomslam {
@@ -79,6 +83,47 @@ TEST(Simulator, SameSeedGivesByteIdenticalFiles) {
             testing::ReadText(dir / "c" / "groundtruth.txt"));
 }
 
+// FNV-1a, 64 bits.
+std::uint64_t Fnv(const void* data, std::size_t size, std::uint64_t hash = 14695981039346656037ull) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) hash = (hash ^ bytes[i]) * 1099511628211ull;
+  return hash;
+}
+
+// A seed's sequence is the same from any build: GCC's Release, clang's sanitizer builds (where
+// this test runs in CI). The odometry once drew its three noises in the compiler's order of a
+// call's arguments, and clang's runs of the realistic demo, seed 2, saw odometry that had drifted
+// half as far (0.19 m against 0.40 m). The figures below are those of the GCC build; a change to
+// the simulator's models changes them, and they are then taken again from a GCC build.
+TEST(Simulator, ASeedGivesTheSameSequenceFromAnyBuild) {
+  TempDir dir;
+  const std::string asset = "worlds/suite.json";
+  SimulatorOptions options;
+  options.UseProfile(*NamedProfile("realistic"));
+  options.width = 32, options.height = 24, options.rate_hz = 5.0, options.seed = 2;
+  Simulate(ParseWorld(std::string(BundledAsset(asset)), asset), dir / "seq", options);
+  std::map<std::string, std::uint64_t> hashes;
+  for (const char* name : {"odometry.txt", "groundtruth.txt", "detections.txt", "depth.txt"}) {
+    const std::string text = testing::ReadText(dir / "seq" / name);
+    hashes[name] = Fnv(text.data(), text.size());
+  }
+  std::uint64_t depth = Fnv(nullptr, 0);
+  const Sequence sequence = Sequence::Open(dir / "seq", {});
+  for (const SequenceFrame& frame : sequence.frames()) {
+    const DepthImage image = ReadDepthPng(frame.depth_path);
+    depth = Fnv(image.pixels.data(), image.pixels.size() * sizeof(std::uint16_t), depth);
+  }
+  hashes["depth pixels"] = depth;
+  for (const auto& [name, hash] : hashes) {  // what to take again after a change to the models
+    std::printf("%s %016llx\n", name.c_str(), static_cast<unsigned long long>(hash));
+  }
+  EXPECT_EQ(hashes["odometry.txt"], 0x29cd45f6d77b81b8ull);
+  EXPECT_EQ(hashes["groundtruth.txt"], 0xea8a3362f13b9c94ull);
+  EXPECT_EQ(hashes["detections.txt"], 0xe007f5d9d4e0d1b4ull);
+  EXPECT_EQ(hashes["depth.txt"], 0xa8b845c23cb4e886ull);
+  EXPECT_EQ(hashes["depth pixels"], 0x6a513e831ca34966ull);
+}
+
 TEST(Simulator, ReplacesASequenceButNotOtherFolders) {
   TempDir dir;
   const World world = WallAhead();
@@ -131,6 +176,22 @@ TEST(NoiseModel, OdometryMatchesTheFormatsModel) {
   EXPECT_NEAR(mean, 0.005 * 0.1, 1e-4);                                 // the heading bias
   EXPECT_NEAR(std::sqrt(heading_sq / n - mean * mean), 0.01 * 0.1, 1e-4);  // 0.05|a| + 0.01 d
   EXPECT_NEAR(std::sqrt(along_sq / n), 0.02 * 0.1, 1e-4);
+}
+
+// A seed gives the same odometry from any compiler: the heading's noise is drawn first, then
+// y's, then x's (the order GCC's builds used), not in the compiler's order of a call's arguments.
+TEST(NoiseModel, OdometryDrawsInAFixedOrder) {
+  const Pose2 step(0.3, -0.1, 0.2);
+  Random random(11), same(11);
+  const Pose2 noisy = NoisyOdometryStep(step, 1.0, &random);
+  const double d = step.translation().norm();
+  const double sigma_t = 0.02 * d, sigma_r = 0.05 * 0.2 + 0.01 * d;
+  const double theta_noise = same.Gaussian(sigma_r);
+  const double y_noise = same.Gaussian(sigma_t);
+  const double x_noise = same.Gaussian(sigma_t);
+  EXPECT_EQ(noisy.x(), step.x() + x_noise);
+  EXPECT_EQ(noisy.y(), step.y() + y_noise);
+  EXPECT_EQ(noisy.theta(), Pose2(0.0, 0.0, step.theta() + theta_noise + 0.005 * d).theta());  // wrapped alike
 }
 
 TEST(NoiseModel, DepthRangeAndQuantisation) {
