@@ -57,10 +57,85 @@ add_custom_target(roomslam_layering ALL
   COMMENT "Checking the layering (docs/architecture.md)"
   VERBATIM)
 
+include(GNUInstallDirs)
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(ui)
 add_subdirectory(app)
+
+# Installation (`cmake --install build --prefix P`): the program in P/bin; the layers' static
+# libraries in P/lib and their public headers (no internal/ folder) under P/include/roomslam/,
+# as the sources include them ("core/pipeline/run.h"); a CMake package, `find_package(roomslam)`,
+# with roomslam::core (every core layer) and, as component `render`, roomslam::render and
+# roomslam::ui, which alone need VTK; the bundled assets under P/share/roomslam/, the README and
+# docs under P/share/doc/roomslam/. The libraries are static: a consumer links their private
+# dependencies too (Ceres, PCL, OpenCV, the ROS1 bag libraries), which the package finds for it.
+set(ROOMSLAM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/roomslam)
+get_property(roomslam_core_targets GLOBAL PROPERTY ROOMSLAM_CORE_TARGETS)
+install(TARGETS ${roomslam_core_targets} EXPORT roomslamCoreTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS roomslam_render roomslam_ui EXPORT roomslamRenderTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS roomslam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(layer core render ui)
+  install(DIRECTORY ${layer}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/roomslam/${layer}
+          FILES_MATCHING PATTERN "*.h" PATTERN "internal" EXCLUDE PATTERN "rosbag" EXCLUDE)
+endforeach()
+install(EXPORT roomslamCoreTargets NAMESPACE roomslam:: DESTINATION ${ROOMSLAM_CMAKE_DIR})
+install(EXPORT roomslamRenderTargets NAMESPACE roomslam:: DESTINATION ${ROOMSLAM_CMAKE_DIR})
+install(DIRECTORY assets/worlds assets/config assets/classes DESTINATION ${CMAKE_INSTALL_DATADIR}/roomslam)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+include(CMakePackageConfigHelpers)
+# The package's dependencies, as the build found them (core/CMakeLists.txt, render/CMakeLists.txt).
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/roomslamConfig.cmake @ONLY CONTENT [=[
+# roomslam @PROJECT_VERSION@: find_package(roomslam [COMPONENTS render]) gives roomslam::core
+# (and with `render`, roomslam::render and roomslam::ui, which need VTK).
+include(CMakeFindDependencyMacro)
+find_dependency(Eigen3 3.4 NO_MODULE)
+find_dependency(Threads)
+find_dependency(nlohmann_json 3)
+find_dependency(OpenCV 4 COMPONENTS core imgcodecs imgproc dnn)
+find_dependency(Ceres 2.1)
+find_dependency(PCL 1.13 COMPONENTS common sample_consensus)
+include(${CMAKE_CURRENT_LIST_DIR}/roomslamCoreTargets.cmake)
+set(roomslam_core_FOUND TRUE)
+foreach(component IN LISTS roomslam_FIND_COMPONENTS)
+  if(component STREQUAL "render")
+    find_package(MPI QUIET COMPONENTS C)  # VTK's imported targets name MPI::MPI_C
+    find_dependency(VTK 9.1 COMPONENTS CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2
+      RenderingFreeType RenderingContext2D RenderingContextOpenGL2 IOImage InteractionStyle InteractionWidgets
+      FiltersSources IOMovie IOOggTheora)
+    find_dependency(OpenGL COMPONENTS EGL)
+    find_dependency(GLEW)
+    include(${CMAKE_CURRENT_LIST_DIR}/roomslamRenderTargets.cmake)
+    set(roomslam_render_FOUND TRUE)
+  elseif(NOT component STREQUAL "core")
+    set(roomslam_${component}_FOUND FALSE)
+    set(roomslam_NOT_FOUND_MESSAGE "roomslam has the components core and render, not '${component}'")
+  endif()
+endforeach()
+check_required_components(roomslam)
+]=])
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/roomslamConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/roomslamConfig.cmake ${PROJECT_BINARY_DIR}/roomslamConfigVersion.cmake
+        DESTINATION ${ROOMSLAM_CMAKE_DIR})
+
+# A Debian package: `cpack -G DEB` in the build folder (after the build). Its run-time
+# dependencies come from dpkg-shlibdeps, plus Mesa's EGL and drivers, which VTK's offscreen
+# rendering loads at run time; building against the package needs the -dev packages it suggests.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME roomslam)
+set(CPACK_PACKAGE_VENDOR "roomslam")
+set(CPACK_PACKAGE_CONTACT "roomslam developers <roomslam@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Semantic floor plans for indoor robots: RoomSLAM with objects, walls and rooms")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libceres-dev, libpcl-dev, libopencv-dev, libvtk9-dev, nlohmann-json3-dev, librosbag-storage-dev")
+include(CPack)
 
 if(ROOMSLAM_BUILD_TESTS)
   enable_testing()

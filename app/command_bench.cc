@@ -141,6 +141,32 @@ Measured MeasureInChild(const fs::path& sequence, EstimatorKind estimator, Graph
   return m;
 }
 
+// Simulates in a child process too: the floors' simulation would otherwise grow the bench's own
+// heap, which every measuring child then starts from (its peak memory was 65 MB for a 5-room
+// floor after a 500-room floor had been simulated, 34 MB alone).
+void SimulateInChild(const World& world, const fs::path& folder, const SimulatorOptions& options) {
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t child = fork();
+  if (child < 0) throw std::runtime_error("bench: fork failed");
+  if (child == 0) {
+    int status = 0;
+    try {
+      Simulate(world, folder, options);
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "roomslam bench: %s\n", error.what());
+      status = 1;
+    }
+    std::fflush(stderr);
+    _exit(status);
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    throw std::runtime_error("bench: simulating " + folder.string() + " failed");
+  }
+}
+
 std::string Row(const std::string& name, const Measured& m) {
   char line[512];
   char chi2[32] = "-";
@@ -229,7 +255,7 @@ std::string ScalingReport(const std::vector<int>& rooms, int rooms_per_corridor,
     FloorRuns floor;
     floor.rooms = n;
     floor.folder = work / ("rooms_" + std::to_string(n));
-    Simulate(GenerateFloorWorld(generated), floor.folder, simulator);
+    SimulateInChild(GenerateFloorWorld(generated), floor.folder, simulator);
     floors.push_back(floor);
   }
   RunOptions sequential;

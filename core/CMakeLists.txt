@@ -37,8 +37,12 @@ function(roomslam_layer name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LAYERS;PRIVATE" ${ARGN})
   add_library(roomslam_${name} STATIC ${ARG_SOURCES})
   add_library(roomslam::${name} ALIAS roomslam_${name})
-  target_include_directories(roomslam_${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(roomslam_${name} PUBLIC Eigen3::Eigen ${ARG_LAYERS} PRIVATE roomslam_warnings ${ARG_PRIVATE})
+  set_target_properties(roomslam_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(roomslam_${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/roomslam>)
+  target_link_libraries(roomslam_${name} PUBLIC Eigen3::Eigen ${ARG_LAYERS}
+                        PRIVATE $<BUILD_INTERFACE:roomslam_warnings> ${ARG_PRIVATE})
+  set_property(GLOBAL APPEND PROPERTY ROOMSLAM_CORE_TARGETS roomslam_${name})
 endfunction()
 
 roomslam_layer(common
@@ -73,10 +77,11 @@ if(NOT ROSBAG_INCLUDE_DIR OR NOT TF2_MSGS_INCLUDE_DIR OR NOT NAV_MSGS_INCLUDE_DI
                       "libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev (scripts/setup.sh does)")
 endif()
 add_library(roomslam_rosbag STATIC io/rosbag/ros_bag.cc)
-set_target_properties(roomslam_rosbag PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
-target_include_directories(roomslam_rosbag PUBLIC ${PROJECT_SOURCE_DIR})
+set_target_properties(roomslam_rosbag PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON EXPORT_NAME rosbag)
+target_include_directories(roomslam_rosbag PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_include_directories(roomslam_rosbag SYSTEM PRIVATE ${rosbag_include_dirs})
-target_link_libraries(roomslam_rosbag PRIVATE ${rosbag_libraries} roomslam_warnings)
+target_link_libraries(roomslam_rosbag PRIVATE ${rosbag_libraries} $<BUILD_INTERFACE:roomslam_warnings>)
+set_property(GLOBAL APPEND PROPERTY ROOMSLAM_CORE_TARGETS roomslam_rosbag)
 
 roomslam_layer(io
   SOURCES io/bag.cc io/bag_export.cc io/bag_frames.cc io/detections_file.cc io/image_io.cc io/json_util.cc
@@ -113,5 +118,7 @@ roomslam_layer(pipeline
 # All of the core, for the programs and tests that use several layers.
 add_library(roomslam_core INTERFACE)
 add_library(roomslam::core ALIAS roomslam_core)
+set_target_properties(roomslam_core PROPERTIES EXPORT_NAME core)
+set_property(GLOBAL APPEND PROPERTY ROOMSLAM_CORE_TARGETS roomslam_core)
 target_link_libraries(roomslam_core INTERFACE roomslam::pipeline roomslam::slam roomslam::frontend
                       roomslam::eval roomslam::sim roomslam::io roomslam::types roomslam::common)

@@ -18,7 +18,8 @@ add_library(roomslam_render
   internal/offscreen_window.cc
   internal/scene_labels.cc)
 add_library(roomslam::render ALIAS roomslam_render)
+set_target_properties(roomslam_render PROPERTIES EXPORT_NAME render)
 target_link_libraries(roomslam_render
   PUBLIC roomslam::core
-  PRIVATE roomslam_warnings ${VTK_LIBRARIES} OpenGL::EGL GLEW::GLEW)
+  PRIVATE $<BUILD_INTERFACE:roomslam_warnings> ${VTK_LIBRARIES} OpenGL::EGL GLEW::GLEW)
 vtk_module_autoinit(TARGETS roomslam_render MODULES ${VTK_LIBRARIES})

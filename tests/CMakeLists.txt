@@ -112,3 +112,9 @@ add_dependencies(ui_test roomslam)
 if(ROOMSLAM_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Installation: `cmake --install` into a temporary prefix, a consumer project built against it
+# with find_package(roomslam), and the installed program's demo run from outside the trees.
+add_test(NAME install_and_consume
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/install/check_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_and_consume PROPERTIES LABELS install COST 50 TIMEOUT 1200)

@@ -8,5 +8,6 @@ add_library(roomslam_ui
   viewer_panes.cc
   viewer_session.cc)
 add_library(roomslam::ui ALIAS roomslam_ui)
-target_link_libraries(roomslam_ui PUBLIC roomslam::render PRIVATE roomslam_warnings ${VTK_LIBRARIES})
+set_target_properties(roomslam_ui PROPERTIES EXPORT_NAME ui)
+target_link_libraries(roomslam_ui PUBLIC roomslam::render PRIVATE $<BUILD_INTERFACE:roomslam_warnings> ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS roomslam_ui MODULES ${VTK_LIBRARIES})
