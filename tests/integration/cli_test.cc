@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
@@ -370,6 +370,18 @@ TEST_F(CliSequence, BenchComparesTheBaselinesInOneRun) {
   EXPECT_TRUE(Contains(bench, "| decode (reader threads) | waited for decode | front-end | back-end |")) << bench.output;
   EXPECT_TRUE(Contains(bench, "times real time")) << bench.output;
   EXPECT_EQ(RunRoomslam("bench " + seq_.string() + " --rooms 5,x").status, 2);
+  // Scaling over generated floors: the smaller floor's runs repeated until they cover the larger
+  // floor's frames.
+  const Outcome scaling = RunRoomslam("bench " + seq_.string() + " --rooms 1,2");
+  ASSERT_EQ(scaling.status, 0) << scaling.output;
+  EXPECT_TRUE(Contains(scaling, "| rooms | frames | per-room runs |")) << scaling.output;
+  EXPECT_TRUE(Contains(scaling, "Per-room back-end per frame at 2 rooms / at 1 rooms")) << scaling.output;
+  EXPECT_TRUE(Contains(scaling, "MB a room")) << scaling.output;
+  const std::size_t one_room = scaling.output.find("\n| 1 | ");
+  ASSERT_NE(one_room, std::string::npos) << scaling.output;
+  int frames = 0, runs = 0;
+  ASSERT_EQ(std::sscanf(scaling.output.c_str() + one_room, "\n| 1 | %d | %d |", &frames, &runs), 2);
+  EXPECT_GT(runs, 1) << "the 1-room floor is shorter than the 2-room floor: " << scaling.output;
   const Outcome unknown = RunRoomslam("bench --world nosuch");
   EXPECT_EQ(unknown.status, 2);
   EXPECT_TRUE(Contains(unknown, "no bundled world 'nosuch'")) << unknown.output;
