@@ -223,7 +223,7 @@ constexpr int kMaxGlobalGraphRooms = 100;
 // floor's one run (at most kMaxScalingRuns runs): a 5-room floor is about 800 frames and 160
 // optimisations, too few for a mean that holds from one run to the next. The runs read frames
 // in the main thread (read-ahead 0): no reader thread then takes a core from the back-end while
-// it is timed, which on two cores made the same floor's figure vary by half.
+// it is timed, which on two cores made the same floor's figure vary by a factor of two.
 constexpr int kMaxScalingRuns = 8;
 
 struct FloorRuns {
