@@ -102,7 +102,12 @@ include(${CMAKE_CURRENT_LIST_DIR}/roomslamCoreTargets.cmake)
 set(roomslam_core_FOUND TRUE)
 foreach(component IN LISTS roomslam_FIND_COMPONENTS)
   if(component STREQUAL "render")
-    find_package(MPI QUIET COMPONENTS C)  # VTK's imported targets name MPI::MPI_C
+    # Debian's VTK targets name MPI::MPI_C, which FindMPI looks for only with C enabled.
+    get_property(roomslam_languages GLOBAL PROPERTY ENABLED_LANGUAGES)
+    if(NOT "C" IN_LIST roomslam_languages)
+      enable_language(C)
+    endif()
+    find_package(MPI QUIET COMPONENTS C)
     find_dependency(VTK 9.1 COMPONENTS CommonCore CommonDataModel CommonColor RenderingCore RenderingOpenGL2
       RenderingFreeType RenderingContext2D RenderingContextOpenGL2 IOImage InteractionStyle InteractionWidgets
       FiltersSources IOMovie IOOggTheora)

@@ -1,7 +1,7 @@
 # A project of its own that uses an installed roomslam (tests/install/check_install.sh builds it
 # against a temporary prefix): what `find_package(roomslam)` gives another C++ project.
 cmake_minimum_required(VERSION 3.25)
-project(roomslam_consumer LANGUAGES C CXX)
+project(roomslam_consumer LANGUAGES CXX)  # the render component enables C, which VTK needs
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
