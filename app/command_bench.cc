@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -111,60 +112,58 @@ Measured Measure(const fs::path& sequence_folder, EstimatorKind estimator, Graph
   return m;
 }
 
-// Runs Measure() in a child process: the peak resident memory is then the configuration's own.
-Measured MeasureInChild(const fs::path& sequence, EstimatorKind estimator, GraphMode graph, const fs::path& output,
-                        const RunOptions& run_options = {}) {
-  int pipe_fds[2];
-  if (pipe(pipe_fds) != 0) throw std::runtime_error("bench: pipe failed");
-  std::fflush(stdout);
-  const pid_t child = fork();
-  if (child < 0) throw std::runtime_error("bench: fork failed");
-  if (child == 0) {
-    close(pipe_fds[0]);
-    Measured m;
-    try {
-      m = Measure(sequence, estimator, graph, output, run_options);
-      fs::remove_all(output);
-    } catch (const std::exception& error) {
-      std::fprintf(stderr, "roomslam bench: %s\n", error.what());
-    }
-    const ssize_t written = write(pipe_fds[1], &m, sizeof(m));
-    _exit(written == sizeof(m) ? 0 : 1);
-  }
-  close(pipe_fds[1]);
-  Measured m;
-  const ssize_t got = read(pipe_fds[0], &m, sizeof(m));
-  close(pipe_fds[0]);
-  int status = 0;
-  waitpid(child, &status, 0);
-  if (got != sizeof(m) || !m.ok) throw std::runtime_error("bench: the " + std::string(kEstimatorKinds.Name(estimator)) + " run failed");
-  return m;
-}
-
-// Simulates in a child process too: the floors' simulation would otherwise grow the bench's own
-// heap, which every measuring child then starts from (its peak memory was 65 MB for a 5-room
-// floor after a 500-room floor had been simulated, 34 MB alone).
-void SimulateInChild(const World& world, const fs::path& folder, const SimulatorOptions& options) {
+// Runs `work` in a child process and returns whether it succeeded there (an exception it throws
+// is printed and counts as failure): what the child allocates is then its own, so its peak
+// resident memory is its configuration's, and the bench's heap does not grow with the work.
+bool SucceedsInChild(const std::function<bool()>& work) {
   std::fflush(stdout);
   std::fflush(stderr);
   const pid_t child = fork();
   if (child < 0) throw std::runtime_error("bench: fork failed");
   if (child == 0) {
-    int status = 0;
+    bool ok = false;
     try {
-      Simulate(world, folder, options);
+      ok = work();
     } catch (const std::exception& error) {
       std::fprintf(stderr, "roomslam bench: %s\n", error.what());
-      status = 1;
     }
     std::fflush(stderr);
-    _exit(status);
+    _exit(ok ? 0 : 1);
   }
   int status = 0;
   waitpid(child, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw std::runtime_error("bench: simulating " + folder.string() + " failed");
-  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+// Measure() in a child process; the figures come back through a pipe (a few hundred bytes, well
+// within its buffer, so the child need not wait for the parent to read them).
+Measured MeasureInChild(const fs::path& sequence, EstimatorKind estimator, GraphMode graph, const fs::path& output,
+                        const RunOptions& run_options = {}) {
+  int pipe_fds[2];
+  if (pipe(pipe_fds) != 0) throw std::runtime_error("bench: pipe failed");
+  SucceedsInChild([&] {
+    close(pipe_fds[0]);
+    const Measured m = Measure(sequence, estimator, graph, output, run_options);
+    fs::remove_all(output);
+    return write(pipe_fds[1], &m, sizeof(m)) == static_cast<ssize_t>(sizeof(m));
+  });
+  close(pipe_fds[1]);
+  Measured m;
+  const ssize_t got = read(pipe_fds[0], &m, sizeof(m));
+  close(pipe_fds[0]);
+  if (got != sizeof(m) || !m.ok) throw std::runtime_error("bench: the " + std::string(kEstimatorKinds.Name(estimator)) + " run failed");
+  return m;
+}
+
+// The floors are simulated in a child process too: the simulation would otherwise grow the
+// bench's own heap, which every measuring child then starts from (its peak memory was 65 MB for a
+// 5-room floor after a 500-room floor had been simulated, 34 MB alone).
+void SimulateInChild(const World& world, const fs::path& folder, const SimulatorOptions& options) {
+  const bool simulated = SucceedsInChild([&] {
+    Simulate(world, folder, options);
+    return true;
+  });
+  if (!simulated) throw std::runtime_error("bench: simulating " + folder.string() + " failed");
 }
 
 std::string Row(const std::string& name, const Measured& m) {
