@@ -350,10 +350,19 @@ Command AddBenchCommand(CLI::App& parent) {
             if (s->rooms_per_corridor < 1 || s->rooms_per_corridor > 1000) {
               throw InputError("--rooms-per-corridor", 0, "must be between 1 and 1000");
             }
+            // A given sequence is opened here first: a missing or malformed one is then an input
+            // error of this process (exit 2), not a failure inside a measuring child.
+            if (!s->sequence.empty()) Sequence::Open(s->sequence, {});
             const bool temporary = s->work.empty();
             const fs::path work = temporary ? fs::temp_directory_path() / ("roomslam-bench-" + std::to_string(getpid()))
                                             : fs::path(s->work);
             fs::create_directories(work);
+            // The temporary folder goes however the bench ends (a failed run or bad input included).
+            const std::unique_ptr<const fs::path, void (*)(const fs::path*)> remove_work(
+                temporary ? &work : nullptr, [](const fs::path* folder) {
+                  std::error_code ignored;
+                  fs::remove_all(*folder, ignored);
+                });
             std::string report;
             fs::path sequence = s->sequence;
             if (sequence.empty()) {
@@ -398,7 +407,6 @@ Command AddBenchCommand(CLI::App& parent) {
             report += line;
             report += StageTable(room);
             if (!rooms.empty()) report += ScalingReport(rooms, s->rooms_per_corridor, work, scratch);
-            if (temporary) fs::remove_all(work);
             std::fputs(report.c_str(), stdout);
             if (!s->output.empty()) WriteFileAtomically(s->output, report);
           }};

@@ -385,6 +385,11 @@ TEST_F(CliSequence, BenchComparesTheBaselinesInOneRun) {
   const Outcome unknown = RunRoomslam("bench --world nosuch");
   EXPECT_EQ(unknown.status, 2);
   EXPECT_TRUE(Contains(unknown, "no bundled world 'nosuch'")) << unknown.output;
+  // A sequence that is not there is an input error of the bench itself, and its temporary folder goes.
+  const fs::path missing = dir_ / "no_such_sequence";
+  const Outcome absent = RunRoomslam("bench " + missing.string());
+  EXPECT_EQ(absent.status, 2) << absent.output;
+  EXPECT_TRUE(Contains(absent, missing.string())) << absent.output;
 }
 
 // Frames read ahead in threads or each in turn: the same outputs, byte for byte; the stages of
