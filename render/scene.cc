@@ -485,8 +485,8 @@ void SceneRenderer::Internal::ReplaceProps(std::vector<vtkSmartPointer<vtkProp>>
   // vtkRenderer::RemoveViewProp releases a prop's graphics resources (its points on the card,
   // its textures): only props that go are removed that way. Those that stay are put in the new
   // order in the renderer's collection itself, so that nothing is sent to the card again.
-  const auto held = [](const std::vector<vtkSmartPointer<vtkProp>>& props, vtkProp* prop) {
-    return std::find(props.begin(), props.end(), prop) != props.end();
+  const auto held = [](const std::vector<vtkSmartPointer<vtkProp>>& among, vtkProp* prop) {
+    return std::find(among.begin(), among.end(), prop) != among.end();
   };
   for (const auto& prop : props) {
     if (!held(wanted, prop)) renderer->RemoveViewProp(prop);

@@ -110,7 +110,8 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
       }
     }
   }
-  out.walls = frontend_internal::DetectWalls(s.frame, s.mask, s.sensor.camera, s.options.walls);
+  out.walls = frontend_internal::DetectWalls(s.frame, s.mask, s.sensor.camera,
+                                             s.sensor.camera_in_base.translation().head<2>(), s.options.walls);
   out.far_points = FarPoints(s.frame, s.sensor.camera);
   // A wall that reaches past another wall's line (a corner is where a wall should end) or is
   // seen through a gap in it bounds another room.

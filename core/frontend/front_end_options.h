@@ -32,6 +32,10 @@ struct WallDetectorOptions {            // paper, Section III-D
   double group_rho_m = 0.12;            // lines of different rows closer than these are grouped
   double group_theta_deg = 6.0;
   int min_group_lines = 2;              // a group of more lines than one is a wall
+  // A wall reaches the ceiling: a line that the rows above it see past over more than this share
+  // of its length is a low face (a sofa's back, a counter), not a wall; 1: never (not in the paper)
+  double seen_over_share = 0.5;
+  double seen_over_margin_m = 0.25;     // what is seen past the line lies at least this far behind it
   bool mask_detected_objects = true;    // ignore pixels inside object boxes (not in the paper)
   double sigma_rho_m = 0.05;            // wall measurement noise Q_w used in optimisation
   double sigma_theta_deg = 2.0;

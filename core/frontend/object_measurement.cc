@@ -304,6 +304,7 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   m.score = candidate.box.score;
   m.box = candidate.box;
   m.points = count;
+  m.width_m = candidate.width_m;
   m.position = placed.centre;
   // Floor the spread: a flat face seen edge-on would otherwise claim certainty along the view;
   // the guess of the depth behind the front adds its own uncertainty along the view.

@@ -12,7 +12,7 @@ namespace {
 
 // A line found in one image row: its points (robot frame, on the floor plane) and fitted line.
 struct RowLine {
-  int row = 0;
+  int row = 0;                          // the sampled row's index, 0 the top one
   std::vector<Eigen::Vector2d> points;
   WallLine line;
 };
@@ -92,15 +92,56 @@ bool Near(const WallLine& a, const WallLine& b, const WallDetectorOptions& optio
          AngleDistance(a.theta, b.theta) < options.group_theta_deg * kDegree;
 }
 
+// The share of a wall's pieces that sampled rows above its highest line see past: rays from the
+// camera that cross the line within a piece and end at least `margin` behind it. A wall reaches
+// the ceiling and hides what lies behind it; a sofa's back or a counter does not. Not in the
+// paper. Bins of 0.1 m along the line.
+double SeenOverShare(const WallMeasurement& wall, int top_row, const std::vector<std::vector<Eigen::Vector2d>>& rows,
+                     const Eigen::Vector2d& camera_xy, double margin) {
+  constexpr double kBin = 0.1;
+  const Eigen::Vector2d normal = wall.line.normal();
+  const Eigen::Vector2d direction(-normal.y(), normal.x());
+  double total = 0.0;
+  std::vector<std::pair<double, std::vector<bool>>> pieces;  // each piece's start along, and its bins
+  for (const WallMeasurement::Piece& piece : wall.pieces) {
+    const double from = std::min(piece.from.dot(direction), piece.to.dot(direction));
+    const double to = std::max(piece.from.dot(direction), piece.to.dot(direction));
+    const auto bins = static_cast<std::size_t>(std::max(1.0, std::ceil((to - from) / kBin)));
+    pieces.push_back({from, std::vector<bool>(bins, false)});
+    total += static_cast<double>(bins);
+  }
+  const double camera_side = normal.dot(camera_xy) - wall.line.rho;
+  if (camera_side >= 0.0) return 0.0;  // the camera is not in front of the line
+  double over = 0.0;
+  for (int k = 0; k < top_row; ++k) {
+    for (const Eigen::Vector2d& p : rows[static_cast<std::size_t>(k)]) {
+      const double behind = normal.dot(p) - wall.line.rho;
+      if (behind < margin) continue;
+      const double t = -camera_side / (behind - camera_side);  // where the ray crosses the line
+      const double along = (camera_xy + t * (p - camera_xy)).dot(direction);
+      for (auto& [from, bins] : pieces) {
+        const double offset = (along - from) / kBin;
+        if (offset < 0.0 || offset >= static_cast<double>(bins.size())) continue;
+        const auto bin = static_cast<std::size_t>(offset);
+        if (!bins[bin]) bins[bin] = true, over += 1.0;
+      }
+    }
+  }
+  return over / total;
+}
+
 }  // namespace
 
 std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<std::uint8_t>& mask,
-                                         const CameraIntrinsics& camera, const WallDetectorOptions& options) {
+                                         const CameraIntrinsics& camera, const Eigen::Vector2d& camera_xy,
+                                         const WallDetectorOptions& options) {
   const int height = frame.height, width = frame.width;
   // Columns at a fixed angular spacing: a row yields as many points at 640x480 as at 320x240,
   // so that min_inliers and the RANSAC iterations mean the same at any image size.
   const int step = std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(options.column_spacing_deg * kDegree))));
   std::vector<RowLine> lines;
+  std::vector<std::vector<Eigen::Vector2d>> row_points(static_cast<std::size_t>(options.rows_sampled));
+  const bool check_seen_over = options.seen_over_share < 1.0;
   for (int k = 0; k < options.rows_sampled; ++k) {
     const double fraction =
         options.rows_sampled == 1
@@ -116,7 +157,8 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
       if (p.z() < options.min_point_height_m || p.z() > options.max_point_height_m) continue;
       points.emplace_back(p.x(), p.y());
     }
-    FitRow(v, std::move(points), options, &lines);
+    if (check_seen_over) row_points[static_cast<std::size_t>(k)] = points;
+    FitRow(k, std::move(points), options, &lines);
   }
 
   // Group the row lines by parameter proximity, longest evidence first.
@@ -177,6 +219,13 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
     }
     wall.from = wall.pieces.front().from;
     wall.to = wall.pieces.back().to;
+    if (check_seen_over) {
+      int top_row = options.rows_sampled;
+      for (const RowLine* member : group.members) top_row = std::min(top_row, member->row);
+      if (SeenOverShare(wall, top_row, row_points, camera_xy, options.seen_over_margin_m) > options.seen_over_share) {
+        continue;
+      }
+    }
     walls.push_back(wall);
   }
   return walls;

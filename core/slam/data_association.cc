@@ -1,7 +1,10 @@
 #include "core/slam/data_association.h"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "core/common/object_class.h"
 
@@ -34,6 +37,28 @@ std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pos
   return best_real ? best_real : best_virtual;
 }
 
+std::optional<int> SharedWall(const SlamMap& map, int room_id, const Pose2& robot, const WallMeasurement& measurement,
+                              const WallGates& gates) {
+  const Room& room = map.rooms[room_id];
+  const Eigen::Vector2d from = robot * measurement.from, to = robot * measurement.to;
+  std::optional<int> best;
+  double best_cost = 1e18;
+  for (const Room& other : map.rooms) {
+    if (other.id == room_id || other.merged_into >= 0) continue;
+    for (const int w : other.walls) {
+      const Wall& wall = map.walls[w];
+      if (!wall.real || std::find(room.walls.begin(), room.walls.end(), w) != room.walls.end()) continue;
+      if (wall.seen && wall.SeenOverlap(from, to) <= 0.0 &&
+          std::min(wall.BeyondSeen(from), wall.BeyondSeen(to)) > SlamMap::kFaceM) {
+        continue;
+      }
+      const auto cost = WallGateCost(WallInRobotFrame(wall.line, robot).Canonical(), measurement.line, gates);
+      if (cost && *cost < best_cost) best_cost = *cost, best = w;
+    }
+  }
+  return best;
+}
+
 double SquaredMahalanobis(const Object& object, const Pose2& robot,
                           const ObjectMeasurement& measurement) {
   const Eigen::Matrix2d r_inverse = robot.rotation().transpose();
@@ -44,21 +69,74 @@ double SquaredMahalanobis(const Object& object, const Pose2& robot,
   return innovation.dot(s.ldlt().solve(innovation));  // eq. (4)
 }
 
+namespace {
+
+// AssociateObject's cost of one pair: the squared Mahalanobis distance under `chi2`, plus `chi2`
+// for another class (so that its own class always wins), which must also lie within
+// `cross_class_m`; nullopt outside the gates.
+std::optional<double> ObjectCost(const Object& object, const std::string& key, const Pose2& robot,
+                                 const ObjectMeasurement& measurement, double chi2, double cross_class_m) {
+  const bool same = object.class_key == key;
+  if (!same && !((robot * measurement.position - object.position).norm() < cross_class_m)) return std::nullopt;
+  const double d2 = SquaredMahalanobis(object, robot, measurement);
+  if (d2 >= chi2) return std::nullopt;
+  return d2 + (same ? 0.0 : chi2);
+}
+
+}  // namespace
+
 std::optional<int> AssociateObject(const SlamMap& map, const Room& room, const Pose2& robot,
                                    const ObjectMeasurement& measurement, double chi2, double cross_class_m) {
   const std::string key = ObjectClassKey(measurement.class_name);
   std::optional<int> best;
-  double best_cost = 2.0 * chi2;  // another class costs chi2 more: its own class always wins
+  double best_cost = 2.0 * chi2;
   for (const int id : room.objects) {
-    const Object& object = map.objects[id];
-    const bool same = object.class_key == key;
-    if (!same && !((robot * measurement.position - object.position).norm() < cross_class_m)) continue;
-    const double d2 = SquaredMahalanobis(object, robot, measurement);
-    if (d2 >= chi2) continue;
-    const double cost = d2 + (same ? 0.0 : chi2);
-    if (cost < best_cost) best_cost = cost, best = id;
+    const auto cost = ObjectCost(map.objects[id], key, robot, measurement, chi2, cross_class_m);
+    if (cost && *cost < best_cost) best_cost = *cost, best = id;
   }
   return best;
+}
+
+std::vector<ObjectAssignment> AssignObjects(const SlamMap& map, const Room& room, const Pose2& robot,
+                                            const std::vector<const ObjectMeasurement*>& measurements, double chi2,
+                                            double cross_class_m) {
+  struct Pair {
+    double cost;
+    int measurement, object;
+  };
+  std::vector<Pair> pairs;
+  for (int k = 0; k < static_cast<int>(measurements.size()); ++k) {
+    const std::string key = ObjectClassKey(measurements[k]->class_name);
+    for (const int id : room.objects) {
+      if (const auto cost = ObjectCost(map.objects[id], key, robot, *measurements[k], chi2, cross_class_m)) {
+        pairs.push_back({*cost, k, id});
+      }
+    }
+  }
+  // Ties go to the earlier measurement and the earlier object, as AssociateObject's do.
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.cost < b.cost; });
+  std::vector<ObjectAssignment> assigned(measurements.size());
+  std::vector<bool> decided(measurements.size(), false);
+  std::map<int, int> taken_by;  // object: the measurement that took it
+  for (const Pair& pair : pairs) {
+    if (decided[pair.measurement] || taken_by.contains(pair.object)) continue;
+    assigned[pair.measurement].object = pair.object;
+    decided[pair.measurement] = true;
+    taken_by[pair.object] = pair.measurement;
+  }
+  // The measurements left, whose gated objects all went to cheaper pairs: a second box on the
+  // object that the taking box measured (the two placed within half the larger box's width, or
+  // cross_class_m), or a new object.
+  for (const Pair& pair : pairs) {
+    if (decided[pair.measurement] || cross_class_m <= 0.0) continue;
+    const ObjectMeasurement& left = *measurements[pair.measurement];
+    const ObjectMeasurement& taker = *measurements[taken_by.at(pair.object)];
+    const double apart = (left.position - taker.position).norm();
+    if (apart < std::max(cross_class_m, 0.5 * std::max(left.width_m, taker.width_m))) {
+      assigned[pair.measurement].duplicate = true;
+    }
+  }
+  return assigned;
 }
 
 }  // namespace roomslam

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "core/common/pose2.h"
 #include "core/types/measurements.h"
@@ -27,6 +28,15 @@ std::optional<double> WallGateCost(const WallLine& predicted, const WallLine& me
 std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pose2& robot,
                                  const WallMeasurement& measurement, const WallGates& gates);
 
+// A virtual side of room `room_id` about to turn real may already exist as a real wall of a
+// neighbouring room (the two rooms share it): that wall, within the gates, the closest.
+// Reusing it keeps rooms from overlapping. Not in the paper. The measured stretch must reach
+// within SlamMap::kFaceM of what was seen of that wall: a line that merely continues another
+// room's wall far along it (a cupboard's face in line with the next room's wall, metres away)
+// is not that wall.
+std::optional<int> SharedWall(const SlamMap& map, int room_id, const Pose2& robot, const WallMeasurement& measurement,
+                              const WallGates& gates);
+
 // The object a measurement belongs to: squared Mahalanobis distance (eq. 4) with
 // S = R^-1 Sigma_o R^-T + Q (eq. 5, Q the rigid-body covariance) under `chi2`, the smallest, of
 // the measurement's class; failing one of its class, the nearest of another class whose centre
@@ -34,6 +44,23 @@ std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pos
 // 0: the paper's same-class association).
 std::optional<int> AssociateObject(const SlamMap& map, const Room& room, const Pose2& robot,
                                    const ObjectMeasurement& measurement, double chi2, double cross_class_m = 0.0);
+
+// What became of each of one frame's object measurements.
+struct ObjectAssignment {
+  std::optional<int> object;  // the object it joins; none: a new object
+  bool duplicate = false;     // a second box on an object already measured in this frame: dropped
+};
+
+// The frame's measurements matched as a whole: AssociateObject's gates and costs, the cheapest
+// pairs first, each object taking at most one measurement of the frame (two boxes in one image
+// are two objects: two chairs at a table must not join one chair between them). A measurement
+// whose gated objects all went to cheaper pairs is a new object, unless it was placed within
+// half a box's width (at least `cross_class_m`) of the measurement that took one of them: a
+// second box on the same object, dropped (never with `cross_class_m` 0).
+// Not in the paper, which matches each measurement alone.
+std::vector<ObjectAssignment> AssignObjects(const SlamMap& map, const Room& room, const Pose2& robot,
+                                            const std::vector<const ObjectMeasurement*>& measurements, double chi2,
+                                            double cross_class_m);
 
 // Eq. (4)-(5) for one pair, for tests and diagnostics.
 double SquaredMahalanobis(const Object& object, const Pose2& robot, const ObjectMeasurement& measurement);

@@ -39,28 +39,6 @@ void RoomSlam::Impl::CreateFirstRoom(const FrontEndOutput& measured) {
   map.rooms[current_room].visits = 1;
 }
 
-// A virtual wall about to turn real may already exist as a real wall of a neighbouring room
-// (the two rooms share it); reusing it keeps rooms from overlapping. Not in the paper.
-std::optional<int> RoomSlam::Impl::SharedWall(const WallMeasurement& m, int room_id) const {
-  const WallGates gates{options.association.wall_rho_m, options.association.wall_theta_deg * kDegree};
-  const Room& room = map.rooms[room_id];
-  std::optional<int> best;
-  double best_cost = 1e18;
-  for (const Room& other : map.rooms) {
-    if (other.id == room_id || other.merged_into >= 0) continue;
-    for (const int w : other.walls) {
-      const Wall& wall = map.walls[w];
-      if (!wall.real) continue;
-      bool already = false;
-      for (const int own : room.walls) already = already || own == w;
-      if (already) continue;
-      const auto cost = WallGateCost(WallInRobotFrame(wall.line, pose).Canonical(), m.line, gates);
-      if (cost && *cost < best_cost) best_cost = *cost, best = w;
-    }
-  }
-  return best;
-}
-
 // Counts a measured line towards turning a virtual wall real: the same line (within the wall
 // gates) in confirm_keyframes graph poses. Returns true when the wall has turned real.
 bool RoomSlam::Impl::ConfirmVirtualWall(Wall* wall, const WallLine& measured) const {
@@ -113,7 +91,10 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
     ++info.walls_associated;
     int id = room.walls[k];
     if (!map.walls[id].real) {
-      const auto shared = options.rooms.share_walls ? SharedWall(*m, current_room) : std::nullopt;
+      const auto shared = options.rooms.share_walls ? SharedWall(map, current_room, pose, *m,
+                                                                   {options.association.wall_rho_m,
+                                                                    options.association.wall_theta_deg * kDegree})
+                                                      : std::nullopt;
       const auto free = MatchFreeWall(*m, room, gates);
       if (shared) {
         room.walls[k] = id = *shared;
@@ -216,13 +197,21 @@ void RoomSlam::Impl::AssociateFreeWall(Keyframe* kf, const WallMeasurement& m, c
 void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeasurement>& objects) {
   Room& room = map.rooms[current_room];
   const Eigen::Matrix2d rotation = pose.rotation();
+  std::vector<const ObjectMeasurement*> inside;
   for (const ObjectMeasurement& m : objects) {
-    if (m.beyond_wall) continue;
+    if (!m.beyond_wall && map.InsideRealWalls(room, pose * m.position, options.rooms.outside_margin_m)) {
+      inside.push_back(&m);
+    }
+  }
+  const std::vector<ObjectAssignment> assigned = AssignObjects(
+      map, room, pose, inside, options.association.object_chi2, options.association.cross_class_m);
+  for (std::size_t k = 0; k < inside.size(); ++k) {
+    if (assigned[k].duplicate) continue;
+    const ObjectMeasurement& m = *inside[k];
     const Eigen::Vector2d world = pose * m.position;
-    if (!map.InsideRealWalls(room, world, options.rooms.outside_margin_m)) continue;
     const Eigen::Matrix2d covariance = rotation * m.point_covariance * rotation.transpose();
     const Eigen::Matrix2d information = covariance.inverse();
-    auto id = AssociateObject(map, room, pose, m, options.association.object_chi2, options.association.cross_class_m);
+    auto id = assigned[k].object;
     if (id) {
       ++info.objects_associated;
       if (pending_loop && map.objects[*id].observers.front() < pending_loop->entry_keyframe) {

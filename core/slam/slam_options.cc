@@ -70,6 +70,8 @@ std::vector<Section> Describe(SlamOptions& o) {
         {"group_rho_m", &o.walls.group_rho_m, 0.0, 10.0},
         {"group_theta_deg", &o.walls.group_theta_deg, 0.0, 90.0},
         {"min_group_lines", &o.walls.min_group_lines, 1, 200},
+        {"seen_over_share", &o.walls.seen_over_share, 0.0, 1.0},
+        {"seen_over_margin_m", &o.walls.seen_over_margin_m, 0.0, 10.0},
         {"mask_detected_objects", &o.walls.mask_detected_objects},
         {"sigma_rho_m", &o.walls.sigma_rho_m, 1e-4, 10.0},
         {"sigma_theta_deg", &o.walls.sigma_theta_deg, 1e-3, 90.0}}},

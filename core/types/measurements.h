@@ -41,6 +41,7 @@ struct ObjectMeasurement {
   // deviation: the "rigid-body covariance", used in data association.
   Eigen::Matrix2d rigid_covariance = Eigen::Matrix2d::Identity();
   int points = 0;
+  double width_m = 0.0;                // the box's width at the object's front face
   bool beyond_wall = false;            // seen through a doorway, as for walls
   Detection box;
 };

@@ -23,22 +23,20 @@ struct Bounds {
 };
 
 // The realism issue's targets for the default profile, but for unmatched objects: one object in
-// 8 to 15 is mapped more than 0.6 m from any true one of its class in 5 of the 21 runs (two
-// chairs 1.4 m apart mapped as one, a 2 m table placed 0.64 m short), 13 % at most, against the
-// issue's 10 %. Measured worst otherwise: ATE 0.057 m, 9 % of the odometry's; every entered
-// room at least 94 % covered.
+// 8 or 9 is mapped more than 0.6 m from any true one of its class in 2 of the 21 runs (a chair
+// against a table placed at the table), 12.5 % at most, against the 10 %. Measured worst
+// otherwise: ATE 0.035 m, 14 % of the odometry's; every entered room at least 97 % covered.
 constexpr Bounds kDefaultTargets{0.10, 0.25, 0.10, 0.25, 0.15, 0.8, 0};
 // The worlds made to break rectangular rooms (home, open_plan, corridor40) at the default
-// profile: what the method holds there today, a guard (measured worst: open_plan, ATE 0.097 m
-// and 29 % of the odometry's, one chair mapped twice, 2 of 11 objects unmatched).
+// profile: what the method holds there today, a guard (measured worst: open_plan, ATE 0.095 m
+// and 28 % of the odometry's, one chair mapped twice, 2 of 11 objects unmatched).
 constexpr Bounds kNewWorldsGuard{0.12, 0.35, 0.10, 0.25, 0.25, 0.8, 1};
 // What the method holds on the realistic profile today, with some room (measured worst over
-// the ten worlds and three seeds: ATE 0.21 m, 62 % of the odometry's, median object error
-// 0.37 m, 2 of 5 objects unmatched, a room 74 % covered (one mapped too narrow, most likely a
-// furniture face taken for its wall), and two rooms overlapping by 25 % where a furniture face
-// was taken for a room's side; 62 % before a wall seen past a face's end could take its side):
-// a guard, not the target.
-constexpr Bounds kRealisticGuard{0.25, 0.75, 0.30, 0.40, 0.45, 0.7, 1};
+// the ten worlds and three seeds: ATE 0.22 m, 62 % of the odometry's, median object error
+// 0.38 m, 2 of 7 objects unmatched, one chair mapped twice, two rooms overlapping by 17 % (a
+// corridor's room reaching across the corridor it opens into), every entered room at least 87 %
+// covered; 74 % before a low face seen over was no wall): a guard, not the target.
+constexpr Bounds kRealisticGuard{0.25, 0.75, 0.30, 0.40, 0.45, 0.8, 1};
 
 // The first seven bundled worlds: the default profile is held to kDefaultTargets on them.
 inline const std::vector<std::string>& FirstBundledWorlds() {

@@ -55,8 +55,10 @@ class CloudBuilder {
 };
 
 // Paper, Section III-D. `mask` marks pixels to ignore (inside object boxes); it may be empty.
+// `camera_xy`: the camera's position on the floor plane (robot frame), where the rays start.
 std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<std::uint8_t>& mask,
-                                         const CameraIntrinsics& camera, const WallDetectorOptions& options);
+                                         const CameraIntrinsics& camera, const Eigen::Vector2d& camera_xy,
+                                         const WallDetectorOptions& options);
 
 // Paper, Section III-C, in two steps. First the points behind one detection box: the box as
 // the front face of a cuboid, its front at a low percentile of the depths, floor points and

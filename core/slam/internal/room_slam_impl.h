@@ -101,9 +101,6 @@ struct RoomSlam::Impl {
   // The first room: made from the nearest measured wall along the frame's dominant direction,
   // or of four virtual walls.
   void CreateFirstRoom(const FrontEndOutput& measured);
-  // A virtual wall about to turn real may already exist as a real wall of a neighbouring room
-  // (the two rooms share it); reusing it keeps rooms from overlapping. Not in the paper.
-  std::optional<int> SharedWall(const WallMeasurement& m, int room_id) const;
   // Counts a measured line towards turning a virtual wall real: the same line (within the wall
   // gates) in confirm_keyframes graph poses. Returns true when the wall has turned real.
   bool ConfirmVirtualWall(Wall* wall, const WallLine& measured) const;

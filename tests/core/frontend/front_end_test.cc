@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -101,6 +102,39 @@ TEST(WallDetector, AWallWithADoorwayIsMeasuredAsTwoPiecesWithTheGapBetween) {
   EXPECT_NEAR(gap_high, 0.5, 0.1);
   // The extent spans both pieces.
   EXPECT_NEAR((east->to - east->from).norm(), std::fabs(east->pieces[1].to.y() - east->pieces[0].from.y()), 1e-9);
+}
+
+TEST(WallDetector, AFaceTheCameraSeesOverIsNoWall) {
+  // A 1.4 m high face (a cupboard's back, a counter) 3 m ahead of the robot, the room's east wall
+  // 1.5 m behind it. The lowest two sampled rows meet the face; the rows above see the wall past it.
+  const World world = ParseWorld(R"({"format": "roomslam-world/1", "name": "low",
+      "walls": [{"from": [0, 0], "to": [6, 0]}, {"from": [6, 0], "to": [6, 4]},
+                {"from": [6, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]},
+                {"from": [4.5, 0.8], "to": [4.5, 3.2], "height": 1.4}],
+      "path": [[1.5, 2.0], [2.0, 2.0]]})",
+                                 "low.json");
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(1.5, 2.0, 0.0);
+  const Rendered r = Render(world, sensor, pose);
+  const auto ahead = [](const std::vector<WallMeasurement>& walls, double rho) {
+    return std::count_if(walls.begin(), walls.end(), [&](const WallMeasurement& m) {
+      return AngleDistance(m.line.theta, 0.0) < 0.05 && std::fabs(m.line.rho - rho) < 0.1;
+    });
+  };
+  const FrontEndOutput out = FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, {});
+  EXPECT_EQ(ahead(out.walls, 3.0), 0) << "the low face";
+  EXPECT_EQ(ahead(out.walls, 4.5), 1) << "the east wall behind it";
+  // Without the test, the face is a wall too.
+  FrontEndOptions paper;
+  paper.walls.seen_over_share = 1.0;
+  const FrontEndOutput all = FrontEnd(paper, sensor).Process(r.depth, r.color, {});
+  EXPECT_EQ(ahead(all.walls, 3.0), 1);
+  // A full-height wall in the same place hides the east wall and is measured.
+  World tall = world;
+  tall.walls.back().height = 2.5;
+  const Rendered t = Render(tall, sensor, pose);
+  const FrontEndOutput full = FrontEnd(FrontEndOptions{}, sensor).Process(t.depth, t.color, {});
+  EXPECT_EQ(ahead(full.walls, 3.0), 1);
 }
 
 TEST(WallDetector, IsRepeatable) {

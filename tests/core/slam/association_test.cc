@@ -136,6 +136,116 @@ TEST(ObjectAssociation, AnotherClassJoinsOnlyAnObjectStandingWhereItWasMeasured)
   EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99, 0.3), sofa);
 }
 
+// A virtual side about to turn real takes a neighbouring room's real wall on the same line only
+// where the measured stretch comes near what was seen of that wall.
+TEST(SharedWall, ALineFarAlongAnotherRoomsWallIsNotThatWall) {
+  SlamMap map;
+  // The room to the north: x from 0 to 4, y from 2 to 6, its east wall x = 4 seen from y = 2.5 to 5.5.
+  const int east = map.AddWall({4.0, 0.0}, true);
+  map.walls[east].ExtendSeen({4.0, 2.5}, {4.0, 5.5});
+  map.AddRoom({east, map.AddWall({6.0, M_PI / 2}, true), map.AddWall({0.0, M_PI}, true),
+               map.AddWall({-2.0, -M_PI / 2}, true)});
+  // The room the robot is in, to the south: its east side still virtual.
+  const int room = map.AddRoom({map.AddWall({5.0, 0.0}, false), map.AddWall({0.0, M_PI / 2}, true),
+                                map.AddWall({0.0, M_PI}, true), map.AddWall({4.0, -M_PI / 2}, true)});
+  const Pose2 robot(1.0, -2.0, 0.0);
+  // A line on x = 4 (3 m ahead) seen from y = -2.5 to -1.9: 4.4 m short of the seen part, a cupboard's face.
+  WallMeasurement face;
+  face.line = {3.0, 0.0};
+  face.from = {3.0, -0.5};
+  face.to = {3.0, 0.1};
+  EXPECT_FALSE(SharedWall(map, room, robot, face, kGates));
+  // Seen from y = 0.5 to 1.5, 1 m short of the seen part (a doorway's width), it is that wall.
+  WallMeasurement near = face;
+  near.from = {3.0, 2.5};
+  near.to = {3.0, 3.5};
+  EXPECT_EQ(SharedWall(map, room, robot, near, kGates), east);
+  // Overlapping the seen part, too; a wall never seen is taken on the gates alone.
+  near.from = {3.0, 3.0};
+  near.to = {3.0, 5.0};
+  EXPECT_EQ(SharedWall(map, room, robot, near, kGates), east);
+  map.walls[east].seen = false;
+  EXPECT_EQ(SharedWall(map, room, robot, face, kGates), east);
+}
+
+// A measurement of `name` at `position` (robot frame) from a box `width` metres wide.
+ObjectMeasurement Measured(const std::string& name, const Eigen::Vector2d& position, double width = 0.5) {
+  ObjectMeasurement m;
+  m.class_name = name;
+  m.position = position;
+  m.width_m = width;
+  m.rigid_covariance = 0.6 * Eigen::Matrix2d::Identity();  // the paper's loose gate: about 1.9 m
+  return m;
+}
+
+TEST(ObjectAssignment, TwoBoxesOfOneFrameNeverJoinOneObject) {
+  Fixture f;
+  // One chair mapped between two real ones 1.4 m apart: each measurement alone joins it.
+  const int chair = AddObject(&f, "chair", {2.0, 0.0});
+  const ObjectMeasurement left = Measured("chair", {2.0, -0.65}), right = Measured("chair", {2.0, 0.75});
+  ASSERT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), left, 5.99, 0.3), chair);
+  ASSERT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), right, 5.99, 0.3), chair);
+  // Together, the nearer one joins it and the other is a new object.
+  const auto assigned = AssignObjects(f.map, f.map.rooms[f.room], Pose2(), {&right, &left}, 5.99, 0.3);
+  ASSERT_EQ(assigned.size(), 2u);
+  EXPECT_FALSE(assigned[0].object);
+  EXPECT_FALSE(assigned[0].duplicate);
+  EXPECT_EQ(assigned[1].object, chair);
+  // With a second chair mapped, each measurement takes its own.
+  const int second = AddObject(&f, "chair", {2.0, 0.8});
+  const auto both = AssignObjects(f.map, f.map.rooms[f.room], Pose2(), {&right, &left}, 5.99, 0.3);
+  EXPECT_EQ(both[0].object, second);
+  EXPECT_EQ(both[1].object, chair);
+}
+
+TEST(ObjectAssignment, TheCheapestPairGoesFirstWhateverTheOrder) {
+  Fixture f;
+  const int chair = AddObject(&f, "chair", {2.0, 0.0});
+  const ObjectMeasurement a = Measured("chair", {2.0, 0.1}), b = Measured("chair", {2.0, -0.15});
+  for (const bool a_first : {true, false}) {
+    const auto assigned = AssignObjects(f.map, f.map.rooms[f.room], Pose2(),
+                                        a_first ? std::vector{&a, &b} : std::vector{&b, &a}, 5.99, 0.3);
+    const ObjectAssignment& of_a = assigned[a_first ? 0 : 1];
+    const ObjectAssignment& of_b = assigned[a_first ? 1 : 0];
+    EXPECT_EQ(of_a.object, chair) << "a is the nearer";
+    EXPECT_FALSE(of_b.object);
+    EXPECT_TRUE(of_b.duplicate) << "b, 0.25 m from a, measured the same chair";
+  }
+}
+
+TEST(ObjectAssignment, ASecondBoxOnTheSameObjectIsDropped) {
+  Fixture f;
+  const int sink = AddObject(&f, "sink", {2.0, 0.0});
+  // A small false box inside the sink's 0.9 m box, placed 0.4 m from the sink's measurement.
+  const ObjectMeasurement whole = Measured("sink", {2.0, 0.0}, 0.9), part = Measured("sink", {2.0, 0.4}, 0.2);
+  auto assigned = AssignObjects(f.map, f.map.rooms[f.room], Pose2(), {&part, &whole}, 5.99, 0.3);
+  EXPECT_EQ(assigned[1].object, sink);
+  EXPECT_TRUE(assigned[0].duplicate) << "within half the larger box's width of the measurement that took the sink";
+  // Farther than that (and than cross_class_m), it is another object; without cross-class
+  // association (the paper's rule) nothing is ever dropped.
+  const ObjectMeasurement beside = Measured("sink", {2.0, 0.6}, 0.2);
+  assigned = AssignObjects(f.map, f.map.rooms[f.room], Pose2(), {&beside, &whole}, 5.99, 0.3);
+  EXPECT_FALSE(assigned[0].duplicate);
+  EXPECT_FALSE(assigned[0].object);
+  assigned = AssignObjects(f.map, f.map.rooms[f.room], Pose2(), {&part, &whole}, 5.99, 0.0);
+  EXPECT_FALSE(assigned[0].duplicate);
+  EXPECT_FALSE(assigned[0].object);
+}
+
+TEST(ObjectAssignment, ALoneMeasurementGetsWhatAssociateObjectGives) {
+  Fixture f;
+  AddObject(&f, "chair", {2.0, 0.0});
+  AddObject(&f, "sofa", {2.2, 0.5});
+  for (const auto& [name, position] : std::vector<std::pair<std::string, Eigen::Vector2d>>{
+           {"chair", {2.1, 0.1}}, {"sofa", {2.1, 0.1}}, {"sofa", {2.1, 0.4}}, {"tvmonitor", {2.0, 0.0}},
+           {"chair", {4.5, 0.0}}}) {
+    const ObjectMeasurement m = Measured(name, position);
+    const auto assigned = AssignObjects(f.map, f.map.rooms[f.room], Pose2(), {&m}, 5.99, 0.3);
+    EXPECT_EQ(assigned[0].object, AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99, 0.3)) << name;
+    EXPECT_FALSE(assigned[0].duplicate);
+  }
+}
+
 TEST(ObjectClassVotes, TheMajorityOfTheMeasurementsNamesTheObject) {
   Object o;
   o.VoteClass("chair");
