@@ -179,16 +179,10 @@ void RoomSlam::Impl::AssociateFreeWall(Keyframe* kf, const WallMeasurement& m, c
       return;
     }
     // Confirmed: a long wall beyond a side seen only as a face takes the side.
-    const Eigen::Vector2d middle = 0.5 * (from + to);
-    for (int k = 0; k < 4; ++k) {
-      Wall& side = map.walls[room.walls[k]];
-      if (!side.real || side.SeenLength() >= SlamMap::kFaceM || (to - from).norm() < SlamMap::kFaceM) continue;
-      if (std::fabs(side.line.normal().dot(wall.line.normal())) < std::cos(10.0 * kDegree)) continue;
-      if (map.InwardDistance(room, k, middle) >= -options.rooms.outside_margin_m) continue;
+    if (const auto k = FaceSideTakenBy(map, room, wall, from, to, options.rooms.outside_margin_m)) {
       std::erase(room.free_walls, *id);
-      room.free_walls.push_back(side.id);
-      room.walls[k] = *id;
-      break;
+      room.free_walls.push_back(room.walls[*k]);
+      room.walls[*k] = *id;
     }
   }
   AddWallObservation(kf, *id, m);

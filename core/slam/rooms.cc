@@ -12,7 +12,6 @@ constexpr double kHalfPi = std::numbers::pi / 2;
 // A side set aside is replaced by a free wall at most this far ahead of the robot and at most
 // this far from parallel to it.
 constexpr double kFreeWallAheadM = 3.0;
-constexpr double kParallelRad = 10.0 * std::numbers::pi / 180.0;
 
 // A new virtual wall at distance `rho` from the robot, with robot-frame direction `theta`.
 int AddVirtualWall(SlamMap* map, const Pose2& robot, double rho, double theta) {
@@ -180,6 +179,20 @@ std::optional<std::pair<int, int>> CorridorWalls(const SlamMap& map, const Room&
       const Eigen::Vector2d foot = lb.rho * lb.normal();
       if (std::fabs(la.SignedDistance(foot)) < options.corridor_max_width_m) return std::pair{i, j};
     }
+  }
+  return std::nullopt;
+}
+
+std::optional<int> FaceSideTakenBy(const SlamMap& map, const Room& room, const Wall& wall, const Eigen::Vector2d& from,
+                                   const Eigen::Vector2d& to, double outside_margin) {
+  if ((to - from).norm() < SlamMap::kFaceM) return std::nullopt;
+  const Eigen::Vector2d middle = 0.5 * (from + to);
+  for (int k = 0; k < 4; ++k) {
+    const Wall& side = map.walls[room.walls[k]];
+    if (!side.real || side.SeenLength() >= SlamMap::kFaceM) continue;
+    if (std::fabs(side.line.normal().dot(wall.line.normal())) < std::cos(kParallelRad)) continue;
+    if (map.InwardDistance(room, k, middle) >= -outside_margin) continue;
+    return k;
   }
   return std::nullopt;
 }

@@ -11,6 +11,10 @@ namespace roomslam {
 
 // Room detection and creation (paper, Section III-F).
 
+// Two walls this close to parallel stand for the same direction of a room: a free wall that
+// may take a side, a wall that may take a face's place.
+inline constexpr double kParallelRad = 10.0 * kDegree;
+
 // createRoom: one real wall (an existing wall id) and three virtual walls at
 // max(min_virtual_distance, rho) from the robot, at right angles, forming a rectangle around it.
 // A real wall more than off_axis_deg off the map's dominant directions does not turn the room:
@@ -38,6 +42,14 @@ struct RoomChange {
 // just beyond it (not in the paper).
 RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, const Pose2& pose,
                       const RoomOptions& options);
+
+// A free wall of the room just confirmed real, measured from `from` to `to`, that lies beyond a
+// side seen only as a face (a real side seen over less than SlamMap::kFaceM, the free wall's
+// stretch at least that long, within kParallelRad of parallel to it, its middle more than
+// `outside_margin` outside the side) takes that side: the side's index, the first such. A
+// cupboard's face taken for a side no longer hides the wall behind it. Not in the paper.
+std::optional<int> FaceSideTakenBy(const SlamMap& map, const Room& room, const Wall& wall, const Eigen::Vector2d& from,
+                                   const Eigen::Vector2d& to, double outside_margin);
 
 // After a rejected loop (not in the paper): the robot was not in `room` since `entry_keyframe`.
 // That visit's keyframes leave it for a new room of virtual walls around the robot, without

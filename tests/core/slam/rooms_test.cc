@@ -223,6 +223,30 @@ TEST(SlamMap, AWallSeenPastTheEndOfAFaceIsInsideTheRoom) {
   EXPECT_FALSE(map.SeenInsideRealWalls(room, eye, past_the_end, 0.3, 1.0));
 }
 
+TEST(FaceSideTakenBy, ALongWallBeyondAFaceTakesItsSide) {
+  SlamMap map;
+  // The room's side 1 m ahead seen only from y = -0.5 to 0.5 (a cupboard's face taken for it).
+  const int face = SeenWall(&map, {1.0, -0.5}, {1.0, 0.5});
+  const int room_id = CreateRoom(&map, Pose2(), face, RoomOptions{});
+  const int side = static_cast<int>(std::find(map.rooms[room_id].walls.begin(), map.rooms[room_id].walls.end(), face) -
+                                    map.rooms[room_id].walls.begin());
+  ASSERT_LT(side, 4);
+  // A free wall 1.5 m behind the face, confirmed along 2 m of it.
+  const int behind = map.AddWall({2.5, 0.0}, true);
+  const Room& room = map.rooms[room_id];
+  EXPECT_EQ(FaceSideTakenBy(map, room, map.walls[behind], {2.5, -1.0}, {2.5, 1.0}, 0.3), side);
+  // Seen over less than kFaceM, it might be a face itself: it takes nothing.
+  EXPECT_FALSE(FaceSideTakenBy(map, room, map.walls[behind], {2.5, -0.5}, {2.5, 0.5}, 0.3));
+  // Nor does a wall turned 20 degrees, or one that is not beyond the side (by the margin).
+  const int turned = map.AddWall({2.5, 20.0 * kDegree}, true);
+  EXPECT_FALSE(FaceSideTakenBy(map, room, map.walls[turned], {2.5, -1.0}, {2.5, 1.0}, 0.3));
+  const int just_behind = map.AddWall({1.2, 0.0}, true);
+  EXPECT_FALSE(FaceSideTakenBy(map, room, map.walls[just_behind], {1.2, -1.0}, {1.2, 1.0}, 0.3));
+  // Once the side has been seen over kFaceM or more it is a wall, not a face.
+  map.walls[face].ExtendSeen({1.0, -1.5}, {1.0, 0.5});
+  EXPECT_FALSE(FaceSideTakenBy(map, room, map.walls[behind], {2.5, -1.0}, {2.5, 1.0}, 0.3));
+}
+
 TEST(Wall, CountsWhereTheCameraSawThroughIt) {
   SlamMap map;
   Wall& wall = map.walls[SeenWall(&map, {0.0, 0.0}, {10.0, 0.0})];  // the line y = 0
