@@ -206,6 +206,27 @@ TEST(ObjectMeasurement, PlacesTheChairNearItsCentreWithBothCovariances) {
   EXPECT_TRUE(front_end.Process(r.depth, r.color, {cut}).objects.empty());
 }
 
+TEST(ObjectMeasurement, APanelSeenAtASlantIsPlacedNearItsCentre) {
+  // A 1.2 m wide, 0.15 m deep television turned 40 degrees from square on, 3 m ahead: its face
+  // recedes along the view as a corner's two sides would. The corner rule (the centre at the far
+  // end of what is seen, on the bearing of the box's middle) places a thin panel within 0.2 m of
+  // its centre; a lone face's rule (half a guessed depth behind the face's middle) was tried
+  // and put it 0.34 m off.
+  const World world = ParseWorld(R"({"format": "roomslam-world/1", "name": "tv",
+      "walls": [{"from": [0, -3], "to": [8, -3]}, {"from": [8, -3], "to": [8, 5]},
+                {"from": [8, 5], "to": [0, 5]}, {"from": [0, 5], "to": [0, -3]}],
+      "objects": [{"class": "tvmonitor", "position": [4.0, 1.0], "size": [1.2, 0.15, 1.2], "yaw": 0.8727}],
+      "path": [[1.0, 1.0], [1.5, 1.0]]})",
+                                 "tv.json");
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(1.0, 1.0, 0.0);
+  const Rendered r = Render(world, sensor, pose);
+  const FrontEndOutput out = FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, {BoxOf(r, 0, "tvmonitor")});
+  ASSERT_EQ(out.objects.size(), 1u);
+  const Eigen::Vector2d truth = pose.inverse() * Eigen::Vector2d(4.0, 1.0);
+  EXPECT_LT((out.objects[0].position - truth).norm(), 0.2) << out.objects[0].position.transpose();
+}
+
 TEST(ObjectMeasurement, ClassesThatMoveAreNeverMapObjects) {
   const World world = Room();
   const SensorSetup sensor = Sensor();
