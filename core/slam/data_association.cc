@@ -116,19 +116,17 @@ std::vector<ObjectAssignment> AssignObjects(const SlamMap& map, const Room& room
   // Ties go to the earlier measurement and the earlier object, as AssociateObject's do.
   std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.cost < b.cost; });
   std::vector<ObjectAssignment> assigned(measurements.size());
-  std::vector<bool> decided(measurements.size(), false);
   std::map<int, int> taken_by;  // object: the measurement that took it
   for (const Pair& pair : pairs) {
-    if (decided[pair.measurement] || taken_by.contains(pair.object)) continue;
+    if (assigned[pair.measurement].object || taken_by.contains(pair.object)) continue;
     assigned[pair.measurement].object = pair.object;
-    decided[pair.measurement] = true;
     taken_by[pair.object] = pair.measurement;
   }
   // The measurements left, whose gated objects all went to cheaper pairs: a second box on the
   // object that the taking box measured (the two placed within half the larger box's width, or
   // cross_class_m), or a new object.
   for (const Pair& pair : pairs) {
-    if (decided[pair.measurement] || cross_class_m <= 0.0) continue;
+    if (assigned[pair.measurement].object || cross_class_m <= 0.0) continue;
     const ObjectMeasurement& left = *measurements[pair.measurement];
     const ObjectMeasurement& taker = *measurements[taken_by.at(pair.object)];
     const double apart = (left.position - taker.position).norm();
