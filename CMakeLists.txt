@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-# C is needed by FindMPI, which VTK's imported targets require (see docs/building.md).
+# C is needed by FindMPI, which VTK's imported targets require (the README says so of the
+# `render` component, which enables C in a consumer's project for the same reason).
 project(roomslam VERSION 0.1.0 LANGUAGES C CXX)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -44,6 +45,25 @@ target_compile_options(roomslam_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   # GCC 12 reports false -Wstringop-overread/-Wrestrict positives inside Eigen and libstdc++.
   target_compile_options(roomslam_warnings INTERFACE -Wno-stringop-overread -Wno-restrict)
+endif()
+
+# The programs' allocator (the roomslam program and the benchmarks link roomslam_malloc):
+# glibc's malloc slows the back-end as a long run's heap grows (a 500-room floor's optimisations
+# took longer per iteration in its last tenth than in its first, with graphs of the same size);
+# tcmalloc's per-size free lists do not, and every stage of a run is faster with it (README,
+# Speed). Not with the sanitizers, which bring their own malloc, nor in fuzzing builds.
+set(ROOMSLAM_MALLOC "tcmalloc" CACHE STRING "The programs' allocator: tcmalloc, jemalloc or system")
+add_library(roomslam_malloc INTERFACE)
+if(ROOMSLAM_SANITIZE STREQUAL "" AND NOT ROOMSLAM_FUZZ AND NOT ROOMSLAM_MALLOC STREQUAL "system")
+  if(ROOMSLAM_MALLOC STREQUAL "tcmalloc")
+    find_library(ROOMSLAM_TCMALLOC_LIBRARY NAMES tcmalloc_minimal REQUIRED)
+    target_link_libraries(roomslam_malloc INTERFACE ${ROOMSLAM_TCMALLOC_LIBRARY})
+  elseif(ROOMSLAM_MALLOC STREQUAL "jemalloc")
+    find_library(ROOMSLAM_JEMALLOC_LIBRARY NAMES jemalloc REQUIRED)
+    target_link_libraries(roomslam_malloc INTERFACE ${ROOMSLAM_JEMALLOC_LIBRARY})
+  else()
+    message(FATAL_ERROR "ROOMSLAM_MALLOC is tcmalloc, jemalloc or system, not '${ROOMSLAM_MALLOC}'")
+  endif()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -14,4 +14,5 @@ add_executable(roomslam
   map_exports.cc
   run_job.cc)
 target_link_libraries(roomslam PRIVATE roomslam::core roomslam::render roomslam::ui nlohmann_json::nlohmann_json
-                      CLI11::CLI11 roomslam_warnings)
+                      CLI11::CLI11 roomslam_warnings roomslam_malloc)
+

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libceres-dev libpcl-dev libvtk9-dev libboost-dev
   libopencv-dev libopencv-dnn-dev
   libglew-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
-  nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libgoogle-perftools-dev
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
   xvfb xauth python3
   dpkg-dev file

@@ -96,7 +96,8 @@ set_tests_properties(layering_reports_upward_includes PROPERTIES
 # Benchmarks (Google Benchmark): built with the tests, run by hand; see README "Measured".
 find_package(benchmark REQUIRED)
 add_executable(roomslam_benchmarks benchmarks/front_end_benchmark.cc)
-target_link_libraries(roomslam_benchmarks PRIVATE roomslam::core benchmark::benchmark roomslam_warnings)
+target_link_libraries(roomslam_benchmarks PRIVATE roomslam::core benchmark::benchmark roomslam_warnings
+                      roomslam_malloc)
 # The plain-VTK floor for the viewer's redraw rate (scripts/viewer_speed.sh).
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2 InteractionStyle)
 add_executable(vtk_points_floor benchmarks/vtk_points_floor.cc)

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 #include "core/common/assets.h"
+#include "core/common/text.h"
 
 namespace roomslam {
 namespace {
@@ -51,6 +53,40 @@ std::string ObjectClassKey(std::string_view name) {
 }
 
 bool IsKnownObjectClass(std::string_view name) { return KnownKeys().count(ObjectClassKey(name)) > 0; }
+
+std::map<std::string, ClassFootprint> ParseClassFootprints(std::string_view list) {
+  std::map<std::string, ClassFootprint> footprints;
+  if (list.find_first_not_of(' ') == std::string_view::npos) return footprints;
+  for (const std::string& item : SplitAtCommas(list)) {
+    const auto fail = [&](const std::string& why) {
+      throw std::invalid_argument("'" + item + "': " + why + " (expected name:LENGTHxWIDTH in metres)");
+    };
+    const std::size_t colon = item.rfind(':');
+    if (colon == std::string::npos) fail("no ':' between the class and its size");
+    const std::string key = ObjectClassKey(item.substr(0, colon));
+    if (key.empty()) fail("no class name");
+    std::string size = item.substr(colon + 1);
+    std::erase(size, ' ');
+    const std::size_t times = size.find_first_of("xX");
+    ClassFootprint f;
+    std::size_t length_end = 0, width_end = 0;
+    try {
+      if (times == std::string::npos) throw std::invalid_argument("");
+      const std::string length = size.substr(0, times), width = size.substr(times + 1);
+      f.length_m = std::stod(length, &length_end);
+      f.width_m = std::stod(width, &width_end);
+      if (length_end != length.size() || width_end != width.size()) throw std::invalid_argument("");
+    } catch (const std::logic_error&) {  // std::stod's invalid_argument and out_of_range
+      fail("the size is not LENGTHxWIDTH");
+    }
+    if (!std::isfinite(f.length_m) || !std::isfinite(f.width_m) || f.length_m <= 0.0 || f.width_m <= 0.0) {
+      fail("a side is not a positive number");
+    }
+    if (f.length_m < f.width_m) std::swap(f.length_m, f.width_m);
+    if (!footprints.emplace(key, f).second) fail("the class is given twice");
+  }
+  return footprints;
+}
 
 Rgb ObjectClassColor(std::string_view name) {
   // FNV-1a of the key picks a hue; saturation and value stay fixed so every class stays readable

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <string_view>
 
@@ -13,6 +14,17 @@ std::string ObjectClassKey(std::string_view name);
 // Whether `name` is one of the 80 COCO classes (assets/classes/coco.names) in any of the
 // spellings above.
 bool IsKnownObjectClass(std::string_view name);
+
+// A class's typical footprint on the floor: its longer and its shorter side.
+struct ClassFootprint {
+  double length_m = 0.0;
+  double width_m = 0.0;
+};
+
+// Footprints by class key (ObjectClassKey) from comma-separated "name:LENGTHxWIDTH" items, for
+// example "bed:2.0x1.4,sofa:2.0x0.9"; "" gives none. Throws std::invalid_argument naming the
+// item it cannot read (a missing name or size, a size that is not positive, a class twice).
+std::map<std::string, ClassFootprint> ParseClassFootprints(std::string_view list);
 
 // A stable colour for a class (RGB, 0-255), the same in every picture and in the simulator.
 struct Rgb {

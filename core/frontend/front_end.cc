@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 #include <string>
 
@@ -73,7 +74,11 @@ std::set<std::string> ClassKeys(const std::string& list) {
 
 struct FrontEnd::Impl {
   Impl(const FrontEndOptions& o, const SensorSetup& s)
-      : options(o), sensor(s), builder(s, o.cloud), ignored(ClassKeys(o.objects.ignore_classes)) {}
+      : options(o),
+        sensor(s),
+        builder(s, o.cloud),
+        ignored(ClassKeys(o.objects.ignore_classes)),
+        footprints(ParseClassFootprints(o.objects.footprints)) {}
 
   FrontEndOptions options;
   SensorSetup sensor;
@@ -81,6 +86,7 @@ struct FrontEnd::Impl {
   frontend_internal::Frame frame;
   std::vector<std::uint8_t> mask;
   std::set<std::string> ignored;  // class keys that are never map objects
+  std::map<std::string, ClassFootprint> footprints;  // by class key
 };
 
 FrontEnd::FrontEnd(const FrontEndOptions& options, const SensorSetup& sensor)
@@ -131,6 +137,9 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
     }
     if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, others,
                                                         s.options.objects)) {
+      if (const auto f = s.footprints.find(ObjectClassKey(d.class_name)); f != s.footprints.end()) {
+        c->footprint = f->second;
+      }
       candidates.push_back(std::move(*c));
     }
   }

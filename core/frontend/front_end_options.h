@@ -46,7 +46,12 @@ struct ObjectMeasurementOptions {       // paper, Section III-C
   double box_margin = 0.15;             // fraction of the box trimmed at each side
   double min_cuboid_depth_m = 0.4;      // the cuboid behind the box's front face is twice as deep
   double max_cuboid_depth_m = 1.5;      // as the box is wide, within these bounds
-  double max_guessed_depth_m = 0.8;     // an object showing one face is taken this deep at most
+  double max_guessed_depth_m = 0.8;     // an object showing one face is taken this deep at most,
+                                        // unless its class has a footprint below
+  // Typical footprints of classes that are long and low (name:LENGTHxWIDTH in metres, comma-
+  // separated, any spelling; "" for none): an object showing one face is as deep as the side of
+  // its footprint that its face is not. Not in the paper.
+  std::string footprints = "bed:2.0x1.4,sofa:2.0x0.9,dining table:1.6x0.9,bench:1.2x0.45";
   double max_top_resolution_m = 0.15;   // a top is read where one sample row spans at most this
   // Angles at the camera, turned into pixels with the intrinsics, so that they mean the same at
   // any image size (a detector's boxes are only known to some fraction of the image).

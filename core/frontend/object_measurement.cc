@@ -206,6 +206,22 @@ VisiblePoints CollectVisiblePoints(const Frame& frame, const ObjectCandidate& ca
   return visible;
 }
 
+// How deep an object showing a single face is along the view: as deep as it is wide, within
+// furniture-like bounds, unless its class's typical footprint says which side faces the camera.
+// A face nearer the footprint's short side than its long one is an end (a bed's foot: the bed
+// reaches its length back), else a long side (a sofa's front: its width back). A face much
+// narrower than the short side is no whole side of such an object (a chair's box given the
+// class sofa, a sliver cut by the image border): the footprint does not apply. Not in the paper.
+double LoneFaceDepth(const ObjectCandidate& candidate, const ObjectMeasurementOptions& options) {
+  constexpr double kNarrowest = 0.7;  // of the short side: a whole side, however the box jitters
+  const double face = candidate.width_m;
+  if (candidate.footprint && face >= kNarrowest * candidate.footprint->width_m) {
+    const ClassFootprint& f = *candidate.footprint;
+    return face < 0.5 * (f.length_m + f.width_m) ? f.length_m : f.width_m;
+  }
+  return std::clamp(face, options.min_cuboid_depth_m, options.max_guessed_depth_m);
+}
+
 // Where the object's centre lies, and how deep the object is along the view.
 struct PlacedCentre {
   Eigen::Vector2d centre;
@@ -218,8 +234,8 @@ struct PlacedCentre {
 // object's centre (by about 0.25 m for a chair). The centre along the view is placed from what
 // the points show instead: where the camera looks down on the top, halfway along the top;
 // where two sides recede from a front corner, at the sides' far end (a box's centre lines up
-// with its side corners); behind a lone face, half the box's width, capped at a furniture-like
-// depth. Not in the paper, which takes the centroid.
+// with its side corners); behind a lone face, half the depth LoneFaceDepth gives. Not in the
+// paper, which takes the centroid.
 PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& candidate,
                          const SensorSetup& sensor, const ObjectMeasurementOptions& options) {
   const Eigen::Vector3d camera_position = sensor.camera_in_base.translation();
@@ -264,7 +280,7 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
     placed.object_depth = 2.0 * (far - near);
     centre_along = far;
   } else {
-    placed.object_depth = std::clamp(candidate.width_m, options.min_cuboid_depth_m, options.max_guessed_depth_m);
+    placed.object_depth = LoneFaceDepth(candidate, options);
     centre_along = near + 0.5 * placed.object_depth;
   }
   // Sideways, the centre lies on the bearing of the box's middle column, which a detected object

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/common/object_class.h"
 #include "core/io/json_util.h"
 
 namespace roomslam {
@@ -81,6 +82,7 @@ std::vector<Section> Describe(SlamOptions& o) {
         {"min_cuboid_depth_m", &o.objects.min_cuboid_depth_m, 0.01, 10.0},
         {"max_cuboid_depth_m", &o.objects.max_cuboid_depth_m, 0.01, 10.0},
         {"max_guessed_depth_m", &o.objects.max_guessed_depth_m, 0.01, 10.0},
+        {"footprints", &o.objects.footprints},
         {"max_top_resolution_m", &o.objects.max_top_resolution_m, 0.01, 10.0},
         {"border_margin_deg", &o.objects.border_margin_deg, -1.0, 45.0},
         {"cut_box_sigma_scale", &o.objects.cut_box_sigma_scale, 1.0, 1000.0},
@@ -189,6 +191,11 @@ void CheckConsistency(const SlamOptions& o, const std::string& file) {
   }
   if (o.objects.min_cuboid_depth_m > o.objects.max_cuboid_depth_m) {
     fail("objects.min_cuboid_depth_m", "must not exceed max_cuboid_depth_m");
+  }
+  try {
+    ParseClassFootprints(o.objects.footprints);
+  } catch (const std::invalid_argument& e) {
+    fail("objects.footprints", e.what());
   }
   if (o.detector.type == DetectorType::kYolo && o.detector.model.empty()) {
     fail("detector.model", "the yolo detector needs a model file (.weights with a .cfg, or .onnx)");

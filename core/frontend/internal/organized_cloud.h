@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/common/object_class.h"
 #include "core/types/measurements.h"
 #include "core/io/image.h"
 #include "core/io/sensor.h"
@@ -81,6 +82,8 @@ struct ObjectCandidate {
   // How much of the object another detected box beside it, not behind it, may hide (metres at
   // the front, both sides summed): see HiddenBeside.
   double hidden_beside_m = 0.0;
+  // The typical footprint of the box's class, where objects.footprints gives one.
+  std::optional<ClassFootprint> footprint;
   // Whether a pixel at `depth` lies in this candidate's box and cuboid.
   bool Claims(std::size_t pixel, int width, float depth) const;
 };

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "core/frontend/internal/organized_cloud.h"
@@ -225,6 +226,74 @@ TEST(ObjectMeasurement, APanelSeenAtASlantIsPlacedNearItsCentre) {
   ASSERT_EQ(out.objects.size(), 1u);
   const Eigen::Vector2d truth = pose.inverse() * Eigen::Vector2d(4.0, 1.0);
   EXPECT_LT((out.objects[0].position - truth).norm(), 0.2) << out.objects[0].position.transpose();
+}
+
+// A 6 m x 4 m room holding one object of `class_name`, `size` (x, y, height) centred at (4, 2),
+// seen from (1, 2) looking east by a camera 0.6 m up, level with a bed's top: only the object's
+// west face shows.
+struct LoneFace {
+  World world;
+  SensorSetup sensor;
+  Rendered rendered;
+  Pose2 pose{1.0, 2.0, 0.0};
+  LoneFace(const std::string& class_name, double x, double y, double height) {
+    world = ParseWorld(R"({"format": "roomslam-world/1", "name": "face",
+        "walls": [{"from": [0, 0], "to": [6, 0]}, {"from": [6, 0], "to": [6, 4]},
+                  {"from": [6, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]}],
+        "objects": [{"class": ")" + class_name + R"(", "position": [4.0, 2.0], "size": [)" +
+                           std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(height) +
+                           R"(]}], "path": [[1.0, 2.0], [1.5, 2.0]]})",
+                       "face.json");
+    sensor = Sensor();
+    sensor.camera_in_base = LevelForwardCamera(0.1, 0.6);
+    rendered = Render(world, sensor, pose);
+  }
+  // How far the one measurement of the object lies from its centre; -1 if none.
+  double Error(const FrontEndOptions& options, const std::string& box_class) const {
+    const FrontEndOutput out =
+        FrontEnd(options, sensor).Process(rendered.depth, rendered.color, {BoxOf(rendered, 0, box_class)});
+    if (out.objects.size() != 1u) return -1.0;
+    return (out.objects[0].position - pose.inverse() * Eigen::Vector2d(4.0, 2.0)).norm();
+  }
+};
+
+TEST(ObjectMeasurement, ALoneFaceOfALongObjectIsPlacedByItsClassFootprint) {
+  FrontEndOptions none;
+  none.objects.footprints = "";
+  // A 1.6 x 2 m bed seen from its foot reaches its length back, not the 0.8 m a lone face is
+  // otherwise given at most: 0.6 m off without the footprint.
+  const LoneFace bed("bed", 2.0, 1.6, 0.6);
+  EXPECT_LT(bed.Error(FrontEndOptions{}, "bed"), 0.15);
+  EXPECT_GT(bed.Error(none, "bed"), 0.4);
+  // A 2 m sofa seen from the front is its width deep.
+  const LoneFace sofa("sofa", 0.9, 2.0, 0.8);
+  EXPECT_LT(sofa.Error(FrontEndOptions{}, "sofa"), 0.1);
+  // A chair's box given the class sofa by a detector is narrower than any side of a sofa: the
+  // sofa's footprint does not place it.
+  const LoneFace chair("chair", 0.5, 0.5, 0.9);
+  const double as_chair = chair.Error(FrontEndOptions{}, "chair");
+  EXPECT_GE(as_chair, 0.0);
+  EXPECT_LT(as_chair, 0.15);
+  EXPECT_NEAR(chair.Error(FrontEndOptions{}, "sofa"), as_chair, 1e-9);
+}
+
+TEST(ClassFootprints, AreReadInAnySpellingAndRejectedWithTheItemNamed) {
+  const auto f = ParseClassFootprints("bed:2.0x1.4, Dining_Table: 0.9 x 1.6,couch:2x0.9");
+  ASSERT_EQ(f.size(), 3u);
+  EXPECT_DOUBLE_EQ(f.at("bed").length_m, 2.0);
+  EXPECT_DOUBLE_EQ(f.at("diningtable").length_m, 1.6);  // the longer side, whichever comes first
+  EXPECT_DOUBLE_EQ(f.at("diningtable").width_m, 0.9);
+  EXPECT_DOUBLE_EQ(f.at("sofa").width_m, 0.9);
+  EXPECT_TRUE(ParseClassFootprints("").empty());
+  for (const char* bad : {"bed", "bed:2.0", "bed:2.0x", "bed:2.0x1.4x3", ":2x1", "bed:-2x1", "bed:2x0",
+                          "bed:nanx1", "bed:2x1,bed:2x1.4", "bed:2x1,"}) {
+    try {
+      ParseClassFootprints(bad);
+      ADD_FAILURE() << bad << " was read";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("expected name:LENGTHxWIDTH"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(ObjectMeasurement, ClassesThatMoveAreNeverMapObjects) {

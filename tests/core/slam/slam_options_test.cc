@@ -43,6 +43,9 @@ TEST(SlamOptions, MistakesNameTheKey) {
   EXPECT_NE(ErrorOf(R"({"detector": {"type": "yolo"}})").find("detector.model"), std::string::npos);
   EXPECT_NE(ErrorOf(R"({"cloud": {"min_depth_m": 6}})").find("cloud.min_depth_m"), std::string::npos);
   EXPECT_NE(ErrorOf(R"({"walls": {"rows_sampled": 2.5}})").find("an integer"), std::string::npos);
+  EXPECT_NE(ErrorOf(R"({"objects": {"footprints": "bed:2x1.4,sofa 2x0.9"}})")
+                .find("key 'objects.footprints': 'sofa 2x0.9': no ':'"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("[1, 2]").find("expected a JSON object"), std::string::npos);
 }
 
