@@ -71,7 +71,14 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
     // without the step between them crossing it: beyond a virtual wall is outside all the same.
     if (!SegmentCrosses(wall.line, a, b) && (wall.real || inward_b >= 0.0)) continue;
     change.crossed_wall = wall.id;
-    if (wall.real) {
+    // A wall that another room has for a side, the robot crossing it into that room, is the
+    // boundary between the two, however open (a corridor's end opening into another corridor).
+    const auto into_neighbour = [&](const Room& other) {
+      return other.id != current_room && other.merged_into < 0 && WallIndex(other, wall.id) >= 0 &&
+             map->InsideMargin(other, b) >= -options.outside_margin_m;
+    };
+    const bool between_rooms = wall.real && std::any_of(map->rooms.begin(), map->rooms.end(), into_neighbour);
+    if (wall.real && !between_rooms) {
       const double da = wall.line.SignedDistance(a), db = wall.line.SignedDistance(b);
       const Eigen::Vector2d crossing = a + (b - a) * (da / (da - db));
       if (wall.BeyondSeen(crossing) > options.doorway_m && wall.OpenSpan(crossing) > options.open_span_m) {

@@ -185,6 +185,25 @@ TEST(DetectRoom, WalkingPastTheEndOfASeenWallSetsItAside) {
   EXPECT_NEAR(map.InwardDistance(r, 0, {1.05, 2.0}), options.virtual_push_m, 1e-9);
 }
 
+TEST(DetectRoom, AWallAnotherRoomHasForASideIsLeftThroughHoweverOpen) {
+  SlamMap map;
+  // The side 1 m ahead, seen only from y = -0.5 to 0.5, the camera seeing through its line from
+  // y = 0.6 to 3, as above: crossed at y = 2, it would be set aside.
+  const int wall = SeenWall(&map, {1.0, -0.5}, {1.0, 0.5});
+  const int room = CreateRoom(&map, Pose2(), wall, RoomOptions{});
+  for (double y = 0.6; y <= 3.0; y += 0.05) {
+    for (int twice = 0; twice < 2; ++twice) map.walls[wall].NoteSightLine({0.0, 0.0}, {2.0, 2.0 * y});
+  }
+  // But another room beyond it has it for a side (a corridor the room opens into over its
+  // width): the line is the boundary between the two, and the robot crossing it enters that room.
+  const int beyond = CreateRoom(&map, Pose2(2.0, 2.0, 0.0), wall, RoomOptions{});
+  ASSERT_TRUE(map.Contains(map.rooms[beyond], {1.05, 2.0}));
+  const RoomChange change = DetectRoom(&map, room, Pose2(0.95, 2.0, 0), Pose2(1.05, 2.0, 0), RoomOptions{});
+  EXPECT_EQ(change.kind, RoomChange::Kind::kEnteredKnownRoom);
+  EXPECT_EQ(change.room, beyond);
+  EXPECT_EQ(map.rooms[room].walls[0], wall);
+}
+
 TEST(DetectRoom, ASetAsideSideBecomesTheFreeWallAheadOfTheRobot) {
   SlamMap map;
   const Pose2 robot;
