@@ -15,4 +15,3 @@ add_executable(roomslam
   run_job.cc)
 target_link_libraries(roomslam PRIVATE roomslam::core roomslam::render roomslam::ui nlohmann_json::nlohmann_json
                       CLI11::CLI11 roomslam_warnings roomslam_malloc)
-

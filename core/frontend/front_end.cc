@@ -130,14 +130,15 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
   }
   std::vector<frontend_internal::ObjectCandidate> candidates;
   for (const Detection& d : detections) {
-    if (s.ignored.count(ObjectClassKey(d.class_name))) continue;  // it occludes, though (others below)
+    const std::string key = ObjectClassKey(d.class_name);
+    if (s.ignored.count(key)) continue;  // it occludes, though (others below)
     std::vector<const Detection*> others;
     for (const Detection& o : detections) {
       if (&o != &d && o.score >= s.options.objects.min_score) others.push_back(&o);
     }
     if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, others,
                                                         s.options.objects)) {
-      if (const auto f = s.footprints.find(ObjectClassKey(d.class_name)); f != s.footprints.end()) {
+      if (const auto f = s.footprints.find(key); f != s.footprints.end()) {
         c->footprint = f->second;
       }
       candidates.push_back(std::move(*c));

@@ -26,6 +26,21 @@ int WallIndex(const Room& room, int wall) {
   return -1;
 }
 
+// The known room the robot at `b` enters across real wall `wall`: one that contains b (within
+// `margin`), preferring one on the far side of this very wall, then the most central; -1 if none.
+int RoomEntered(const SlamMap& map, int current_room, int wall, const Eigen::Vector2d& b, double margin) {
+  int best = -1;
+  double best_score = -1e18;
+  for (const Room& other : map.rooms) {
+    if (other.id == current_room || other.merged_into >= 0) continue;
+    const double inside = map.InsideMargin(other, b);
+    if (inside < -margin) continue;
+    const double score = inside + (WallIndex(other, wall) >= 0 ? 1e6 : 0.0);
+    if (score > best_score) best_score = score, best = other.id;
+  }
+  return best;
+}
+
 }  // namespace
 
 int CreateRoom(SlamMap* map, const Pose2& robot, int real_wall, const RoomOptions& options) {
@@ -71,13 +86,10 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
     // without the step between them crossing it: beyond a virtual wall is outside all the same.
     if (!SegmentCrosses(wall.line, a, b) && (wall.real || inward_b >= 0.0)) continue;
     change.crossed_wall = wall.id;
+    const int entered = wall.real ? RoomEntered(*map, current_room, wall.id, b, options.outside_margin_m) : -1;
     // A wall that another room has for a side, the robot crossing it into that room, is the
     // boundary between the two, however open (a corridor's end opening into another corridor).
-    const auto into_neighbour = [&](const Room& other) {
-      return other.id != current_room && other.merged_into < 0 && WallIndex(other, wall.id) >= 0 &&
-             map->InsideMargin(other, b) >= -options.outside_margin_m;
-    };
-    const bool between_rooms = wall.real && std::any_of(map->rooms.begin(), map->rooms.end(), into_neighbour);
+    const bool between_rooms = entered >= 0 && WallIndex(map->rooms[entered], wall.id) >= 0;
     if (wall.real && !between_rooms) {
       const double da = wall.line.SignedDistance(a), db = wall.line.SignedDistance(b);
       const Eigen::Vector2d crossing = a + (b - a) * (da / (da - db));
@@ -117,21 +129,10 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
       change.kind = RoomChange::Kind::kPushedVirtualWall;
       return change;
     }
-    // Leaving across a real wall: into a known room that contains the pose (within the margin),
-    // preferring one on the far side of this very wall, then the most central; else a new room.
-    int best = -1;
-    double best_score = -1e18;
-    for (const Room& other : map->rooms) {
-      if (other.id == current_room || other.merged_into >= 0) continue;
-      const double margin = map->InsideMargin(other, b);
-      if (margin < -options.outside_margin_m) continue;
-      const int shared = WallIndex(other, wall.id);
-      const double score = margin + (shared >= 0 ? 1e6 : 0.0);
-      if (score > best_score) best_score = score, best = other.id;
-    }
-    if (best >= 0) {
+    // Leaving across a real wall: into the known room entered, else a new room.
+    if (entered >= 0) {
       change.kind = RoomChange::Kind::kEnteredKnownRoom;
-      change.room = best;
+      change.room = entered;
     } else {
       change.kind = RoomChange::Kind::kCreatedRoom;
       change.room = CreateRoom(map, pose, wall.id, options);
