@@ -165,8 +165,8 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
       others.push_back(&other);
       if (other.front < candidate.front - 0.1) occluders.push_back(&other);
     }
-    candidate.hidden_beside_m = frontend_internal::HiddenBeside(s.frame, candidate, others);
-    if (auto m = frontend_internal::MeasureObject(s.frame, candidate, occluders,
+    candidate.hidden_beside = frontend_internal::HiddenBeside(s.frame, candidate, others);
+    if (auto m = frontend_internal::MeasureObject(s.frame, candidate, occluders, out.walls,
                                                   s.sensor, s.options.objects)) {
       for (const WallMeasurement& w : out.walls) m->beyond_wall = m->beyond_wall || SeenThrough(w, m->position);
       out.objects.push_back(std::move(*m));

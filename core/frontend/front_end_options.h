@@ -48,14 +48,16 @@ struct ObjectMeasurementOptions {       // paper, Section III-C
   double max_cuboid_depth_m = 1.5;      // as the box is wide, within these bounds
   double max_guessed_depth_m = 0.8;     // an object showing one face is taken this deep at most,
                                         // unless its class has a footprint below
-  // Typical footprints of classes that are long and low (name:LENGTHxWIDTH in metres, comma-
+  // Typical footprints of classes much longer than deep (name:LENGTHxWIDTH in metres, comma-
   // separated, any spelling; "" for none): an object showing one face is as deep as the side of
   // its footprint that its face is not. Not in the paper.
-  std::string footprints = "bed:2.0x1.4,sofa:2.0x0.9,dining table:1.6x0.9,bench:1.2x0.45";
+  std::string footprints = "bed:2.0x1.4,sofa:2.0x0.9,dining table:1.6x0.9,bench:1.2x0.45,tvmonitor:1.0x0.2";
   double max_top_resolution_m = 0.15;   // a top is read where one sample row spans at most this
   // Angles at the camera, turned into pixels with the intrinsics, so that they mean the same at
   // any image size (a detector's boxes are only known to some fraction of the image).
   double border_margin_deg = 0.9;       // boxes this close to the left or right border: skipped
+  double border_box_fraction = 0.15;    // plus this fraction of the box's width: may be cut,
+                                        // where the object's middle along its face is unsure
   double cut_box_sigma_scale = 10.0;    // boxes cut at the top or bottom: their sigma times this
   double hidden_beside_sigma_scale = 1.0;  // half of what a box beside it may hide, times this,
                                         // adds to an object's sigma (not in the paper)

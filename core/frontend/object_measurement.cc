@@ -1,6 +1,9 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+
+#include <Eigen/Eigenvalues>
 
 #include "core/frontend/internal/organized_cloud.h"
 
@@ -40,26 +43,30 @@ double DepthInColumns(const Frame& frame, const ObjectCandidate& candidate, int 
 
 }  // namespace
 
-double HiddenBeside(const Frame& frame, const ObjectCandidate& candidate,
-                    const std::vector<const ObjectCandidate*>& others) {
+ObjectCandidate::HiddenSides HiddenBeside(const Frame& frame, const ObjectCandidate& candidate,
+                                          const std::vector<const ObjectCandidate*>& others) {
   const Detection& box = candidate.box;
   const double box_width = box.x_max - box.x_min, box_height = box.y_max - box.y_min;
-  if (box_width <= 0.0 || box_height <= 0.0) return 0.0;
+  ObjectCandidate::HiddenSides hidden;
+  if (box_width <= 0.0 || box_height <= 0.0) return hidden;
   const double metres_per_pixel = candidate.width_m / box_width;
   const int probe = std::max(3, frame.width / 60);
   const int border = static_cast<int>(std::ceil(candidate.border_px));
-  double hidden_px = 0.0;
   for (const int side : {-1, 1}) {
     const int edge = static_cast<int>(std::lround(side < 0 ? box.x_min : box.x_max));
-    const double outside = edge + side * border;
     double widest = 0.0;
     for (const ObjectCandidate* other : others) {
       const Detection& o = other->box;
       const int v_from = static_cast<int>(std::ceil(std::max(o.y_min, box.y_min)));
       const int v_to = static_cast<int>(std::floor(std::min(o.y_max, box.y_max)));
-      if (o.x_min > outside || o.x_max < outside || v_to - v_from < 0.3 * box_height) continue;
+      if (v_to - v_from < 0.3 * box_height) continue;
+      // A box reaching past this side, or starting within the slack of box sides beyond it
+      // (both boxes' sides are drawn a few pixels off).
+      const double near_side = side < 0 ? o.x_max : o.x_min, far_side = side < 0 ? o.x_min : o.x_max;
+      if (side * (far_side - edge) < border || side * (near_side - edge) > candidate.slack_px) continue;
       // Where the two boxes meet, the other object hides this one unless it lies clearly behind.
-      const int inner = edge - side * border, outer = edge + side * border;
+      const double start = side < 0 ? std::min<double>(o.x_max, edge) : std::max<double>(o.x_min, edge);
+      const int inner = edge - side * border, outer = static_cast<int>(std::lround(start)) + side * border;
       const double own = DepthInColumns(frame, candidate, std::min(inner, inner - side * probe),
                                         std::max(inner, inner - side * probe), v_from, v_to);
       const double beside = DepthInColumns(frame, *other, std::min(outer, outer + side * probe),
@@ -67,9 +74,54 @@ double HiddenBeside(const Frame& frame, const ObjectCandidate& candidate,
       if (own <= 0.0 || beside <= 0.0 || beside > own + 0.1) continue;
       widest = std::max(widest, side < 0 ? box.x_min - o.x_min : o.x_max - box.x_max);
     }
-    hidden_px += widest;
+    (side < 0 ? hidden.left_m : hidden.right_m) = widest * metres_per_pixel;
   }
-  return hidden_px * metres_per_pixel;
+  return hidden;
+}
+
+// Whether the surface at a side of the box (`side` -1: its left) runs on, unbroken and off the
+// floor and the walls seen in the frame (`walls`: normal, rho), from just inside the side to the
+// image's border in at least half the rows between v0 and v1 that show it: the object leaves the
+// view there, though its box ends short of the border. A cupboard against a wall meets the wall
+// without a step in depth, and the wall runs on. Not in the paper.
+bool RunsOutOfView(const Frame& frame, const Detection& box, int v0, int v1, int side,
+                   const std::vector<std::pair<Eigen::Vector2d, double>>& walls, double wall_exclusion_m) {
+  const auto on_object = [&](std::size_t i) {
+    const Eigen::Vector3f p = frame.Point(i);
+    if (p.z() < 0.05f) return false;  // the floor
+    const Eigen::Vector2d xy(p.x(), p.y());
+    for (const auto& [normal, rho] : walls) {
+      if (std::fabs(normal.dot(xy) - rho) < wall_exclusion_m) return false;
+    }
+    return true;
+  };
+  constexpr int kLongestGap = 2;  // readings missing in a row
+  const int width = frame.width;
+  const int side_column = static_cast<int>(std::lround(side < 0 ? box.x_min : box.x_max));
+  const int edge = std::clamp(side_column - side, 0, width - 1);
+  const int border = side < 0 ? 0 : width - 1;
+  int rows = 0, running = 0;
+  for (int v = v0; v <= v1; ++v) {
+    const std::size_t row = static_cast<std::size_t>(v) * width;
+    if (!frame.Valid(row + edge) || !on_object(row + edge)) continue;
+    ++rows;
+    float last = frame.Depth(row + edge);
+    int gap = 0;
+    bool runs = true;
+    for (int u = edge + side; runs && u != border + side; u += side) {
+      const std::size_t i = row + u;
+      if (!frame.Valid(i)) {
+        runs = ++gap <= kLongestGap;
+        continue;
+      }
+      const float z = frame.Depth(i);
+      runs = std::fabs(z - last) <= 0.05f + 0.03f * last * (gap + 1) && on_object(i);
+      last = z;
+      gap = 0;
+    }
+    running += runs;
+  }
+  return rows > 0 && 2 * running >= rows;
 }
 
 std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Detection& box,
@@ -94,6 +146,12 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
   // without reading the top it may not show. Not in the paper.
   const double border = c.border_px;
   c.measurable = box.x_min >= border && box.x_max <= width - 1 - border;
+  // A detector's box sides are known to a fraction of the box (a side cut by the border may be
+  // drawn well inside it): a side that near the border may be cut. Not in the paper.
+  c.slack_px = border + options.border_box_fraction * (box.x_max - box.x_min);
+  const double to_border = std::min(box.x_min, width - 1 - box.x_max);
+  c.near_border = std::clamp((c.slack_px - to_border) / std::max(c.slack_px - border, 1.0), 0.0, 1.0);
+  if (c.near_border > 0.0) c.near_border_side = box.x_min < width - 1 - box.x_max ? -1 : 1;
   c.top_cut = box.y_min < border;
   c.bottom_cut = box.y_max > height - 1 - border;
   c.u0 = std::clamp(static_cast<int>(std::ceil(box.x_min + margin_u)), 0, width - 1);
@@ -101,10 +159,21 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
   c.v0 = std::clamp(static_cast<int>(std::ceil(box.y_min + margin_v)), 0, height - 1);
   c.v1 = std::clamp(static_cast<int>(std::floor(box.y_max - margin_v)), 0, height - 1);
   if (c.u1 < c.u0 || c.v1 < c.v0) return std::nullopt;
-  std::vector<double> own_depths;
   // The walls' normals, once: a wall's sine and cosine for every pixel cost more than the rest.
   std::vector<std::pair<Eigen::Vector2d, double>> wall_lines;
   for (const WallMeasurement& w : walls) wall_lines.emplace_back(w.line.normal(), w.line.rho);
+  // A side further in than that, up to twice the fraction, may still be cut where the object's
+  // surface runs on to the border.
+  const double reach = border + 2.0 * options.border_box_fraction * (box.x_max - box.x_min);
+  for (const int side : {-1, 1}) {
+    const bool within_reach = side < 0 ? box.x_min < reach : box.x_max > width - 1 - reach;
+    if (c.measurable && c.near_border < 1.0 && within_reach &&
+        RunsOutOfView(frame, box, c.v0, c.v1, side, wall_lines, options.wall_exclusion_m)) {
+      c.near_border = 1.0;
+      c.near_border_side = side;
+    }
+  }
+  std::vector<double> own_depths;
   const int step = SampleStep(camera, options);
   for (int v = c.v0; v <= c.v1; v += step) {
     for (int u = c.u0; u <= c.u1; u += step) {
@@ -206,43 +275,152 @@ VisiblePoints CollectVisiblePoints(const Frame& frame, const ObjectCandidate& ca
   return visible;
 }
 
-// How deep an object showing a single face is along the view: as deep as it is wide, within
-// furniture-like bounds, unless its class's typical footprint says which side faces the camera.
-// A face nearer the footprint's short side than its long one is an end (a bed's foot: the bed
-// reaches its length back), else a long side (a sofa's front: its width back). A face much
-// narrower than the short side is no whole side of such an object (a chair's box given the
-// class sofa, a sliver cut by the image border): the footprint does not apply. Not in the paper.
-double LoneFaceDepth(const ObjectCandidate& candidate, const ObjectMeasurementOptions& options) {
+// How deep an object showing a single face `face` wide is behind it: as deep as it is wide,
+// within furniture-like bounds, unless its class's typical footprint says which side faces the
+// camera. A face nearer the footprint's short side than its long one is an end (a bed's foot: the
+// bed reaches its length back), else a long side (a sofa's front: its width back). A face much
+// narrower than the short side is no whole side of such an object (a chair's box given the class
+// sofa): the footprint does not apply. Not in the paper.
+double LoneFaceDepth(double face, const ObjectCandidate& candidate, const ObjectMeasurementOptions& options) {
   constexpr double kNarrowest = 0.7;  // of the short side: a whole side, however the box jitters
-  const double face = candidate.width_m;
-  if (candidate.footprint && face >= kNarrowest * candidate.footprint->width_m) {
+  if (candidate.footprint) {
     const ClassFootprint& f = *candidate.footprint;
-    return face < 0.5 * (f.length_m + f.width_m) ? f.length_m : f.width_m;
+    // A face that may run on past the image's border or behind a box beside it says neither
+    // which side it is nor, by its width, that it is no whole side: the object reaches back the
+    // mean of its sides, which is off by at most a quarter of their difference.
+    if (candidate.near_border > 0.0 || candidate.hidden_beside.total_m() > 0.0) {
+      return 0.5 * (f.length_m + f.width_m);
+    }
+    if (face >= kNarrowest * f.width_m) return face < 0.5 * (f.length_m + f.width_m) ? f.length_m : f.width_m;
   }
   return std::clamp(face, options.min_cuboid_depth_m, options.max_guessed_depth_m);
 }
 
-// Where the object's centre lies, and how deep the object is along the view.
+// The visible surface as seen from above: the median point of each of a few strips across the
+// view, ordered from the view's right to its left. A median per strip is not moved by the flying
+// pixels at the object's outline, nor by the noise of single readings. Not in the paper.
+std::vector<Eigen::Vector2d> ProfileAcross(const std::vector<Eigen::Vector2d>& xy, const std::vector<double>& across) {
+  constexpr int kStrips = 8, kMinPoints = 3;
+  std::vector<Eigen::Vector2d> strips;
+  const double lo = Percentile(across, 0.02), hi = Percentile(across, 0.98);
+  if (hi - lo < 1e-3) return strips;
+  std::vector<std::vector<double>> strip_x(kStrips), strip_y(kStrips);
+  for (std::size_t k = 0; k < xy.size(); ++k) {
+    const int s = static_cast<int>(std::floor((across[k] - lo) / (hi - lo) * kStrips));
+    if (s < 0 || s >= kStrips) continue;
+    strip_x[s].push_back(xy[k].x());
+    strip_y[s].push_back(xy[k].y());
+  }
+  for (int s = 0; s < kStrips; ++s) {
+    if (static_cast<int>(strip_x[s].size()) < kMinPoints) continue;
+    strips.emplace_back(Percentile(strip_x[s], 0.5), Percentile(strip_y[s], 0.5));
+  }
+  return strips;
+}
+
+// A straight stretch of the profile: the total least-squares line through strips [from, to].
+struct Face {
+  Eigen::Vector2d point = Eigen::Vector2d::Zero(), direction = Eigen::Vector2d::UnitX();
+  double squared_error = 0.0;  // of the strips, across the line
+};
+
+Face FitFace(const std::vector<Eigen::Vector2d>& strips, std::size_t from, std::size_t to) {
+  Face face;
+  const double n = static_cast<double>(to - from + 1);
+  for (std::size_t k = from; k <= to; ++k) face.point += strips[k];
+  face.point /= n;
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (std::size_t k = from; k <= to; ++k) scatter += (strips[k] - face.point) * (strips[k] - face.point).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(scatter);
+  face.direction = eigen.eigenvectors().col(1);
+  face.squared_error = std::max(0.0, eigen.eigenvalues()(0));
+  return face;
+}
+
+// Where the ray from `origin` along `ray` meets the face's line, if ahead and not at a grazing angle.
+std::optional<Eigen::Vector2d> Meet(const Eigen::Vector2d& origin, const Eigen::Vector2d& ray, const Face& face) {
+  const Eigen::Vector2d normal(-face.direction.y(), face.direction.x());
+  const double towards = normal.dot(ray);
+  if (std::fabs(towards) < 0.1 * ray.norm()) return std::nullopt;  // within 6 degrees of the face
+  const double s = normal.dot(face.point - origin) / towards;
+  if (s <= 0.0) return std::nullopt;
+  return origin + s * ray;
+}
+
+// What the profile shows: one face (square on or at a slant), or two faces meeting at a front
+// corner, the strips right of the corner on one, the rest on the other. One face unless two fit
+// it far better than one and one does not fit it within the depth noise at that range.
+struct Faces {
+  Face first, second;  // second: the left one of a corner
+  bool corner = false;
+};
+
+Faces SplitProfile(const std::vector<Eigen::Vector2d>& strips, double range) {
+  Faces one;
+  one.first = FitFace(strips, 0, strips.size() - 1);
+  const double noise = 0.01 + 0.003 * range * range;  // of a strip's median, m
+  const double tolerated = noise * noise * static_cast<double>(strips.size());
+  if (strips.size() < 4 || one.first.squared_error <= tolerated) return one;
+  Faces two;
+  double best = 0.25 * one.first.squared_error;  // two faces must fit four times better
+  for (std::size_t split = 1; split + 2 < strips.size(); ++split) {
+    const Face right = FitFace(strips, 0, split), left = FitFace(strips, split + 1, strips.size() - 1);
+    const double error = right.squared_error + left.squared_error;
+    // Sides of a box meet at about a right angle; a bend of under 45 degrees is no corner.
+    if (error < best && std::fabs(right.direction.dot(left.direction)) < std::cos(std::numbers::pi / 4)) {
+      best = error;
+      two = {right, left, true};
+    }
+  }
+  return two.corner ? two : one;
+}
+
+// How far behind `middle`, along `normal`, the nearest wall seen in the frame lies: where the
+// line meets it within its seen extent (a little beyond, since the object hides part of it);
+// infinity if it meets none. Not in the paper.
+double WallBehind(const Eigen::Vector2d& middle, const Eigen::Vector2d& normal,
+                  const std::vector<WallMeasurement>& walls) {
+  constexpr double kBeyondSeen = 0.5;  // m past the seen extent's ends
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const WallMeasurement& w : walls) {
+    const Eigen::Vector2d n = w.line.normal();
+    const double towards = n.dot(normal);
+    if (std::fabs(towards) < 0.5) continue;  // beyond 60 degrees from square on: not behind
+    const double t = (w.line.rho - n.dot(middle)) / towards;
+    if (t <= 0.0 || t >= nearest) continue;
+    const Eigen::Vector2d hit = middle + t * normal;
+    const Eigen::Vector2d along = w.to - w.from;
+    const double length = along.norm();
+    if (length < 1e-6) continue;
+    const double s = (hit - w.from).dot(along) / length;
+    if (s >= -kBeyondSeen && s <= length + kBeyondSeen) nearest = t;
+  }
+  return nearest;
+}
+
+// Where the object's centre lies, and how deep the object is, along which direction.
 struct PlacedCentre {
   Eigen::Vector2d centre;
-  Eigen::Vector2d view;  // unit direction from the camera to the points' centroid
+  Eigen::Vector2d depth_direction;  // unit: along which the object's depth was read or guessed
   double object_depth = 0.0;
   double top_resolution = 0.0;  // along the view, of a top that was read
 };
 
 // The points lie on the surfaces facing the camera, so their centroid sits in front of the
-// object's centre (by about 0.25 m for a chair). The centre along the view is placed from what
-// the points show instead: where the camera looks down on the top, halfway along the top;
-// where two sides recede from a front corner, at the sides' far end (a box's centre lines up
-// with its side corners); behind a lone face, half the depth LoneFaceDepth gives. Not in the
-// paper, which takes the centroid.
+// object's centre (by about 0.25 m for a chair). The centre is placed from what the points show
+// instead: where the camera looks down on the top, halfway along the top; where two sides recede
+// from a front corner, halfway between their far ends (a box's diagonal); behind a lone face,
+// half the depth LoneFaceDepth gives, square to the face, which may be seen at a slant (a sofa's
+// end seen from beside it), and no deeper than the wall behind it, if one was seen (furniture
+// stands in front of walls). Not in the paper, which takes the centroid.
 PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& candidate,
-                         const SensorSetup& sensor, const ObjectMeasurementOptions& options) {
+                         const std::vector<WallMeasurement>& walls, const SensorSetup& sensor,
+                         const ObjectMeasurementOptions& options) {
   const Eigen::Vector3d camera_position = sensor.camera_in_base.translation();
   const Eigen::Vector2d camera_xy = camera_position.head<2>();
   PlacedCentre placed;
   const Eigen::Vector2d view = (visible.centroid - camera_xy).normalized();
-  placed.view = view;
+  placed.depth_direction = view;
   const Eigen::Vector2d side(-view.y(), view.x());
   std::vector<double> along, across;
   for (const auto& p : visible.xy) {
@@ -255,33 +433,25 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
   for (std::size_t k = 0; k < visible.xy.size(); ++k) {
     if (visible.heights[k] > top - 0.04) top_along.push_back(along[k]);
   }
-  double centre_along = 0.0;
   // The top is read on sample rows a fixed angle apart: where the camera looks down on it from
   // `drop` above, one row spans about along^2 angle / drop of it, and the far edge is known to
   // about a row. At a shallow view (a low top seen from afar, a camera close to the top's height)
   // a row spans so much that the top says little: it is read only where a row spans at most
-  // max_top_resolution_m, and the row's span adds to the uncertainty along the view. Not in the
-  // paper.
+  // max_top_resolution_m, and the row's span adds to the uncertainty along the view. A top seen
+  // within a few degrees of edge-on (a bed's, level with the camera) is read only near its
+  // front, where a depth sensor still returns from so slanted a surface: where its readings
+  // stop is not its far edge. Not in the paper.
+  constexpr double kMostSlantedTop = 85.0 * kDegree;  // from the vertical, at its far edge
   const double drop = camera_position.z() - top;
   double top_depth = 0.0;
   if (!candidate.top_cut && drop > 0.0 && top_along.size() >= 15) {
     const double far_top = Percentile(top_along, 0.97);
     const double row_angle = SampleStep(sensor.camera, options) / sensor.camera.fy;
     const double resolution = far_top * far_top * row_angle / drop;
-    if (resolution <= options.max_top_resolution_m) {
+    if (resolution <= options.max_top_resolution_m && far_top <= drop * std::tan(kMostSlantedTop)) {
       top_depth = far_top - Percentile(top_along, 0.03);
       placed.top_resolution = resolution;
     }
-  }
-  if (top_depth >= 0.15) {
-    placed.object_depth = top_depth;
-    centre_along = near + 0.5 * top_depth;
-  } else if (far - near >= 0.3 * candidate.width_m) {
-    placed.object_depth = 2.0 * (far - near);
-    centre_along = far;
-  } else {
-    placed.object_depth = LoneFaceDepth(candidate, options);
-    centre_along = near + 0.5 * placed.object_depth;
   }
   // Sideways, the centre lies on the bearing of the box's middle column, which a detected object
   // hiding part of this one inside its box does not move, unlike the points' median.
@@ -291,11 +461,79 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
   const Eigen::Vector3d ray = sensor.camera_in_base.linear() *
                               Eigen::Vector3d((u_mid - camera.cx) / camera.fx, (v_mid - camera.cy) / camera.fy, 1.0);
   Eigen::Vector2d bearing = ray.head<2>();
-  placed.centre = camera_xy + centre_along * view + Percentile(across, 0.5) * side;
-  if (bearing.norm() > 1e-6 && bearing.normalized().dot(view) > 0.5) {
-    bearing.normalize();
-    placed.centre = camera_xy + (centre_along / bearing.dot(view)) * bearing;
+  const bool bearing_usable = bearing.norm() > 1e-6 && bearing.normalized().dot(view) > 0.5;
+  if (bearing_usable) bearing.normalize();
+  // The point `along` the view on the box's middle bearing (or, without one, beside the points' median).
+  const auto on_bearing = [&](double centre_along) -> Eigen::Vector2d {
+    if (bearing_usable) return camera_xy + (centre_along / bearing.dot(view)) * bearing;
+    return camera_xy + centre_along * view + Percentile(across, 0.5) * side;
+  };
+
+  if (top_depth >= 0.15) {
+    placed.object_depth = top_depth;
+    placed.centre = on_bearing(near + 0.5 * top_depth);
+    return placed;
   }
+  // The box's sides are the bearings of the object's outline: where they meet the faces the
+  // profile shows are the ends of what is seen (the points stop short of them, the box's
+  // margins being trimmed).
+  const auto bearing_of = [&](double u) -> Eigen::Vector2d {
+    const Eigen::Vector3d pixel_ray((u - camera.cx) / camera.fx, (v_mid - camera.cy) / camera.fy, 1.0);
+    return (sensor.camera_in_base.linear() * pixel_ray).head<2>();
+  };
+  const std::vector<Eigen::Vector2d> strips = ProfileAcross(visible.xy, across);
+  if (strips.size() < 2) {  // too few readings across to tell a face's line
+    placed.object_depth = LoneFaceDepth(candidate.width_m, candidate, options);
+    placed.centre = on_bearing(near + 0.5 * placed.object_depth);
+    return placed;
+  }
+  const Faces faces = SplitProfile(strips, candidate.front);
+  // Image right (the box's x_max) is the view's right, where the profile starts.
+  const Eigen::Vector2d right_ray = bearing_of(candidate.box.x_max), left_ray = bearing_of(candidate.box.x_min);
+  if (faces.corner) {
+    // Two sides receding from a front corner: the object's centre is halfway between their far
+    // ends, the two side corners (a box's diagonal), each where a side meets the box's side.
+    placed.object_depth = 2.0 * (far - near);
+    const auto right_end = Meet(camera_xy, right_ray, faces.first);
+    const auto left_end = Meet(camera_xy, left_ray, faces.second);
+    // A side's far end lies beyond the front and within the cuboid; else (a side seen so nearly
+    // edge-on that its line is poorly fitted) the farthest strip of that side stands for it.
+    const double reach = candidate.front + candidate.depth_m + 0.5;
+    const auto plausible = [&](const std::optional<Eigen::Vector2d>& end) {
+      return end && (*end - camera_xy).norm() < reach && (*end - camera_xy).dot(view) > near;
+    };
+    const Eigen::Vector2d a = plausible(right_end) ? *right_end : strips.front();
+    const Eigen::Vector2d b = plausible(left_end) ? *left_end : strips.back();
+    placed.centre = 0.5 * (a + b);
+    return placed;
+  }
+  // A lone face, square on or at a slant: the object reaches back from the face's middle, square
+  // to it, as deep as LoneFaceDepth gives for the face's width, and no deeper than a wall seen
+  // behind it.
+  const Face& face = faces.first;
+  const auto right_end = Meet(camera_xy, right_ray, face), left_end = Meet(camera_xy, left_ray, face);
+  Eigen::Vector2d middle = on_bearing(near);
+  double width = candidate.width_m;
+  if (right_end && left_end) {
+    middle = 0.5 * (*right_end + *left_end);
+    width = (*right_end - *left_end).norm();
+    // A class with a footprint whose face may run on past one side only (the image's border, a
+    // box beside it): its middle lies half the footprint's mean side from the end that is seen,
+    // where the face seen is shorter than that side.
+    const bool left_open = candidate.near_border_side < 0 || candidate.hidden_beside.left_m > 0.0;
+    const bool right_open = candidate.near_border_side > 0 || candidate.hidden_beside.right_m > 0.0;
+    if (candidate.footprint && left_open != right_open) {
+      const Eigen::Vector2d seen = left_open ? *right_end : *left_end, open = left_open ? *left_end : *right_end;
+      const double half = 0.25 * (candidate.footprint->length_m + candidate.footprint->width_m);
+      if (half > 0.5 * width) middle = seen + half * (open - seen).normalized();
+    }
+  }
+  Eigen::Vector2d normal(-face.direction.y(), face.direction.x());
+  if (normal.dot(middle - camera_xy) < 0.0) normal = -normal;  // away from the camera
+  placed.object_depth = LoneFaceDepth(width, candidate, options);
+  placed.object_depth = std::min(placed.object_depth, std::max(WallBehind(middle, normal, walls), 0.05));
+  placed.depth_direction = normal;
+  placed.centre = middle + 0.5 * placed.object_depth * normal;
   return placed;
 }
 
@@ -303,13 +541,14 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
 
 std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectCandidate& candidate,
                                                const std::vector<const ObjectCandidate*>& occluders,
+                                               const std::vector<WallMeasurement>& walls,
                                                const SensorSetup& sensor,
                                                const ObjectMeasurementOptions& options) {
   if (SideHidden(frame, candidate)) return std::nullopt;
   const VisiblePoints visible = CollectVisiblePoints(frame, candidate, occluders);
   const int count = static_cast<int>(visible.xy.size());
   if (count < options.min_points) return std::nullopt;
-  const PlacedCentre placed = PlaceCentre(visible, candidate, sensor, options);
+  const PlacedCentre placed = PlaceCentre(visible, candidate, walls, sensor, options);
 
   Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
   for (const auto& p : visible.xy) spread += (p - visible.centroid) * (p - visible.centroid).transpose();
@@ -326,8 +565,8 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   // the guess of the depth behind the front adds its own uncertainty along the view.
   const double floor = options.min_sigma_m * options.min_sigma_m;
   Eigen::Matrix2d covariance = 0.5 * (spread + spread.transpose());
-  covariance += (std::pow(0.25 * placed.object_depth, 2) + std::pow(0.5 * placed.top_resolution, 2)) * placed.view *
-                placed.view.transpose();
+  covariance += (std::pow(0.25 * placed.object_depth, 2) + std::pow(0.5 * placed.top_resolution, 2)) *
+                placed.depth_direction * placed.depth_direction.transpose();
   covariance.diagonal() = covariance.diagonal().cwiseMax(floor);
   if (covariance.determinant() < floor * floor) covariance += floor * Eigen::Matrix2d::Identity();
   m.point_covariance = covariance;
@@ -342,10 +581,23 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   if (candidate.top_cut || candidate.bottom_cut) {
     m.point_covariance *= options.cut_box_sigma_scale * options.cut_box_sigma_scale;
   }
+  // A box that may be cut at a side does not tell where the object's middle lies along the face
+  // it shows: anywhere within half of what may lie beyond the border (the class's length, or the
+  // cuboid's depth up to max_guessed_depth_m) either way, the more so the nearer the border.
+  // Weighing the whole measurement less, as a box cut at the bottom, left objects that had been
+  // placed only from such views with gates wide enough to take in their neighbours, and the
+  // trajectory with fewer constraints (one realistic run's ATE 0.08 to 0.22 m). Not in the paper.
+  if (candidate.near_border > 0.0) {
+    const double beyond = candidate.footprint ? candidate.footprint->length_m
+                                              : std::min(candidate.depth_m, options.max_guessed_depth_m);
+    const Eigen::Vector2d along_face(-placed.depth_direction.y(), placed.depth_direction.x());
+    // Anywhere within half of it either way, evenly: a variance of (half)^2 / 3.
+    m.point_covariance += candidate.near_border * std::pow(0.5 * beyond, 2) / 3.0 * along_face * along_face.transpose();
+  }
   // What a box beside the object may hide moves the centre by up to half of it, either way: the
   // measurement weighs less in the optimisation, but is associated as any other (a wider gate
   // would take in the next chair along a table).
-  m.point_covariance += std::pow(0.5 * options.hidden_beside_sigma_scale * candidate.hidden_beside_m, 2) *
+  m.point_covariance += std::pow(0.5 * options.hidden_beside_sigma_scale * candidate.hidden_beside.total_m(), 2) *
                         Eigen::Matrix2d::Identity();
   return m;
 }

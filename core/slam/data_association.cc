@@ -63,8 +63,13 @@ double SquaredMahalanobis(const Object& object, const Pose2& robot,
                           const ObjectMeasurement& measurement) {
   const Eigen::Matrix2d r_inverse = robot.rotation().transpose();
   const Eigen::Vector2d predicted = r_inverse * (object.position - robot.translation());  // eq. (1)
-  const Eigen::Matrix2d s = r_inverse * object.covariance * r_inverse.transpose() +
-                            measurement.rigid_covariance;  // eq. (5)
+  // An object placed only from boxes that weigh little (cut at the image's top or bottom) has a
+  // wide covariance, which would let it take in every object of its class across the room: its
+  // uncertainty counts at most as much as the measurement's rigid-body one. Not in the paper.
+  Eigen::Matrix2d landmark = r_inverse * object.covariance * r_inverse.transpose();
+  const double widest = measurement.rigid_covariance.trace();
+  if (landmark.trace() > widest) landmark *= widest / landmark.trace();
+  const Eigen::Matrix2d s = landmark + measurement.rigid_covariance;  // eq. (5)
   const Eigen::Vector2d innovation = predicted - measurement.position;
   return innovation.dot(s.ldlt().solve(innovation));  // eq. (4)
 }

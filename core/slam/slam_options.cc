@@ -86,6 +86,7 @@ std::vector<Section> Describe(SlamOptions& o) {
         {"max_top_resolution_m", &o.objects.max_top_resolution_m, 0.01, 10.0},
         {"border_margin_deg", &o.objects.border_margin_deg, -1.0, 45.0},
         {"cut_box_sigma_scale", &o.objects.cut_box_sigma_scale, 1.0, 1000.0},
+        {"border_box_fraction", &o.objects.border_box_fraction, 0.0, 1.0},
         {"hidden_beside_sigma_scale", &o.objects.hidden_beside_sigma_scale, 0.0, 1000.0},
         {"min_box_deg", &o.objects.min_box_deg, 0.0, 90.0},
         {"max_distance_m", &o.objects.max_distance_m, 0.1, 100.0},

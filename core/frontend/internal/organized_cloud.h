@@ -74,14 +74,26 @@ struct ObjectCandidate {
   double width_m = 0.0;                // the box's width at the front
   double depth_m = 0.0;                // the cuboid's depth
   double border_px = 0.0;              // objects.border_margin_deg in this image's pixels
+  // How far off the box's sides may be drawn: the border margin plus objects.border_box_fraction
+  // of the box's width, px.
+  double slack_px = 0.0;
   // Not measured (cut by a side of the image, or too far) but still an object: its points are
   // kept out of the boxes of objects behind it.
   bool measurable = true;
   bool top_cut = false;                // the box reaches the image's top: the top is not seen
   bool bottom_cut = false;             // the box reaches the image's bottom
-  // How much of the object another detected box beside it, not behind it, may hide (metres at
-  // the front, both sides summed): see HiddenBeside.
-  double hidden_beside_m = 0.0;
+  // How near a side lies to the image's border: 1 within border_px (where the box is not
+  // measured), falling to 0 at slack_px; 1 where the object's surface runs on from a side to the
+  // border. Where above 0, the object may run on past that side (near_border_side: -1 the box's
+  // left, 1 its right).
+  double near_border = 0.0;
+  int near_border_side = 0;
+  // How much of the object other detected boxes beside it, not behind it, may hide at each side
+  // (metres at the front): see HiddenBeside.
+  struct HiddenSides {
+    double left_m = 0.0, right_m = 0.0;
+    double total_m() const { return left_m + right_m; }
+  } hidden_beside;
   // The typical footprint of the box's class, where objects.footprints gives one.
   std::optional<ClassFootprint> footprint;
   // Whether a pixel at `depth` lies in this candidate's box and cuboid.
@@ -93,20 +105,23 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
                                                    const std::vector<const Detection*>& others,
                                                    const ObjectMeasurementOptions& options);
 
-// How much of `candidate` the boxes of `others` beside it may hide, in metres at its front: a
-// box reaching past a side of the candidate's box (and overlapping it in height) whose object
-// is not clearly behind the candidate where the two boxes meet. A detector's box of a partly
+// How much of `candidate` the boxes of `others` beside it may hide at its left and its right,
+// in metres at its front: a box reaching past a side of the candidate's box, or starting within
+// slack_px beyond it (and overlapping it in height), whose object is not clearly behind the
+// candidate where the two boxes meet. A detector's box of a partly
 // hidden object covers what is visible, so a chair standing against a table cuts the table's
 // box at the chair: its middle, and so the table's centre, moves away from the chair. Where the
 // two touch, depth cannot tell which one hides the other, so both are taken as possibly hidden.
 // Not in the paper.
-double HiddenBeside(const Frame& frame, const ObjectCandidate& candidate,
-                    const std::vector<const ObjectCandidate*>& others);
+ObjectCandidate::HiddenSides HiddenBeside(const Frame& frame, const ObjectCandidate& candidate,
+                                          const std::vector<const ObjectCandidate*>& others);
 
 // Then the measurement: the points inside the cuboid not claimed by a nearer candidate
-// (`occluders`), projected to the floor; the point and rigid-body covariances.
+// (`occluders`), projected to the floor; the point and rigid-body covariances. `walls`, those
+// measured in the frame, bound how deep an object showing one face can be.
 std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectCandidate& candidate,
                                                const std::vector<const ObjectCandidate*>& occluders,
+                                               const std::vector<WallMeasurement>& walls,
                                                const SensorSetup& sensor,
                                                const ObjectMeasurementOptions& options);
 

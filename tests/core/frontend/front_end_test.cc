@@ -228,21 +228,25 @@ TEST(ObjectMeasurement, APanelSeenAtASlantIsPlacedNearItsCentre) {
   EXPECT_LT((out.objects[0].position - truth).norm(), 0.2) << out.objects[0].position.transpose();
 }
 
-// A 6 m x 4 m room holding one object of `class_name`, `size` (x, y, height) centred at (4, 2),
-// seen from (1, 2) looking east by a camera 0.6 m up, level with a bed's top: only the object's
-// west face shows.
+// A 6 m x 4 m room holding one object of `class_name`, `size` (x, y, height) centred at (4, 2)
+// unless `centre` says otherwise, turned `yaw`, seen from `pose` (by default (1, 2) looking east)
+// by a camera 0.6 m up, level with a bed's top: only the faces towards the camera show.
 struct LoneFace {
   World world;
   SensorSetup sensor;
   Rendered rendered;
   Pose2 pose{1.0, 2.0, 0.0};
-  LoneFace(const std::string& class_name, double x, double y, double height) {
+  Eigen::Vector2d centre{4.0, 2.0};
+  LoneFace(const std::string& class_name, double x, double y, double height, double yaw = 0.0,
+           const Eigen::Vector2d& at = {4.0, 2.0}, const Pose2& from = {1.0, 2.0, 0.0})
+      : pose(from), centre(at) {
     world = ParseWorld(R"({"format": "roomslam-world/1", "name": "face",
         "walls": [{"from": [0, 0], "to": [6, 0]}, {"from": [6, 0], "to": [6, 4]},
                   {"from": [6, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]}],
-        "objects": [{"class": ")" + class_name + R"(", "position": [4.0, 2.0], "size": [)" +
-                           std::to_string(x) + ", " + std::to_string(y) + ", " + std::to_string(height) +
-                           R"(]}], "path": [[1.0, 2.0], [1.5, 2.0]]})",
+        "objects": [{"class": ")" + class_name + R"(", "position": [)" + std::to_string(at.x()) + ", " +
+                           std::to_string(at.y()) + R"(], "size": [)" + std::to_string(x) + ", " +
+                           std::to_string(y) + ", " + std::to_string(height) + R"(], "yaw": )" +
+                           std::to_string(yaw) + R"(}], "path": [[1.0, 2.0], [1.5, 2.0]]})",
                        "face.json");
     sensor = Sensor();
     sensor.camera_in_base = LevelForwardCamera(0.1, 0.6);
@@ -253,9 +257,45 @@ struct LoneFace {
     const FrontEndOutput out =
         FrontEnd(options, sensor).Process(rendered.depth, rendered.color, {BoxOf(rendered, 0, box_class)});
     if (out.objects.size() != 1u) return -1.0;
-    return (out.objects[0].position - pose.inverse() * Eigen::Vector2d(4.0, 2.0)).norm();
+    return (out.objects[0].position - pose.inverse() * centre).norm();
   }
 };
+
+TEST(ObjectMeasurement, AFaceSeenAtASlantIsPlacedSquareBehindIt) {
+  // A 2 x 0.9 m sofa end-on, its end turned 30 degrees from square on, 2.5 m off: the sofa
+  // reaches its length back square to its end, not along the view (1.0 m x sin 30 = 0.5 m aside).
+  const double yaw = 30.0 * kDegree;
+  const Eigen::Vector2d centre(4.0, 2.0);
+  const Eigen::Vector2d end = centre - 1.0 * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+  const LoneFace sofa("sofa", 2.0, 0.9, 0.8, yaw, centre, Pose2(end.x() - 2.5, end.y(), 0.0));
+  const double error = sofa.Error(FrontEndOptions{}, "sofa");
+  EXPECT_GE(error, 0.0);
+  EXPECT_LT(error, 0.15);
+}
+
+TEST(ObjectMeasurement, TwoSidesSeenFromACornerPlaceTheCentreHalfwayBetweenTheirFarEnds) {
+  // A 1.4 x 0.4 m, 1.9 m high bookcase turned 30 degrees in mid-room: its long side and an end
+  // recede from the corner nearest the camera. Its centre is halfway between the two far
+  // corners, the ends of the box's sides; the far end of what is seen along the view is the
+  // long side's end, 0.35 m beyond the centre.
+  const LoneFace bookcase("book", 1.4, 0.4, 1.9, 30.0 * kDegree, {3.5, 2.5});
+  const double error = bookcase.Error(FrontEndOptions{}, "book");
+  EXPECT_GE(error, 0.0);
+  EXPECT_LT(error, 0.1);
+}
+
+TEST(ObjectMeasurement, AnObjectShowingOneFaceReachesNoFurtherBackThanTheWallBehindIt) {
+  // A 1.2 m wide, 0.35 m deep bookcase against the east wall, seen square on: a lone face is
+  // taken as deep as it is wide (0.8 m at most), which would put the centre 0.22 m into the
+  // wall; the wall seen beside it bounds it. Standing free, 1 m from the wall, it is placed as
+  // deep as the guess.
+  const LoneFace against("book", 0.35, 1.2, 1.9, 0.0, {6.0 - 0.175, 2.0}, Pose2(3.0, 2.0, 0.0));
+  const double at_wall = against.Error(FrontEndOptions{}, "book");
+  EXPECT_GE(at_wall, 0.0);
+  EXPECT_LT(at_wall, 0.08);
+  const LoneFace free("book", 0.35, 1.2, 1.9, 0.0, {5.0 - 0.175, 2.0}, Pose2(2.0, 2.0, 0.0));
+  EXPECT_GT(free.Error(FrontEndOptions{}, "book"), 0.15);
+}
 
 TEST(ObjectMeasurement, ALoneFaceOfALongObjectIsPlacedByItsClassFootprint) {
   FrontEndOptions none;
@@ -275,6 +315,63 @@ TEST(ObjectMeasurement, ALoneFaceOfALongObjectIsPlacedByItsClassFootprint) {
   EXPECT_GE(as_chair, 0.0);
   EXPECT_LT(as_chair, 0.15);
   EXPECT_NEAR(chair.Error(FrontEndOptions{}, "sofa"), as_chair, 1e-9);
+}
+
+TEST(ObjectMeasurement, ABoxThatMayBeCutAtASideLeavesItsObjectsMiddleUnsureTheNearerTheBorder) {
+  // A 2 m bed end-on, the robot turned so that the box's left side lies a few pixels from the
+  // image's border: within the border margin plus border_box_fraction of the box's width, where
+  // a detector's box of a bed running out of view may end.
+  const double yaw = -7.0 * kDegree;
+  const LoneFace bed("bed", 2.0, 1.4, 0.6, 0.0, {4.0, 2.0}, Pose2(1.0, 2.0, yaw));
+  const Detection box = BoxOf(bed.rendered, 0, "bed");
+  frontend_internal::Frame frame;
+  frontend_internal::CloudBuilder(bed.sensor, CloudOptions{}).Build(bed.rendered.depth, &frame);
+  const ObjectMeasurementOptions defaults;
+  const auto candidate = frontend_internal::CollectObjectPoints(frame, box, bed.sensor.camera, {}, {}, defaults);
+  ASSERT_TRUE(candidate);
+  ASSERT_GT(box.x_min, candidate->border_px);
+  EXPECT_GT(candidate->near_border, 0.2);
+  EXPECT_LT(candidate->near_border, 1.0);
+  Detection inward = box;  // the same box 10 px further in
+  inward.x_min += 10.0;
+  const auto further = frontend_internal::CollectObjectPoints(frame, inward, bed.sensor.camera, {}, {}, defaults);
+  ASSERT_TRUE(further);
+  EXPECT_LT(further->near_border, candidate->near_border);
+  // Turned further, the bed runs out of view; a box drawn well short of the border, beyond the
+  // slack, is taken as cut all the same: the bed's surface runs on from its side to the border.
+  const LoneFace cut("bed", 2.0, 1.4, 0.6, 0.0, {4.0, 2.0}, Pose2(1.0, 2.0, -15.0 * kDegree));
+  Detection short_box = BoxOf(cut.rendered, 0, "bed");
+  ASSERT_LE(short_box.x_min, 0.0);
+  short_box.x_min = candidate->border_px + 0.2 * (short_box.x_max - short_box.x_min);
+  frontend_internal::Frame cut_frame;
+  frontend_internal::CloudBuilder(cut.sensor, CloudOptions{}).Build(cut.rendered.depth, &cut_frame);
+  const auto running =
+      frontend_internal::CollectObjectPoints(cut_frame, short_box, cut.sensor.camera, {}, {}, defaults);
+  ASSERT_TRUE(running);
+  EXPECT_GT(short_box.x_min, running->slack_px);
+  EXPECT_EQ(running->near_border, 1.0);
+
+  const auto measure = [&](const FrontEndOptions& options) {
+    const FrontEndOutput out = FrontEnd(options, bed.sensor).Process(bed.rendered.depth, bed.rendered.color, {box});
+    EXPECT_EQ(out.objects.size(), 1u);
+    return out.objects.empty() ? ObjectMeasurement{} : out.objects[0];
+  };
+  FrontEndOptions whole;
+  whole.objects.border_box_fraction = 0.0;
+  const ObjectMeasurement unsure = measure(FrontEndOptions{}), sure = measure(whole);
+  // Along its face (square to the world's x axis, turned by the robot's yaw in its frame), the
+  // bed's middle may lie anywhere within half its length (1 m) either way: a variance of 1/3 m^2,
+  // by as much as the side is near.
+  const Eigen::Vector2d along_face(std::sin(yaw), std::cos(yaw));
+  const double added = along_face.dot((unsure.point_covariance - sure.point_covariance) * along_face);
+  EXPECT_NEAR(added, candidate->near_border / 3.0, 0.02);
+  // A face that may run on past the border does not tell which side of the bed it is: the bed
+  // reaches back the mean of its footprint's sides (1.7 m), not its length (2.0 m), and its
+  // middle lies half that from the face's end away from the border, not halfway along the 1.4 m
+  // face: 0.15 m nearer and 0.15 m further left than where a whole end would put it.
+  const Eigen::Vector2d shift = Pose2(0.0, 0.0, yaw).rotation() * (unsure.position - sure.position);
+  EXPECT_NEAR(shift.x(), -0.15, 0.04);
+  EXPECT_NEAR(shift.y(), 0.15, 0.04);
 }
 
 TEST(ClassFootprints, AreReadInAnySpellingAndRejectedWithTheItemNamed) {
@@ -368,10 +465,10 @@ TEST(ObjectMeasurement, AnObjectWhoseBoxMeetsAnotherNotBehindItIsPlacedLessSurel
   ASSERT_LT(c.chair.x_min, c.table.x_min - 20);
   ASSERT_GE(c.chair.x_max, c.table.x_min - 2);
   ASSERT_TRUE(c.table_points && c.chair_points);
-  const double hidden = frontend_internal::HiddenBeside(c.frame, *c.table_points, {&*c.chair_points});
+  const double hidden = frontend_internal::HiddenBeside(c.frame, *c.table_points, {&*c.chair_points}).total_m();
   EXPECT_GT(hidden, 0.2);  // up to the chair's width at the table's depth
   EXPECT_LT(hidden, 0.8);
-  EXPECT_GT(frontend_internal::HiddenBeside(c.frame, *c.chair_points, {&*c.table_points}), 0.2);
+  EXPECT_GT(frontend_internal::HiddenBeside(c.frame, *c.chair_points, {&*c.table_points}).total_m(), 0.2);
   // The front end weighs the table's measurement less: its point variance grows by the square of
   // half of that (hidden_beside_sigma_scale 1), against the same measurement with the scale 0.
   FrontEndOptions unweighted;
@@ -389,11 +486,24 @@ TEST(ObjectMeasurement, AnObjectWhoseBoxMeetsAnotherNotBehindItIsPlacedLessSurel
   // Association keeps its gate: the rigid-body covariance does not grow.
   EXPECT_NEAR(weighted.rigid_covariance(0, 0), plain.rigid_covariance(0, 0), 1e-9);
 
+  // A detector draws box sides a few pixels off, up to a fraction of the box (border_box_fraction):
+  // a chair's box ending a little short of the table's still meets it; one ending well short
+  // does not.
+  const auto hidden_by_chair_ending = [&](double gap_px) {
+    Detection chair = c.chair;
+    chair.x_max = c.table.x_min - gap_px;
+    const auto chair_points = frontend_internal::CollectObjectPoints(c.frame, chair, sensor.camera, {}, {&c.table},
+                                                                     ObjectMeasurementOptions{});
+    return chair_points ? frontend_internal::HiddenBeside(c.frame, *c.table_points, {&*chair_points}).total_m() : -1.0;
+  };
+  EXPECT_GT(hidden_by_chair_ending(0.5 * c.table_points->slack_px), 0.2);
+  EXPECT_EQ(hidden_by_chair_ending(c.table_points->slack_px + 3.0), 0.0);
+
   // A chair a metre nearer is not hidden by the table behind it.
   const Rendered nearer = Render(TableAndChair(3.0), sensor, pose);
   TwoCandidates n = Candidates(nearer, sensor);
   ASSERT_TRUE(n.table_points && n.chair_points);
-  EXPECT_EQ(frontend_internal::HiddenBeside(n.frame, *n.chair_points, {&*n.table_points}), 0.0);
+  EXPECT_EQ(frontend_internal::HiddenBeside(n.frame, *n.chair_points, {&*n.table_points}).total_m(), 0.0);
 }
 
 }  // namespace

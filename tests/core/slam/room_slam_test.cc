@@ -185,10 +185,13 @@ TEST_F(RoomSlamTest, TheInspectorGivesEachLandmarksObserversAndMarginal) {
   EXPECT_GT(from_graph, 0);
   EXPECT_GT(from_prior, 0);
   EXPECT_GT(below_prior, 0);
-  // Most objects are placed to within decimetres; one measured from few graph poses can have
-  // metres (here a dining table measured from 3: 2.9 m along its worse axis).
+  // Most objects are placed to within a few decimetres; one measured from few graph poses can
+  // have metres (here a dining table measured from 3: 2.9 m along its worse axis). At 160x120
+  // many boxes end near the image's border, where a box may be cut and the object's middle along
+  // the face it shows is unsure (objects.border_box_fraction): 0.43 m for the middle one, under
+  // 0.3 m before that was modelled.
   std::sort(largest_sd.begin(), largest_sd.end());
-  EXPECT_LT(largest_sd[largest_sd.size() / 2], 0.3);
+  EXPECT_LT(largest_sd[largest_sd.size() / 2], 0.5);
   int walls = 0;
   for (const int w : map.rooms[current].walls) {
     if (!map.walls[w].real) continue;
