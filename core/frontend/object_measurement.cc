@@ -79,6 +79,15 @@ ObjectCandidate::HiddenSides HiddenBeside(const Frame& frame, const ObjectCandid
   return hidden;
 }
 
+// Whether a point lies within `exclusion_m` of one of `walls` (normal, rho).
+bool OnWall(const Eigen::Vector2d& xy, const std::vector<std::pair<Eigen::Vector2d, double>>& walls,
+            double exclusion_m) {
+  for (const auto& [normal, rho] : walls) {
+    if (std::fabs(normal.dot(xy) - rho) < exclusion_m) return true;
+  }
+  return false;
+}
+
 // Whether the surface at a side of the box (`side` -1: its left) runs on, unbroken and off the
 // floor and the walls seen in the frame (`walls`: normal, rho), from just inside the side to the
 // image's border in at least half the rows between v0 and v1 that show it: the object leaves the
@@ -88,12 +97,7 @@ bool RunsOutOfView(const Frame& frame, const Detection& box, int v0, int v1, int
                    const std::vector<std::pair<Eigen::Vector2d, double>>& walls, double wall_exclusion_m) {
   const auto on_object = [&](std::size_t i) {
     const Eigen::Vector3f p = frame.Point(i);
-    if (p.z() < 0.05f) return false;  // the floor
-    const Eigen::Vector2d xy(p.x(), p.y());
-    for (const auto& [normal, rho] : walls) {
-      if (std::fabs(normal.dot(xy) - rho) < wall_exclusion_m) return false;
-    }
-    return true;
+    return p.z() >= 0.05f && !OnWall(Eigen::Vector2d(p.x(), p.y()), walls, wall_exclusion_m);
   };
   constexpr int kLongestGap = 2;  // readings missing in a row
   const int width = frame.width;
@@ -181,12 +185,8 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
       if (!frame.Valid(i)) continue;
       const Eigen::Vector3f p = frame.Point(i);
       if (p.z() < 0.03f) continue;  // the floor is not the object
-      bool on_wall = false;         // nor is the wall behind it (not in the paper)
-      const Eigen::Vector2d xy(p.x(), p.y());
-      for (const auto& [normal, rho] : wall_lines) {
-        on_wall = on_wall || std::fabs(normal.dot(xy) - rho) < options.wall_exclusion_m;
-      }
-      if (on_wall) continue;
+      // Nor is the wall behind it (not in the paper).
+      if (OnWall(Eigen::Vector2d(p.x(), p.y()), wall_lines, options.wall_exclusion_m)) continue;
       c.pixels.push_back(i);
       c.depths.push_back(frame.Depth(i));
       bool shared = false;
@@ -458,9 +458,12 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
   const CameraIntrinsics& camera = sensor.camera;
   const double u_mid = 0.5 * (candidate.box.x_min + candidate.box.x_max);
   const double v_mid = 0.5 * (candidate.box.y_min + candidate.box.y_max);
-  const Eigen::Vector3d ray = sensor.camera_in_base.linear() *
-                              Eigen::Vector3d((u_mid - camera.cx) / camera.fx, (v_mid - camera.cy) / camera.fy, 1.0);
-  Eigen::Vector2d bearing = ray.head<2>();
+  // The bearing, in the base frame, of the pixel column `u` at the box's middle row.
+  const auto bearing_of = [&](double u) -> Eigen::Vector2d {
+    const Eigen::Vector3d pixel_ray((u - camera.cx) / camera.fx, (v_mid - camera.cy) / camera.fy, 1.0);
+    return (sensor.camera_in_base.linear() * pixel_ray).head<2>();
+  };
+  Eigen::Vector2d bearing = bearing_of(u_mid);
   const bool bearing_usable = bearing.norm() > 1e-6 && bearing.normalized().dot(view) > 0.5;
   if (bearing_usable) bearing.normalize();
   // The point `along` the view on the box's middle bearing (or, without one, beside the points' median).
@@ -477,10 +480,6 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
   // The box's sides are the bearings of the object's outline: where they meet the faces the
   // profile shows are the ends of what is seen (the points stop short of them, the box's
   // margins being trimmed).
-  const auto bearing_of = [&](double u) -> Eigen::Vector2d {
-    const Eigen::Vector3d pixel_ray((u - camera.cx) / camera.fx, (v_mid - camera.cy) / camera.fy, 1.0);
-    return (sensor.camera_in_base.linear() * pixel_ray).head<2>();
-  };
   const std::vector<Eigen::Vector2d> strips = ProfileAcross(visible.xy, across);
   if (strips.size() < 2) {  // too few readings across to tell a face's line
     placed.object_depth = LoneFaceDepth(candidate.width_m, candidate, options);
