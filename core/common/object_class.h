@@ -19,6 +19,7 @@ bool IsKnownObjectClass(std::string_view name);
 struct ClassFootprint {
   double length_m = 0.0;
   double width_m = 0.0;
+  double MeanSide() const { return 0.5 * (length_m + width_m); }
 };
 
 // Footprints by class key (ObjectClassKey) from comma-separated "name:LENGTHxWIDTH" items, for

@@ -128,31 +128,47 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
                       nearer.line.SignedDistance(w.from) > 0.3 || nearer.line.SignedDistance(w.to) > 0.3;
     }
   }
-  std::vector<frontend_internal::ObjectCandidate> candidates;
-  for (const Detection& d : detections) {
-    const std::string key = ObjectClassKey(d.class_name);
-    if (s.ignored.count(key)) continue;  // it occludes, though (others below)
+  auto others_than = [&](const Detection& d) {
     std::vector<const Detection*> others;
     for (const Detection& o : detections) {
       if (&o != &d && o.score >= s.options.objects.min_score) others.push_back(&o);
     }
-    if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, others,
+    return others;
+  };
+  // Boxes of classes never mapped (people, who move) are no objects, but their points are
+  // theirs: kept out of every other box. Not in the paper.
+  std::vector<frontend_internal::ObjectCandidate> movers;
+  for (const Detection& d : detections) {
+    if (!s.ignored.count(ObjectClassKey(d.class_name))) continue;
+    if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, others_than(d),
                                                         s.options.objects)) {
+      movers.push_back(std::move(*c));
+    }
+  }
+  std::vector<const frontend_internal::ObjectCandidate*> mover_points;
+  for (const auto& m : movers) mover_points.push_back(&m);
+  std::vector<frontend_internal::ObjectCandidate> candidates;
+  for (const Detection& d : detections) {
+    const std::string key = ObjectClassKey(d.class_name);
+    if (s.ignored.count(key)) continue;
+    if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, others_than(d),
+                                                        s.options.objects, mover_points)) {
       if (const auto f = s.footprints.find(key); f != s.footprints.end()) {
         c->footprint = f->second;
       }
       candidates.push_back(std::move(*c));
     }
   }
-  // A box lying within another box, whose front could only be read where the other box overlaps
-  // it, shows the other object's front if both fronts agree: a chair behind a table whose box
-  // covers it would be placed at the table's front edge. Its front is not known: not measured.
-  // Not in the paper.
+  // A box whose front could only be read where another box overlaps it shows the other object's
+  // front if both fronts agree, however little the boxes overlap: a chair behind a table whose
+  // box covers it would be placed at the table's front edge, and so would a chair beside the
+  // table's far end beyond the sensor's range, whose box reads only the table's corner. Its
+  // front is not known: not measured. Not in the paper.
   for (auto& candidate : candidates) {
     if (candidate.front_from_own) continue;
     for (const auto& other : candidates) {
       if (&other != &candidate && other.front_from_own && std::fabs(other.front - candidate.front) < 0.15 &&
-          Overlap(candidate.box, other.box) > 0.5) {
+          Overlap(candidate.box, other.box) > 0.0) {
         candidate.measurable = false;
       }
     }

@@ -132,7 +132,8 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
                                                    const CameraIntrinsics& camera,
                                                    const std::vector<WallMeasurement>& walls,
                                                    const std::vector<const Detection*>& others,
-                                                   const ObjectMeasurementOptions& options) {
+                                                   const ObjectMeasurementOptions& options,
+                                                   const std::vector<const ObjectCandidate*>& movers) {
   if (box.score < options.min_score) return std::nullopt;
   const int width = frame.width, height = frame.height;
   const double min_box = camera.PixelsForAngle(options.min_box_deg * kDegree);
@@ -187,6 +188,10 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
       if (p.z() < 0.03f) continue;  // the floor is not the object
       // Nor is the wall behind it (not in the paper).
       if (OnWall(Eigen::Vector2d(p.x(), p.y()), wall_lines, options.wall_exclusion_m)) continue;
+      if (std::any_of(movers.begin(), movers.end(),
+                      [&](const ObjectCandidate* m) { return m->Claims(i, width, frame.Depth(i)); })) {
+        continue;
+      }
       c.pixels.push_back(i);
       c.depths.push_back(frame.Depth(i));
       bool shared = false;
@@ -285,13 +290,15 @@ double LoneFaceDepth(double face, const ObjectCandidate& candidate, const Object
   constexpr double kNarrowest = 0.7;  // of the short side: a whole side, however the box jitters
   if (candidate.footprint) {
     const ClassFootprint& f = *candidate.footprint;
-    // A face that may run on past the image's border or behind a box beside it says neither
-    // which side it is nor, by its width, that it is no whole side: the object reaches back the
-    // mean of its sides, which is off by at most a quarter of their difference.
+    // A face that may run on past the image's border or behind a box beside it is at least as
+    // wide as seen: wider than the mean of the sides, it is a long side (the object reaches its
+    // width back); else it says neither which side it is nor, by its width, that it is no whole
+    // side: the object reaches back the mean of its sides, off by at most a quarter of their
+    // difference.
     if (candidate.near_border > 0.0 || candidate.hidden_beside.total_m() > 0.0) {
-      return 0.5 * (f.length_m + f.width_m);
+      return face > f.MeanSide() ? f.width_m : f.MeanSide();
     }
-    if (face >= kNarrowest * f.width_m) return face < 0.5 * (f.length_m + f.width_m) ? f.length_m : f.width_m;
+    if (face >= kNarrowest * f.width_m) return face < f.MeanSide() ? f.length_m : f.width_m;
   }
   return std::clamp(face, options.min_cuboid_depth_m, options.max_guessed_depth_m);
 }
@@ -517,13 +524,15 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
     middle = 0.5 * (*right_end + *left_end);
     width = (*right_end - *left_end).norm();
     // A class with a footprint whose face may run on past one side only (the image's border, a
-    // box beside it): its middle lies half the footprint's mean side from the end that is seen,
-    // where the face seen is shorter than that side.
+    // box beside it): its middle lies half the face's length from the end that is seen, where
+    // the face seen is shorter than that (a long side if wider than the footprint's mean side,
+    // as LoneFaceDepth takes it; else that mean).
     const bool left_open = candidate.near_border_side < 0 || candidate.hidden_beside.left_m > 0.0;
     const bool right_open = candidate.near_border_side > 0 || candidate.hidden_beside.right_m > 0.0;
     if (candidate.footprint && left_open != right_open) {
       const Eigen::Vector2d seen = left_open ? *right_end : *left_end, open = left_open ? *left_end : *right_end;
-      const double half = 0.25 * (candidate.footprint->length_m + candidate.footprint->width_m);
+      const ClassFootprint& f = *candidate.footprint;
+      const double half = 0.5 * (width > f.MeanSide() ? f.length_m : f.MeanSide());
       if (half > 0.5 * width) middle = seen + half * (open - seen).normalized();
     }
   }

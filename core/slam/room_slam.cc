@@ -91,6 +91,7 @@ void RoomSlam::Impl::ApplyFinished(bool wait) {
 
 // Optimises the current room's graph; returns the back-end time spent in this thread.
 double RoomSlam::Impl::OptimiseRoom(bool force_synchronous) {
+  MergeCoincidentObjects();
   const GraphSelection selection = RoomSelection(current_room);
   if (selection.keyframes.empty()) return 0.0;
   const auto start = Clock::now();

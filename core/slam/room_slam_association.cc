@@ -238,4 +238,25 @@ void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeas
   }
 }
 
+void RoomSlam::Impl::MergeCoincidentObjects() {
+  const double apart = options.association.cross_class_m;
+  if (apart <= 0.0 || current_room < 0) return;
+  bool merged = true;
+  while (merged) {
+    merged = false;
+    const std::vector<int> ids = map.rooms[current_room].objects;
+    for (std::size_t i = 0; i < ids.size() && !merged; ++i) {
+      for (std::size_t j = i + 1; j < ids.size() && !merged; ++j) {
+        const Object& a = map.objects[ids[i]];
+        const Object& b = map.objects[ids[j]];
+        if ((a.position - b.position).norm() >= apart) continue;
+        // Ties keep the older object.
+        const bool keep_a = a.observations >= b.observations;
+        map.MergeObject(keep_a ? b.id : a.id, keep_a ? a.id : b.id);
+        merged = true;
+      }
+    }
+  }
+}
+
 }  // namespace roomslam

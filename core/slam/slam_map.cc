@@ -1,5 +1,6 @@
 #include "core/slam/slam_map.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -281,12 +282,12 @@ std::optional<double> SlamMap::DominantDirection() const {
   return mean.Mean();
 }
 
-void Object::VoteClass(const std::string& name) {
+void Object::VoteClass(const std::string& name, int times) {
   const std::string key = ObjectClassKey(name);
   auto it = std::find_if(class_votes.begin(), class_votes.end(),
                          [&](const auto& vote) { return ObjectClassKey(vote.first) == key; });
   if (it == class_votes.end()) it = class_votes.insert(class_votes.end(), {name, 0});
-  ++it->second;
+  it->second += times;
   // A tie keeps the class it has.
   int current = 0;
   for (const auto& [vote, count] : class_votes) {
@@ -310,6 +311,50 @@ Eigen::Matrix2d Object::Spread() const {
   if (measured_count < 3) return Eigen::Matrix2d::Zero();
   const Eigen::Matrix2d s = measured_scatter / (measured_count - 1);
   return 0.5 * (s + s.transpose());
+}
+
+void Object::Absorb(const Object& other) {
+  const Eigen::Matrix2d total = information + other.information;
+  if (total.determinant() > 1e-12) {
+    position = total.ldlt().solve(information * position + other.information * other.position);
+    covariance = total.inverse();
+  }
+  information = total;
+  const Eigen::Matrix2d prior_total = prior_information + other.prior_information;
+  if (prior_total.determinant() > 1e-12) {
+    prior = prior_total.ldlt().solve(prior_information * prior + other.prior_information * other.prior);
+  }
+  prior_information = prior_total;
+  for (const auto& [name, count] : other.class_votes) VoteClass(name, count);
+  // The two sets of measurements' mean and scatter, pooled (Chan et al.'s parallel update).
+  const int count = measured_count + other.measured_count;
+  if (count > 0) {
+    const Eigen::Vector2d apart = other.measured_mean - measured_mean;
+    measured_scatter += other.measured_scatter +
+                        (static_cast<double>(measured_count) * other.measured_count / count) * apart * apart.transpose();
+    measured_mean += apart * (static_cast<double>(other.measured_count) / count);
+    measured_count = count;
+  }
+  for (int b = 0; b < kViewBins; ++b) view_bins[b] += other.view_bins[b];
+  // Observers may repeat (two boxes in one graph pose); observations counts the graph poses.
+  observers.insert(observers.end(), other.observers.begin(), other.observers.end());
+  std::sort(observers.begin(), observers.end());
+  std::vector<int> poses = observers;
+  observations = static_cast<int>(std::unique(poses.begin(), poses.end()) - poses.begin());
+}
+
+void SlamMap::MergeObject(int from, int into) {
+  Object& source = objects[from];
+  objects[into].Absorb(source);
+  for (const int k : source.observers) {
+    for (ObjectObservation& o : keyframes[k].objects) {
+      if (o.object == from) o.object = into;
+    }
+  }
+  if (source.room >= 0) std::erase(rooms[source.room].objects, from);
+  source.room = -1;
+  source.observations = 0;
+  source.observers.clear();
 }
 
 int Object::SimilarViews(int bin) const {

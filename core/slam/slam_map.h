@@ -77,7 +77,7 @@ struct Object {
   std::vector<int> observers;
   // How often each class was measured (first spelling seen, count); class_name is the majority.
   std::vector<std::pair<std::string, int>> class_votes;
-  void VoteClass(const std::string& name);
+  void VoteClass(const std::string& name, int times = 1);
   // The spread of its measurements in the world frame (at the poses of their time): what the
   // measurement model does not know, a view's bias that changes with the view.
   Eigen::Vector2d measured_mean = Eigen::Vector2d::Zero();
@@ -92,6 +92,9 @@ struct Object {
   std::array<int, kViewBins> view_bins{};
   // How many of its measurements looked from about the direction of bin b (it and its neighbours).
   int SimilarViews(int bin) const;
+  // Takes in another object found to be the same one: its information, prior, class votes,
+  // measurement spread, views and observers (SlamMap::MergeObject re-points the observations).
+  void Absorb(const Object& other);
 };
 
 struct Room {
@@ -191,6 +194,10 @@ class SlamMap {
   bool Confirmed(const Object& object) const {
     return object.room >= 0 && object.observations >= min_object_observations;
   }
+
+  // Object `from` is object `into`: its observations become `into`'s, and it leaves the map
+  // (no room, no observations). Not in the paper.
+  void MergeObject(int from, int into);
 
   // The building's dominant wall direction modulo 90 degrees, in (-pi/4, pi/4]: the
   // seen-length-weighted circular mean of 4 theta over the real walls. nullopt before any wall

@@ -30,15 +30,19 @@ struct Bounds {
 // otherwise: ATE 0.035 m, 14 % of the odometry's; every entered room at least 97 % covered.
 constexpr Bounds kDefaultTargets{0.10, 0.25, 0.10, 0.25, 0.25, 0.8, 0};
 // The worlds made to break rectangular rooms (home, open_plan, corridor40) at the default
-// profile: what the method holds there today, a guard (measured worst: open_plan, ATE 0.095 m
-// and 28 % of the odometry's, one chair mapped twice, 2 of 11 objects unmatched).
-constexpr Bounds kNewWorldsGuard{0.12, 0.35, 0.10, 0.25, 0.25, 0.8, 1};
+// profile: what the method holds there today, a guard (measured worst: open_plan seed 2, ATE
+// 0.099 m and 30 % of the odometry's; home seed 2, 1 of 10 objects unmatched; no object twice:
+// one chair twice on two open_plan seeds before a box reading only another box's object was
+// left unmeasured, however little the two overlap).
+constexpr Bounds kNewWorldsGuard{0.12, 0.35, 0.10, 0.25, 0.25, 0.8, 0};
 // What the method holds on the realistic profile today, with some room (measured worst over
-// the ten worlds and three seeds: ATE 0.22 m, 62 % of the odometry's, median object error
-// 0.38 m, 2 of 7 objects unmatched, one chair mapped twice, two rooms overlapping by 17 % (a
-// corridor's room reaching across the corridor it opens into), every entered room at least 87 %
-// covered; 74 % before a low face seen over was no wall): a guard, not the target.
-constexpr Bounds kRealisticGuard{0.25, 0.75, 0.30, 0.40, 0.45, 0.8, 1};
+// the ten worlds and three seeds: ATE 0.21 m, 62 % of the odometry's, median object error
+// 0.35 m, 2 of 7 objects unmatched, no object twice (one chair on open_plan seed 1 before a
+// box reading only another box's object was left unmeasured), two rooms overlapping by 4.4 %
+// (17 % at one time: a corridor's room reaching across the corridor it opens into), every
+// entered room at least 87 % covered; 74 % before a low face seen over was no wall): a guard,
+// not the target.
+constexpr Bounds kRealisticGuard{0.25, 0.75, 0.30, 0.40, 0.45, 0.8, 0};
 
 // The first seven bundled worlds: the default profile is held to kDefaultTargets on them.
 inline const std::vector<std::string>& FirstBundledWorlds() {

@@ -99,11 +99,15 @@ struct ObjectCandidate {
   // Whether a pixel at `depth` lies in this candidate's box and cuboid.
   bool Claims(std::size_t pixel, int width, float depth) const;
 };
+// `movers`: candidates of classes never mapped (people): the points they claim are theirs, not
+// the box's, wherever the box lies (a person in front of a bookcase beyond the sensor's range
+// would otherwise be the bookcase).
 std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Detection& box,
                                                    const CameraIntrinsics& camera,
                                                    const std::vector<WallMeasurement>& walls,
                                                    const std::vector<const Detection*>& others,
-                                                   const ObjectMeasurementOptions& options);
+                                                   const ObjectMeasurementOptions& options,
+                                                   const std::vector<const ObjectCandidate*>& movers = {});
 
 // How much of `candidate` the boxes of `others` beside it may hide at its left and its right,
 // in metres at its front: a box reaching past a side of the candidate's box, or starting within

@@ -374,6 +374,58 @@ TEST(ObjectMeasurement, ABoxThatMayBeCutAtASideLeavesItsObjectsMiddleUnsureTheNe
   EXPECT_NEAR(shift.y(), 0.15, 0.04);
 }
 
+TEST(ObjectMeasurement, AFaceThatMayRunOnButIsWiderThanTheMeanSideIsALongSide) {
+  // A 2 m sofa's front seen square on, the robot turned so that the box's left side lies within
+  // the slack of the border: the face may run on, but what is seen of it (the whole 2 m) is more
+  // than the mean of the footprint's sides (1.45 m), so it is a long side and the sofa is its
+  // width (0.9 m) deep, not that mean (0.3 m further back).
+  const LoneFace sofa("sofa", 0.9, 2.0, 0.8, 0.0, {4.0, 2.0}, Pose2(1.0, 2.0, -8.0 * kDegree));
+  frontend_internal::Frame frame;
+  frontend_internal::CloudBuilder(sofa.sensor, CloudOptions{}).Build(sofa.rendered.depth, &frame);
+  const Detection box = BoxOf(sofa.rendered, 0, "sofa");
+  const auto candidate = frontend_internal::CollectObjectPoints(frame, box, sofa.sensor.camera, {}, {}, {});
+  ASSERT_TRUE(candidate);
+  ASSERT_TRUE(candidate->measurable);
+  ASSERT_GT(candidate->near_border, 0.0);
+  const double error = sofa.Error(FrontEndOptions{}, "sofa");
+  EXPECT_GE(error, 0.0);
+  EXPECT_LT(error, 0.15);
+}
+
+// A person before a bookcase beyond the sensor's range, the person's box drawn a little narrower
+// than the person: the bookcase's box (the whole bookcase, as a detector may draw it) shows only
+// the person, whose points are the person's, so the bookcase is not measured (it was, at the
+// person's place, where it made a map object).
+TEST(ObjectMeasurement, APersonsPointsAreNoneOfTheObjectBehindThePerson) {
+  const auto scene = [](bool with_person) {
+    const std::string person = R"({"class": "person", "position": [3.5, 2.0], "size": [0.3, 0.6, 1.7]}, )";
+    return ParseWorld(R"({"format": "roomslam-world/1", "name": "people",
+        "walls": [{"from": [0, 0], "to": [9, 0]}, {"from": [9, 0], "to": [9, 4]},
+                  {"from": [9, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]}],
+        "objects": [)" + (with_person ? person : std::string()) +
+                          R"({"class": "book", "position": [6.8, 2.0], "size": [0.35, 1.0, 1.9]}],
+        "path": [[1.0, 2.0], [1.5, 2.0]]})",
+                      "people.json");
+  };
+  SensorSetup sensor = Sensor();
+  sensor.camera_in_base = LevelForwardCamera(0.1, 0.6);
+  const Pose2 pose(1.0, 2.0, 0.0);
+  Rendered r = Render(scene(true), sensor, pose);
+  for (std::size_t i = 0; i < r.depth.pixels.size(); ++i) {
+    if (r.truth.depth[i] > 4.5f) r.depth.pixels[i] = 0;  // beyond the sensor's range
+  }
+  Detection person = BoxOf(r, 0, "person");
+  const Detection bookcase = BoxOf(Render(scene(false), sensor, pose), 0, "book");
+  ASSERT_GT(bookcase.x_min, person.x_min);
+  ASSERT_LT(bookcase.x_max, person.x_max);
+  const double narrower = 0.1 * (person.x_max - person.x_min);
+  person.x_min += narrower;
+  person.x_max -= narrower;
+  EXPECT_TRUE(FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, {person, bookcase}).objects.empty());
+  // Without the person's box, the points are the bookcase's as far as the front end can tell.
+  EXPECT_EQ(FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, {bookcase}).objects.size(), 1u);
+}
+
 TEST(ClassFootprints, AreReadInAnySpellingAndRejectedWithTheItemNamed) {
   const auto f = ParseClassFootprints("bed:2.0x1.4, Dining_Table: 0.9 x 1.6,couch:2x0.9");
   ASSERT_EQ(f.size(), 3u);

@@ -261,6 +261,66 @@ TEST(ObjectClassVotes, TheMajorityOfTheMeasurementsNamesTheObject) {
   EXPECT_EQ(o.class_name, "chair");
 }
 
+// Two objects found to be one: the object kept takes the other's measurements (information,
+// votes, spread, views, observers) and the graph poses' observations of it; the other leaves.
+TEST(ObjectMerge, TheObjectKeptTakesTheOthersMeasurementsAndObservations) {
+  Fixture f;
+  const int bench = AddObject(&f, "bench", {1.0, 0.0});
+  const int chair = AddObject(&f, "chair", {1.2, 0.0});
+  Object& b = f.map.objects[bench];
+  Object& c = f.map.objects[chair];
+  b.VoteClass("bench");  // three votes for bench, two for chair
+  b.VoteClass("bench");
+  c.VoteClass("chair");
+  b.information = 100.0 * Eigen::Matrix2d::Identity();
+  c.information = 100.0 * Eigen::Matrix2d::Identity();
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(0.9, 0), Eigen::Vector2d(1.1, 0)}) b.AddMeasured(p);
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(1.2, 0.1), Eigen::Vector2d(1.2, -0.1)}) c.AddMeasured(p);
+  b.view_bins[3] = 2;
+  c.view_bins[3] = 1;
+  c.view_bins[9] = 1;
+  for (int k = 0; k < 3; ++k) {
+    Keyframe kf;
+    kf.id = k;
+    kf.room = f.room;
+    f.map.keyframes.push_back(kf);
+  }
+  auto observe = [&](int k, int id) {
+    f.map.keyframes[k].objects.push_back({id, {1.0, 0.0}, Eigen::Matrix2d::Identity(), 3});
+    Object& o = f.map.objects[id];
+    if (o.observers.empty() || o.observers.back() != k) ++o.observations;
+    o.observers.push_back(k);
+  };
+  observe(0, bench);
+  observe(2, bench);
+  observe(1, chair);
+  observe(2, chair);  // both seen from graph pose 2
+
+  f.map.MergeObject(chair, bench);
+  const Object& kept = f.map.objects[bench];
+  EXPECT_EQ(kept.class_name, "bench");
+  ASSERT_EQ(kept.class_votes.size(), 2u);
+  EXPECT_EQ(kept.class_votes[1].second, 2) << "chair's votes";
+  EXPECT_TRUE(kept.position.isApprox(Eigen::Vector2d(1.1, 0.0))) << "information-weighted";
+  EXPECT_TRUE(kept.information.isApprox(200.0 * Eigen::Matrix2d::Identity()));
+  EXPECT_EQ(kept.measured_count, 4);
+  EXPECT_TRUE(kept.measured_mean.isApprox(Eigen::Vector2d(1.1, 0.0)));
+  // Scatter about the pooled mean 1.1: x 0.04 + 0 + 0.01 + 0.01, y 0.01 + 0.01.
+  EXPECT_NEAR(kept.measured_scatter(0, 0), 0.06, 1e-12);
+  EXPECT_NEAR(kept.measured_scatter(1, 1), 0.02, 1e-12);
+  EXPECT_EQ(kept.view_bins[3], 3);
+  EXPECT_EQ(kept.view_bins[9], 1);
+  EXPECT_EQ(kept.observers, (std::vector<int>{0, 1, 2, 2}));
+  EXPECT_EQ(kept.observations, 3) << "graph poses 0, 1 and 2";
+  for (const Keyframe& kf : f.map.keyframes) {
+    for (const ObjectObservation& o : kf.objects) EXPECT_EQ(o.object, bench) << "graph pose " << kf.id;
+  }
+  const Object& gone = f.map.objects[chair];
+  EXPECT_FALSE(f.map.Confirmed(gone));
+  EXPECT_EQ(gone.observations, 0);
+  EXPECT_EQ(f.map.rooms[f.room].objects, (std::vector<int>{bench}));
+}
+
 TEST(ObjectObservations, MeasurementsFromOneDirectionCountAsCorrelated) {
   SlamMap map;
   map.view_correlation = 0.5;
