@@ -434,6 +434,17 @@ std::vector<Case> Cases() {
       {"BagRecordStatesGigabytes",
        [](auto&, auto& d) { std::string bag = ReadText(d / "seq.bag"); bag.replace(13, 4, "\xff\xff\xff\x7f"); WriteText(d / "seq.bag", bag); },
        "run {dir}/seq.bag -o {out}", 2, {"seq.bag: not a readable ROS1 bag", "states a header of 2147483647 bytes"}},
+      // A connection's field stating more bytes than the connection holds: rosbag read past its
+      // buffer (found by fuzzing). Chunks are compressed, so the text is a top-level connection's.
+      {"BagConnectionFieldLongerThanItsData",
+       [](auto&, auto& d) {
+         std::string bag = ReadText(d / "seq.bag");
+         const std::size_t field = bag.find("message_definition=");
+         ASSERT_NE(field, std::string::npos);
+         bag.replace(field - 4, 4, std::string("\xff\xff\x00\x00", 4));
+         WriteText(d / "seq.bag", bag);
+       },
+       "run {dir}/seq.bag -o {out}", 2, {"seq.bag: not a readable ROS1 bag", "has a connection field longer than its data"}},
       {"BagTopicThatIsNotThere", none, "run {dir}/seq.bag -o {out} --topics rgb=/nothing", 2,
        {"seq.bag: no topic /nothing (--topics rgb=/nothing)"}},
       {"BagCalibrateWrite", none, "calibrate {dir}/seq.bag --write", 2, {"seq.bag: --write stores the mounting"},

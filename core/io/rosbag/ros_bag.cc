@@ -43,6 +43,20 @@ std::uint32_t LittleEndian32(const unsigned char* bytes) {
          std::uint32_t{bytes[3]} << 24;
 }
 
+// Whether the fields of a record's header (or a connection's data), each a 4-byte length and
+// then name=value, fit in `bytes`; `visit` sees each field's text.
+template <typename Visit>
+bool FieldsFit(const std::string& bytes, Visit visit) {
+  for (std::size_t at = 0; at < bytes.size();) {
+    if (bytes.size() - at < 4) return false;
+    const std::uint64_t field = LittleEndian32(reinterpret_cast<const unsigned char*>(&bytes[at]));
+    if (field > bytes.size() - at - 4) return false;
+    visit(std::string_view(&bytes[at + 4], field));
+    at += 4 + field;
+  }
+  return true;
+}
+
 // rosbag reads a record's header and data into buffers of the lengths the file states, and a
 // chunk into a buffer of its stated uncompressed size, before checking either against anything:
 // one damaged length asks for gigabytes. So every top-level record of a version 2.0 bag is
@@ -81,21 +95,27 @@ void CheckRecordLengths(const std::string& path) {
       throw damaged("states " + std::to_string(data_length) + " bytes of data, more than the file holds");
     }
     // The header's fields: a 4-byte length, then name=value. A chunk (op 0x05) states its size.
-    bool chunk = false;
+    char op = 0;
     std::uint64_t chunk_size = 0;
-    for (std::size_t at = 0; at + 4 <= header.size();) {
-      const std::uint64_t field = LittleEndian32(reinterpret_cast<const unsigned char*>(&header[at]));
-      if (field > header.size() - at - 4) throw damaged("has a header field longer than its header");
-      const std::string_view text(&header[at + 4], field);
-      if (text.size() == 4 && text.substr(0, 3) == "op=") chunk = text[3] == '\x05';
-      if (text.size() == 9 && text.substr(0, 5) == "size=") {
-        chunk_size = LittleEndian32(reinterpret_cast<const unsigned char*>(text.data() + 5));
-      }
-      at += 4 + field;
+    if (!FieldsFit(header, [&](std::string_view text) {
+          if (text.size() == 4 && text.substr(0, 3) == "op=") op = text[3];
+          if (text.size() == 9 && text.substr(0, 5) == "size=") {
+            chunk_size = LittleEndian32(reinterpret_cast<const unsigned char*>(text.data() + 5));
+          }
+        })) {
+      throw damaged("has a header field longer than its header");
     }
-    if (chunk && chunk_size > kMaxChunkBytes) {
+    if (op == '\x05' && chunk_size > kMaxChunkBytes) {
       throw damaged("is a chunk of " + std::to_string(chunk_size) + " bytes uncompressed, more than the " +
                     std::to_string(kMaxChunkBytes) + " roomslam reads");
+    }
+    // A connection's data (op 0x07) is fields too, which rosbag parses without checking them
+    // against the data's length (a fuzzed bag read past its buffer).
+    if (op == '\x07') {
+      if (data_length > kMaxHeaderBytes) throw damaged("is a connection of " + std::to_string(data_length) + " bytes");
+      header.resize(data_length);
+      if (!in.read(header.data(), static_cast<std::streamsize>(data_length))) throw damaged("is cut short");
+      if (!FieldsFit(header, [](std::string_view) {})) throw damaged("has a connection field longer than its data");
     }
     position += 8 + header_length + data_length;
     in.seekg(static_cast<std::streamoff>(position));
