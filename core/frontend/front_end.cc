@@ -137,12 +137,14 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
   };
   // Boxes of classes never mapped (people, who move) are no objects, but their points are
   // theirs: kept out of every other box. Not in the paper.
-  std::vector<frontend_internal::ObjectCandidate> movers;
+  std::vector<frontend_internal::ObjectCandidate> movers, unread;
   for (const Detection& d : detections) {
     if (!s.ignored.count(ObjectClassKey(d.class_name))) continue;
     if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, others_than(d),
                                                         s.options.objects)) {
       movers.push_back(std::move(*c));
+    } else if (d.score >= s.options.objects.min_score) {
+      if (auto u = frontend_internal::UnreadObject(d, s.sensor)) unread.push_back(std::move(*u));
     }
   }
   std::vector<const frontend_internal::ObjectCandidate*> mover_points;
@@ -157,6 +159,8 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
         c->footprint = f->second;
       }
       candidates.push_back(std::move(*c));
+    } else if (d.score >= s.options.objects.min_score) {
+      if (auto u = frontend_internal::UnreadObject(d, s.sensor)) unread.push_back(std::move(*u));
     }
   }
   // A box whose front could only be read where another box overlaps it shows the other object's
@@ -181,6 +185,10 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
       others.push_back(&other);
       if (other.front < candidate.front - 0.1) occluders.push_back(&other);
     }
+    // A person beside the box, or an object whose points could not be read, hides the part
+    // behind it as an object does.
+    others.insert(others.end(), mover_points.begin(), mover_points.end());
+    for (const auto& u : unread) others.push_back(&u);
     candidate.hidden_beside = frontend_internal::HiddenBeside(s.frame, candidate, others);
     if (auto m = frontend_internal::MeasureObject(s.frame, candidate, occluders, out.walls,
                                                   s.sensor, s.options.objects)) {

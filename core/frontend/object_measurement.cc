@@ -69,14 +69,30 @@ ObjectCandidate::HiddenSides HiddenBeside(const Frame& frame, const ObjectCandid
       const int inner = edge - side * border, outer = static_cast<int>(std::lround(start)) + side * border;
       const double own = DepthInColumns(frame, candidate, std::min(inner, inner - side * probe),
                                         std::max(inner, inner - side * probe), v_from, v_to);
-      const double beside = DepthInColumns(frame, *other, std::min(outer, outer + side * probe),
-                                           std::max(outer, outer + side * probe), v_from, v_to);
+      const double beside = other->pixels.empty()
+                                ? other->front
+                                : DepthInColumns(frame, *other, std::min(outer, outer + side * probe),
+                                                 std::max(outer, outer + side * probe), v_from, v_to);
       if (own <= 0.0 || beside <= 0.0 || beside > own + 0.1) continue;
       widest = std::max(widest, side < 0 ? box.x_min - o.x_min : o.x_max - box.x_max);
     }
     (side < 0 ? hidden.left_m : hidden.right_m) = widest * metres_per_pixel;
   }
   return hidden;
+}
+
+std::optional<ObjectCandidate> UnreadObject(const Detection& box, const SensorSetup& sensor) {
+  const CameraIntrinsics& camera = sensor.camera;
+  const Eigen::Vector3d pixel_ray((0.5 * (box.x_min + box.x_max) - camera.cx) / camera.fx,
+                                  (box.y_max - camera.cy) / camera.fy, 1.0);
+  const Eigen::Vector3d ray = sensor.camera_in_base.linear() * pixel_ray;
+  const double height = sensor.camera_in_base.translation().z();
+  if (ray.z() >= -1e-3 || height <= 0.0) return std::nullopt;
+  ObjectCandidate c;
+  c.box = box;
+  c.front = height / -ray.z();  // the pixel ray's optical-axis depth is its scale
+  c.measurable = false;
+  return c;
 }
 
 // Whether a point lies within `exclusion_m` of one of `walls` (normal, rho).
@@ -354,6 +370,15 @@ std::optional<Eigen::Vector2d> Meet(const Eigen::Vector2d& origin, const Eigen::
   return origin + s * ray;
 }
 
+// Where the lines of two faces meet, unless they are nearly parallel.
+std::optional<Eigen::Vector2d> Intersect(const Face& a, const Face& b) {
+  const double cross = a.direction.x() * b.direction.y() - a.direction.y() * b.direction.x();
+  if (std::fabs(cross) < 0.1) return std::nullopt;
+  const Eigen::Vector2d d = b.point - a.point;
+  const double s = (d.x() * b.direction.y() - d.y() * b.direction.x()) / cross;
+  return a.point + s * a.direction;
+}
+
 // What the profile shows: one face (square on or at a slant), or two faces meeting at a front
 // corner, the strips right of the corner on one, the rest on the other. One face unless two fit
 // it far better than one and one does not fit it within the depth noise at that range.
@@ -511,6 +536,36 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
     const Eigen::Vector2d a = plausible(right_end) ? *right_end : strips.front();
     const Eigen::Vector2d b = plausible(left_end) ? *left_end : strips.back();
     placed.centre = 0.5 * (a + b);
+    // A side corner is not known where the side may run on past the image's border or behind a
+    // box beside it, nor where the box's side meets the face at a slant of under
+    // kLeastMeeting: a degree of the box's side moves it by a large part of a metre along so
+    // slanted a face. Of a class with a footprint, a side whose far corner is known tells which
+    // side the other is: an end (shorter than the footprint's mean side) leaves the other a long
+    // side. The centre then lies half of each side from the front corner along it (the other at
+    // least as long as seen, where it was seen at a fair angle but may run on). Not in the paper.
+    constexpr double kLeastMeeting = 20.0 * kDegree;
+    const bool left_open = candidate.near_border_side < 0 || candidate.hidden_beside.left_m > 0.0;
+    const bool right_open = candidate.near_border_side > 0 || candidate.hidden_beside.right_m > 0.0;
+    const auto fair = [&](const Eigen::Vector2d& ray, const Face& face) {
+      const Eigen::Vector2d normal(-face.direction.y(), face.direction.x());
+      return std::fabs(normal.dot(ray.normalized())) >= std::sin(kLeastMeeting);
+    };
+    const bool right_fair = fair(right_ray, faces.first), left_fair = fair(left_ray, faces.second);
+    const bool right_known = plausible(right_end) && right_fair && !right_open;
+    const bool left_known = plausible(left_end) && left_fair && !left_open;
+    const std::optional<Eigen::Vector2d> front_corner = Intersect(faces.first, faces.second);
+    if (candidate.footprint && right_known != left_known && front_corner) {
+      const Eigen::Vector2d whole = (right_known ? a : b) - *front_corner;
+      const Face& other_face = right_known ? faces.second : faces.first;
+      // Along the other side, away from the front corner, towards the strips seen on it.
+      Eigen::Vector2d along = other_face.direction;
+      if (along.dot((right_known ? strips.back() : strips.front()) - *front_corner) < 0.0) along = -along;
+      const ClassFootprint& f = *candidate.footprint;
+      double other = whole.norm() < f.MeanSide() ? f.length_m : f.width_m;
+      const double seen = along.dot((right_known ? b : a) - *front_corner);
+      if (right_known ? left_fair : right_fair) other = std::max(other, seen);
+      placed.centre = *front_corner + 0.5 * whole + 0.5 * other * along;
+    }
     return placed;
   }
   // A lone face, square on or at a slant: the object reaches back from the face's middle, square
@@ -582,6 +637,16 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   // dimensions, no correlation.
   const Eigen::Vector2d dimensions = 2.0 * covariance.diagonal().cwiseSqrt();
   m.rigid_covariance = (2.0 * dimensions).asDiagonal();
+  // A box that may run on past a side (the image's border, a box beside it) and shows less than
+  // half its class's short side shows a sliver of the object: its few points tell that the object
+  // is there, not where within its footprint its middle lies, anywhere within half the
+  // footprint's length either way (its spread alone made one such view of a sofa outweigh the
+  // close views of all of it, and the sofa was mapped 0.75 m off). It is associated as any
+  // other. Not in the paper.
+  if (candidate.footprint && (candidate.near_border > 0.0 || candidate.hidden_beside.total_m() > 0.0) &&
+      candidate.width_m < 0.5 * candidate.footprint->width_m) {
+    m.point_covariance += std::pow(0.5 * candidate.footprint->length_m, 2) / 3.0 * Eigen::Matrix2d::Identity();
+  }
   // A box cut at the top or bottom shows the object only in part, and a near one at that: its
   // centre is placed less surely than from a whole view (off by 0.1 to 0.2 m in simulated
   // runs). It still finds and maps objects seen only from close by, but weighs little in the

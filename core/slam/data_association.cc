@@ -78,11 +78,14 @@ namespace {
 
 // AssociateObject's cost of one pair: the squared Mahalanobis distance under `chi2`, plus `chi2`
 // for another class (so that its own class always wins), which must also lie within
-// `cross_class_m`; nullopt outside the gates.
+// `cross_class_m`; nullopt outside the gates (and beyond `max_m`, if above 0).
 std::optional<double> ObjectCost(const Object& object, const std::string& key, const Pose2& robot,
-                                 const ObjectMeasurement& measurement, double chi2, double cross_class_m) {
+                                 const ObjectMeasurement& measurement, double chi2, double cross_class_m,
+                                 double max_m) {
   const bool same = object.class_key == key;
-  if (!same && !((robot * measurement.position - object.position).norm() < cross_class_m)) return std::nullopt;
+  const double apart = (robot * measurement.position - object.position).norm();
+  if (!same && !(apart < cross_class_m)) return std::nullopt;
+  if (max_m > 0.0 && apart > std::max(max_m, measurement.width_m)) return std::nullopt;
   const double d2 = SquaredMahalanobis(object, robot, measurement);
   if (d2 >= chi2) return std::nullopt;
   return d2 + (same ? 0.0 : chi2);
@@ -91,12 +94,13 @@ std::optional<double> ObjectCost(const Object& object, const std::string& key, c
 }  // namespace
 
 std::optional<int> AssociateObject(const SlamMap& map, const Room& room, const Pose2& robot,
-                                   const ObjectMeasurement& measurement, double chi2, double cross_class_m) {
+                                   const ObjectMeasurement& measurement, double chi2, double cross_class_m,
+                                   double max_m) {
   const std::string key = ObjectClassKey(measurement.class_name);
   std::optional<int> best;
   double best_cost = 2.0 * chi2;
   for (const int id : room.objects) {
-    const auto cost = ObjectCost(map.objects[id], key, robot, measurement, chi2, cross_class_m);
+    const auto cost = ObjectCost(map.objects[id], key, robot, measurement, chi2, cross_class_m, max_m);
     if (cost && *cost < best_cost) best_cost = *cost, best = id;
   }
   return best;
@@ -104,7 +108,7 @@ std::optional<int> AssociateObject(const SlamMap& map, const Room& room, const P
 
 std::vector<ObjectAssignment> AssignObjects(const SlamMap& map, const Room& room, const Pose2& robot,
                                             const std::vector<const ObjectMeasurement*>& measurements, double chi2,
-                                            double cross_class_m) {
+                                            double cross_class_m, double max_m) {
   struct Pair {
     double cost;
     int measurement, object;
@@ -113,7 +117,7 @@ std::vector<ObjectAssignment> AssignObjects(const SlamMap& map, const Room& room
   for (int k = 0; k < static_cast<int>(measurements.size()); ++k) {
     const std::string key = ObjectClassKey(measurements[k]->class_name);
     for (const int id : room.objects) {
-      if (const auto cost = ObjectCost(map.objects[id], key, robot, *measurements[k], chi2, cross_class_m)) {
+      if (const auto cost = ObjectCost(map.objects[id], key, robot, *measurements[k], chi2, cross_class_m, max_m)) {
         pairs.push_back({*cost, k, id});
       }
     }

@@ -42,8 +42,11 @@ std::optional<int> SharedWall(const SlamMap& map, int room_id, const Pose2& robo
 // the measurement's class; failing one of its class, the nearest of another class whose centre
 // is also within `cross_class_m` of the measured one (two objects cannot stand in one place;
 // 0: the paper's same-class association).
+// Not in the paper: with `max_m` above 0, no object farther from the measured position than
+// max_m, or than the measurement's box is wide if wider, is in the gate.
 std::optional<int> AssociateObject(const SlamMap& map, const Room& room, const Pose2& robot,
-                                   const ObjectMeasurement& measurement, double chi2, double cross_class_m = 0.0);
+                                   const ObjectMeasurement& measurement, double chi2, double cross_class_m = 0.0,
+                                   double max_m = 0.0);
 
 // What became of each of one frame's object measurements.
 struct ObjectAssignment {
@@ -60,7 +63,7 @@ struct ObjectAssignment {
 // Not in the paper, which matches each measurement alone.
 std::vector<ObjectAssignment> AssignObjects(const SlamMap& map, const Room& room, const Pose2& robot,
                                             const std::vector<const ObjectMeasurement*>& measurements, double chi2,
-                                            double cross_class_m);
+                                            double cross_class_m, double max_m = 0.0);
 
 // Eq. (4)-(5) for one pair, for tests and diagnostics.
 double SquaredMahalanobis(const Object& object, const Pose2& robot, const ObjectMeasurement& measurement);

@@ -1,5 +1,6 @@
 #include "core/slam/room_slam.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -110,9 +111,10 @@ StepResult RoomSlam::Impl::Step(const FrameInput& input) {
   ApplyFinished(/*wait=*/false);
   const SequenceFrame& frame = *input.frame;
   const bool first = frames.empty();
+  const Pose2 odometry = CalibratedOdometry(frame.odometry);
   if (!first) {
     // Eq. (3), from the best estimate of the previous frame.
-    pose = ApplyOdometry(PoseOf(frames.back()), last_odometry, frame.odometry);
+    pose = ApplyOdometry(PoseOf(frames.back()), last_odometry, odometry);
   }
   const std::vector<Detection> detections = detector->Detect(frame, *input.color);
   const FrontEndOutput measured = front_end.Process(*input.depth, *input.color, detections);
@@ -131,9 +133,9 @@ StepResult RoomSlam::Impl::Step(const FrameInput& input) {
     entry = ChangeRooms(frame, &backend_ms);
   }
   int anchor = map.keyframes.empty() ? -1 : map.keyframes.back().id;
-  if (entry || NeedsKeyframe(frame.odometry)) anchor = AddGraphPose(frame, measured, entry, &backend_ms);
-  frames.push_back({frame.odometry, anchor});
-  last_odometry = frame.odometry;
+  if (entry || NeedsKeyframe(odometry)) anchor = AddGraphPose(frame, odometry, measured, entry, &backend_ms);
+  frames.push_back({odometry, anchor});
+  last_odometry = odometry;
   pose = PoseOf(frames.back());
   result.pose = pose;
   result.room = current_room;
@@ -141,6 +143,49 @@ StepResult RoomSlam::Impl::Step(const FrameInput& input) {
   result.edges = room_graph.edges;
   result.backend_ms = backend_ms;
   return result;
+}
+
+Pose2 RoomSlam::Impl::CalibratedOdometry(const Pose2& raw) {
+  OdometryCalibration& c = odometry_calibration;
+  if (!c.last_raw) {
+    c.last_calibrated = raw;
+  } else {
+    const Pose2 step = c.last_raw->inverse() * raw;
+    c.last_calibrated = c.last_calibrated * Pose2(c.translation_scale * step.translation(), step.theta());
+  }
+  c.last_raw = raw;
+  return c.last_calibrated;
+}
+
+// Not in the paper. In a room whose walls and objects fix the robot's motion, the optimised
+// steps between graph poses are the odometry's steps as they should have been: the least-squares
+// scale from the one to the other is the correction still to make. Along a corridor, which fixes
+// no motion along it, the optimised steps keep the odometry's and the scale is left as it was.
+// The optimum weighs the odometry against the landmarks, so it moves only part of the way; each
+// room the robot leaves moves the scale further. Steps the optimisation moved by more than
+// kOutlier (a relocalisation's jump on re-entering a room) are left out; a visit moves the scale
+// by at most kMaxStep, and it stays within kMaxScale of 1. Turns are not scaled: the walls fix
+// the heading at every graph pose, and per-room estimates of a turn scale were noise (on the
+// default profile, whose odometry has no wheelbase error, they moved the trajectory by 2 cm).
+void RoomSlam::Impl::CalibrateOdometry() {
+  constexpr double kOutlier = 0.1, kMaxStep = 0.03, kMaxScale = 0.1, kLeastTravel = 1.0;
+  const std::vector<int>& visit = map.rooms[current_room].keyframes;
+  double along = 0.0, squared = 0.0, travel = 0.0;
+  for (std::size_t k = visit.size(); k-- > 1;) {
+    const Keyframe& a = map.keyframes[visit[k - 1]];
+    const Keyframe& b = map.keyframes[visit[k]];
+    if (b.entry) break;  // the visit's steps only
+    const Eigen::Vector2d odometry = (a.odometry.inverse() * b.odometry).translation();
+    const Eigen::Vector2d optimised = (a.pose.inverse() * b.pose).translation();
+    if ((optimised - odometry).norm() > kOutlier) continue;
+    along += optimised.dot(odometry);
+    squared += odometry.squaredNorm();
+    travel += odometry.norm();
+  }
+  if (travel < kLeastTravel || squared <= 0.0) return;
+  double& scale = odometry_calibration.translation_scale;
+  scale = std::clamp(scale * std::clamp(along / squared, 1.0 - kMaxStep, 1.0 + kMaxStep), 1.0 - kMaxScale,
+                     1.0 + kMaxScale);
 }
 
 void RoomSlam::Impl::NoteSightLines(const std::vector<Eigen::Vector2d>& far_points) {
@@ -166,6 +211,7 @@ bool RoomSlam::Impl::ChangeRooms(const SequenceFrame& frame, double* backend_ms)
   *backend_ms += OptimiseRoom(/*force_synchronous=*/true);
   if (pending_loop && pending_loop->evidence > 0) CloseOrLeave(*pending_loop, backend_ms);
   pending_loop.reset();
+  if (options.motion.calibrate_scale) CalibrateOdometry();
   if (options.backend.graph == GraphMode::kRoom) RetireCurrentVisit();
   const int from = current_room;
   current_room = change.room;
@@ -185,9 +231,9 @@ bool RoomSlam::Impl::ChangeRooms(const SequenceFrame& frame, double* backend_ms)
   return true;
 }
 
-int RoomSlam::Impl::AddGraphPose(const SequenceFrame& frame, const FrontEndOutput& measured, bool entry,
-                                 double* backend_ms) {
-  const int id = AddKeyframe(frame.index, frame.timestamp, frame.odometry, entry);
+int RoomSlam::Impl::AddGraphPose(const SequenceFrame& frame, const Pose2& odometry, const FrontEndOutput& measured,
+                                 bool entry, double* backend_ms) {
+  const int id = AddKeyframe(frame.index, frame.timestamp, odometry, entry);
   info.keyframe = id;
   Keyframe& kf = map.keyframes[id];
   AssociateWalls(&kf, measured.walls);

@@ -198,7 +198,8 @@ void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeas
     }
   }
   const std::vector<ObjectAssignment> assigned = AssignObjects(
-      map, room, pose, inside, options.association.object_chi2, options.association.cross_class_m);
+      map, room, pose, inside, options.association.object_chi2, options.association.cross_class_m,
+      options.association.object_max_m);
   for (std::size_t k = 0; k < inside.size(); ++k) {
     if (assigned[k].duplicate) continue;
     const ObjectMeasurement& m = *inside[k];

@@ -18,6 +18,10 @@ struct MotionOptions {                  // odometry noise assumed by the back-en
   double rotation_sigma_per_m = 0.015;
   double min_translation_sigma_m = 0.003;
   double min_rotation_sigma_rad = 0.003;
+  // Not in the paper: the odometry's scale error (a wheel radius a percent or two off) is
+  // estimated from the graph poses of each room the robot leaves, and its readings' distances
+  // corrected from then on.
+  bool calibrate_scale = true;
 };
 
 struct KeyframeOptions {
@@ -65,6 +69,12 @@ struct AssociationOptions {             // paper, Section III-G
   // face seen alone, a top out of sight): n of them count as n / (1 + (n - 1) rho) measurements
   // (0: independent, as in the paper). Not in the paper.
   double object_view_correlation = 0.5;
+  // A measurement joins no object farther than this from it, or than the box is wide if wider:
+  // the paper's gate, from the rigid-body covariance, reaches about 2.4 m for a chair and took
+  // in the next chair along a table 1.9 m off; measurements of one object fall within about a
+  // metre of each other (partial views of a 2 m sofa placed up to 0.75 m off). 0: the paper's
+  // gate alone. Not in the paper.
+  double object_max_m = 1.5;
 };
 
 // Which graphs the back-end optimises.

@@ -23,10 +23,10 @@ struct Bounds {
 };
 
 // The realism issue's targets for the default profile, but for unmatched objects: one object in
-// 16 is mapped more than 0.6 m from any true one of its class in 2 of the 21 runs, and in
-// `l_shape` seed 1 two of 8, 25 % against the 10 % (its dining table, a chair before it,
-// 0.63 m off, and its sofa, seen end-on from close by, 0.75 m; one of 8 before objects were
-// placed from the faces they show, which halved the median object errors). Measured worst
+// 16 is mapped more than 0.6 m from any true one of its class in 1 of the 21 runs at 320x240,
+// and in `l_shape` seed 1 one of 8, 12.5 % against the 10 % (its dining table, a chair
+// before it, 0.60 m off; two of 8 before a sliver of its sofa at the image's border was left
+// unsure, 25 %, the bound kept for the 640x480 runs, not measured since). Measured worst
 // otherwise: ATE 0.035 m, 14 % of the odometry's; every entered room at least 97 % covered.
 constexpr Bounds kDefaultTargets{0.10, 0.25, 0.10, 0.25, 0.25, 0.8, 0};
 // The worlds made to break rectangular rooms (home, open_plan, corridor40) at the default
@@ -35,14 +35,14 @@ constexpr Bounds kDefaultTargets{0.10, 0.25, 0.10, 0.25, 0.25, 0.8, 0};
 // one chair twice on two open_plan seeds before a box reading only another box's object was
 // left unmeasured, however little the two overlap).
 constexpr Bounds kNewWorldsGuard{0.12, 0.35, 0.10, 0.25, 0.25, 0.8, 0};
-// What the method holds on the realistic profile today, with some room (measured worst over
-// the ten worlds and three seeds: ATE 0.21 m, 62 % of the odometry's, median object error
-// 0.35 m, 2 of 7 objects unmatched, no object twice (one chair on open_plan seed 1 before a
-// box reading only another box's object was left unmeasured), two rooms overlapping by 4.4 %
-// (17 % at one time: a corridor's room reaching across the corridor it opens into), every
-// entered room at least 87 % covered; 74 % before a low face seen over was no wall): a guard,
-// not the target.
-constexpr Bounds kRealisticGuard{0.25, 0.75, 0.30, 0.40, 0.45, 0.8, 0};
+// The realistic profile: the targets for the trajectory and the rooms; for objects what
+// the method holds today, with some room (measured worst over the ten worlds and three seeds:
+// ATE 0.18 m, 49 % of the odometry's (62 % before the odometry's scale was calibrated), median
+// object error 0.37 m (`corridor40` seed 2, its trajectory stretched along the corridor), 1 of
+// 9 objects unmatched (2 of 7 before), no object twice, two rooms overlapping by 4.3 % (17 % at
+// one time: a corridor's room reaching across the corridor it opens into), every entered room
+// at least 88 % covered; 74 % before a low face seen over was no wall).
+constexpr Bounds kRealisticGuard{0.25, 0.50, 0.10, 0.40, 0.15, 0.8, 0};
 
 // The first seven bundled worlds: the default profile is held to kDefaultTargets on them.
 inline const std::vector<std::string>& FirstBundledWorlds() {

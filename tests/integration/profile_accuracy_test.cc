@@ -1,16 +1,21 @@
 // End-to-end on every bundled world at both simulator profiles, three seeds each, 320x240 and
 // 10 Hz: the default profile held to the realism issue's targets (but one) on the seven first
-// worlds, the worlds made to break rectangular rooms and the realistic profile (a Kinect v1 on a
-// Pioneer, a YOLO-class detector, a differential drive, clutter, people) to what the method
-// reaches today, a guard against going back. scripts/seed_sweep.sh prints the same
-// runs against the targets, which the realistic profile does not meet on every world
-// yet (ATE at most half the odometry's, objects at most 10 % unmatched). Seed 1 of the default
+// worlds, the worlds made to break rectangular rooms to what the method reaches today, and the
+// realistic profile (a Kinect v1 on a Pioneer, a YOLO-class detector, a differential drive,
+// clutter, people) to the targets for the trajectory and the rooms and to what the
+// method reaches today for objects, a guard against going back. scripts/seed_sweep.sh prints
+// the same runs against the targets, which are not met on every run yet (objects at
+// most 10 % unmatched, median object error under 0.25 m). Seed 1 of the default
 // profile on the seven first worlds is slam_accuracy_test's run, held to the same bounds there
 // (accuracy_bounds.h).
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iomanip>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "core/common/assets.h"
@@ -73,6 +78,50 @@ TEST_P(ProfileAccuracy, EverySeedStaysWithinTheBounds) {
       EXPECT_NE(MappedRoomOf(o, world, "west room"), MappedRoomOf(o, world, "east room")) << name;
     }
   }
+}
+
+// A wheel radius 3 % too large stretches every distance the odometry reports by 3 %: on the 40 m
+// corridor, the rooms the robot leaves measure it, and the calibrated odometry keeps the
+// trajectory nearer the truth than the readings as they are (0.27 against 0.36 m when written).
+TEST(OdometryCalibration, AWheelRadiusErrorIsCorrectedFromTheRoomsLeft) {
+  const std::string asset = "worlds/corridor40.json";
+  const World world = ParseWorld(std::string(BundledAsset(asset)), asset);
+  testing::TempDir dir;
+  SimulatorOptions simulator;
+  simulator.width = 320;
+  simulator.height = 240;
+  simulator.rate_hz = 10.0;
+  simulator.seed = 1;
+  Simulate(world, dir / "seq", simulator);
+  // Every reading's distance from the first, 3 % longer.
+  const auto odometry = dir / "seq" / "odometry.txt";
+  std::ifstream in(odometry);
+  std::ostringstream scaled;
+  std::string line;
+  std::optional<Eigen::Vector2d> first;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') {
+      scaled << line << "\n";
+      continue;
+    }
+    std::istringstream fields(line);
+    double t, x, y, z, qx, qy, qz, qw;
+    ASSERT_TRUE(fields >> t >> x >> y >> z >> qx >> qy >> qz >> qw) << line;
+    if (!first) first = Eigen::Vector2d(x, y);
+    const Eigen::Vector2d p = *first + 1.03 * (Eigen::Vector2d(x, y) - *first);
+    scaled << std::fixed << std::setprecision(6) << t << " " << p.x() << " " << p.y() << " " << z << " "
+           << std::setprecision(9) << qx << " " << qy << " " << qz << " " << qw << "\n";
+  }
+  in.close();
+  std::ofstream(odometry) << scaled.str();
+  const Sequence sequence = Sequence::Open(dir / "seq", {});
+  SlamOptions as_read;
+  as_read.motion.calibrate_scale = false;
+  const double calibrated = testing::MapSequence(sequence, world).ate;
+  const double uncalibrated = testing::MapSequence(sequence, world, as_read).ate;
+  RecordProperty("calibrated_ate_m", std::to_string(calibrated));
+  RecordProperty("uncalibrated_ate_m", std::to_string(uncalibrated));
+  EXPECT_LT(calibrated, 0.85 * uncalibrated);
 }
 
 std::vector<Case> Cases() {

@@ -109,6 +109,13 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
                                                    const ObjectMeasurementOptions& options,
                                                    const std::vector<const ObjectCandidate*>& movers = {});
 
+// A box whose points could not be collected (its object nearer than the sensor reads, a person
+// passing the camera, or dark or glass) still hides what lies beside it: a candidate without
+// pixels, its front where the box's bottom row meets the floor (objects stand on it; a box cut
+// at the bottom stands nearer still). None where that row looks above the horizon. Not in the
+// paper.
+std::optional<ObjectCandidate> UnreadObject(const Detection& box, const SensorSetup& sensor);
+
 // How much of `candidate` the boxes of `others` beside it may hide at its left and its right,
 // in metres at its front: a box reaching past a side of the candidate's box, or starting within
 // slack_px beyond it (and overlapping it in height), whose object is not clearly behind the
@@ -116,7 +123,7 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
 // hidden object covers what is visible, so a chair standing against a table cuts the table's
 // box at the chair: its middle, and so the table's centre, moves away from the chair. Where the
 // two touch, depth cannot tell which one hides the other, so both are taken as possibly hidden.
-// Not in the paper.
+// An other without pixels (UnreadObject) is as near as its front. Not in the paper.
 ObjectCandidate::HiddenSides HiddenBeside(const Frame& frame, const ObjectCandidate& candidate,
                                           const std::vector<const ObjectCandidate*>& others);
 

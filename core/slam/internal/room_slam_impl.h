@@ -66,6 +66,13 @@ struct RoomSlam::Impl {
 
   std::vector<FrameAnchor> frames;
   Pose2 pose, last_odometry;
+  // The odometry's scale correction (motion.calibrate_scale): readings in, calibrated readings
+  // out, the last of each kept to correct the next step.
+  struct OdometryCalibration {
+    double translation_scale = 1.0;
+    std::optional<Pose2> last_raw;
+    Pose2 last_calibrated;
+  } odometry_calibration;
   int current_room = -1;
   int keyframes_since_optimisation = 0;
   int relocalising = 0;
@@ -76,12 +83,18 @@ struct RoomSlam::Impl {
 
   // A step (room_slam.cc).
   StepResult Step(const FrameInput& input);
+  // The frame's odometry reading with its motion since the last one scaled by the calibration.
+  Pose2 CalibratedOdometry(const Pose2& raw);
+  // At the end of a visit: the scale that best maps the visit's odometry steps between graph
+  // poses onto the optimised steps, folded into the calibration.
+  void CalibrateOdometry();
   // Counts where the camera saw through the current room's real walls (Wall::open_bins).
   void NoteSightLines(const std::vector<Eigen::Vector2d>& far_points);
   // The room change DetectRoom finds at this frame; true when the robot entered another room.
   bool ChangeRooms(const SequenceFrame& frame, double* backend_ms);
   // A new graph pose: associations, corridors, loops, the room's window and optimisation.
-  int AddGraphPose(const SequenceFrame& frame, const FrontEndOutput& measured, bool entry, double* backend_ms);
+  int AddGraphPose(const SequenceFrame& frame, const Pose2& odometry, const FrontEndOutput& measured, bool entry,
+                   double* backend_ms);
   // A new corridor that is a known corridor again is merged into it, closing a loop.
   double MergeKnownCorridor(const SequenceFrame& frame);
   // A long visit (a long corridor) keeps a window of its newest poses in the room's graph.

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -284,6 +286,34 @@ TEST(ObjectMeasurement, TwoSidesSeenFromACornerPlaceTheCentreHalfwayBetweenTheir
   EXPECT_LT(error, 0.1);
 }
 
+TEST(ObjectMeasurement, ACornersSideWhoseFarEndIsNotSeenIsGivenTheFootprintsOtherSide) {
+  // A 2 x 0.9 m sofa turned 30 degrees, 1.5 m off: its end and its long side recede from the
+  // nearest corner, the long side seen within 6 degrees of edge-on, where the box's left side
+  // does not tell where it ends (0.63 m off, taken from where they meet). The end, seen square
+  // enough, is shorter than the footprint's mean side: the long side is the footprint's length.
+  FrontEndOptions none;
+  none.objects.footprints = "";
+  const LoneFace slanted("sofa", 2.0, 0.9, 0.8, 30.0 * kDegree, {3.5, 2.5});
+  const double error = slanted.Error(FrontEndOptions{}, "sofa");
+  EXPECT_GE(error, 0.0);
+  EXPECT_LT(error, 0.25);
+  EXPECT_GT(slanted.Error(none, "sofa"), 0.4);
+  // The robot turned right, the box's left side within the slack of the image's border: the
+  // long side may run on past it (0.57 m off, taken from where it is cut).
+  const LoneFace cut("sofa", 2.0, 0.9, 0.8, 30.0 * kDegree, {3.5, 2.5}, Pose2(1.0, 2.0, -4.0 * kDegree));
+  frontend_internal::Frame frame;
+  frontend_internal::CloudBuilder(cut.sensor, CloudOptions{}).Build(cut.rendered.depth, &frame);
+  const auto candidate =
+      frontend_internal::CollectObjectPoints(frame, BoxOf(cut.rendered, 0, "sofa"), cut.sensor.camera, {}, {}, {});
+  ASSERT_TRUE(candidate);
+  ASSERT_GT(candidate->near_border, 0.0);
+  ASSERT_EQ(candidate->near_border_side, -1);
+  const double cut_error = cut.Error(FrontEndOptions{}, "sofa");
+  EXPECT_GE(cut_error, 0.0);
+  EXPECT_LT(cut_error, 0.2);
+  EXPECT_GT(cut.Error(none, "sofa"), 0.4);
+}
+
 TEST(ObjectMeasurement, AnObjectShowingOneFaceReachesNoFurtherBackThanTheWallBehindIt) {
   // A 1.2 m wide, 0.35 m deep bookcase against the east wall, seen square on: a lone face is
   // taken as deep as it is wide (0.8 m at most), which would put the centre 0.22 m into the
@@ -390,6 +420,64 @@ TEST(ObjectMeasurement, AFaceThatMayRunOnButIsWiderThanTheMeanSideIsALongSide) {
   const double error = sofa.Error(FrontEndOptions{}, "sofa");
   EXPECT_GE(error, 0.0);
   EXPECT_LT(error, 0.15);
+}
+
+// A 2 m sofa's front running out of view at the image's left border, its box drawn a few pixels
+// short of the border: seen 0.33 m wide, less than half the footprint's short side (0.9 m), it
+// may lie anywhere within half the footprint's length either way: a variance of at least 1/3 m^2
+// in every direction. Seen 0.69 m wide it is no sliver, and is as sure across the face as its
+// points say.
+TEST(ObjectMeasurement, ASliverOfALongObjectAtTheBorderDoesNotTellWhereItsMiddleLies) {
+  const auto least_variance = [](double yaw_deg) {
+    const LoneFace sofa("sofa", 0.9, 2.0, 0.8, 0.0, {4.0, 2.0}, Pose2(1.0, 2.0, yaw_deg * kDegree));
+    Detection box = BoxOf(sofa.rendered, 0, "sofa");
+    EXPECT_EQ(box.x_min, 0.0);
+    box.x_min = 6.0;
+    const FrontEndOutput out =
+        FrontEnd(FrontEndOptions{}, sofa.sensor).Process(sofa.rendered.depth, sofa.rendered.color, {box});
+    EXPECT_EQ(out.objects.size(), 1u);
+    if (out.objects.empty()) return -1.0;
+    return Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(out.objects[0].point_covariance).eigenvalues()(0);
+  };
+  EXPECT_GE(least_variance(-44.0), 1.0 / 3.0);
+  const double whole = least_variance(-36.0);
+  EXPECT_GT(whole, 0.0);
+  EXPECT_LT(whole, 0.2);
+}
+
+// A person passing just before the camera, nearer than the sensor reads, hides most of a 2 m
+// sofa's long side; the sofa's box covers the 0.4 m left in view, beside the person's box.
+// Without the person's box that part is taken for the whole face (0.8 m off); with it, the
+// person hides the sofa's left though none of their points could be read, and the sofa's middle
+// lies the footprint's mean side from its end seen.
+TEST(ObjectMeasurement, APersonTooNearToReadHidesWhatLiesBesideThem) {
+  const World world = ParseWorld(R"({"format": "roomslam-world/1", "name": "passing",
+      "walls": [{"from": [0, 0], "to": [9, 0]}, {"from": [9, 0], "to": [9, 4]},
+                {"from": [9, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]}],
+      "objects": [{"class": "sofa", "position": [4.5, 2.0], "size": [0.9, 2.0, 0.8]},
+                  {"class": "person", "position": [1.0, 2.15], "size": [0.2, 0.4, 1.7]}],
+      "path": [[0.5, 2.0], [1.0, 2.0]]})",
+                                 "passing.json");
+  SensorSetup sensor = Sensor();
+  sensor.camera_in_base = LevelForwardCamera(0.1, 0.6);
+  const Pose2 pose(0.5, 2.0, 0.0);
+  Rendered r = Render(world, sensor, pose);
+  for (std::size_t i = 0; i < r.depth.pixels.size(); ++i) {
+    if (r.truth.depth[i] < 0.5f) r.depth.pixels[i] = 0;  // nearer than the sensor reads
+  }
+  const Detection sofa = BoxOf(r, 0, "sofa"), person = BoxOf(r, 1, "person");
+  ASSERT_GT(sofa.x_min, person.x_max);
+  ASSERT_LT(sofa.x_min - person.x_max, 3.0);
+  ASSERT_GT(sofa.x_min, 40.0);  // not cut by the image's border
+  const Eigen::Vector2d truth = pose.inverse() * Eigen::Vector2d(4.5, 2.0);
+  const auto error = [&](const std::vector<Detection>& boxes) {
+    const FrontEndOutput out = FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, boxes);
+    return out.objects.size() == 1u ? (out.objects[0].position - truth).norm() : -1.0;
+  };
+  EXPECT_GT(error({sofa}), 0.7);
+  const double hidden = error({sofa, person});
+  EXPECT_GE(hidden, 0.0);
+  EXPECT_LT(hidden, 0.45);
 }
 
 // A person before a bookcase beyond the sensor's range, the person's box drawn a little narrower

@@ -136,6 +136,26 @@ TEST(ObjectAssociation, AnotherClassJoinsOnlyAnObjectStandingWhereItWasMeasured)
   EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99, 0.3), sofa);
 }
 
+TEST(ObjectAssociation, NoObjectFartherThanObjectMaxIsInTheGate) {
+  Fixture f;
+  const int chair = AddObject(&f, "chair", {2.0, 0.0});
+  ObjectMeasurement m;
+  m.class_name = "chair";
+  m.width_m = 0.5;
+  m.rigid_covariance = 0.8 * Eigen::Matrix2d::Identity();  // the paper's gate for a chair: 2.4 m
+  m.position = {2.0, 1.9};  // the next chair across a table
+  EXPECT_LT(SquaredMahalanobis(f.map.objects[chair], Pose2(), m), 5.99);
+  EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99, 0.3), chair) << "the paper's gate";
+  EXPECT_FALSE(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99, 0.3, 1.5));
+  EXPECT_FALSE(AssignObjects(f.map, f.map.rooms[f.room], Pose2(), {&m}, 5.99, 0.3, 1.5)[0].object);
+  m.position = {2.0, 1.4};  // within it
+  EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99, 0.3, 1.5), chair);
+  // A box wider than that (a bed from its side) reaches as far as it is wide.
+  m.position = {2.0, 1.9};
+  m.width_m = 2.0;
+  EXPECT_EQ(AssociateObject(f.map, f.map.rooms[f.room], Pose2(), m, 5.99, 0.3, 1.5), chair);
+}
+
 // A virtual side about to turn real takes a neighbouring room's real wall on the same line only
 // where the measured stretch comes near what was seen of that wall.
 TEST(SharedWall, ALineFarAlongAnotherRoomsWallIsNotThatWall) {
