@@ -370,6 +370,13 @@ std::optional<Eigen::Vector2d> Meet(const Eigen::Vector2d& origin, const Eigen::
   return origin + s * ray;
 }
 
+// Whether the object may run on past its box's side `side` (-1: the left): the side may be cut
+// by the image's border (near_border_side) or hidden behind a box beside it.
+bool MayRunOn(const ObjectCandidate& candidate, int side) {
+  if (side < 0) return candidate.near_border_side < 0 || candidate.hidden_beside.left_m > 0.0;
+  return candidate.near_border_side > 0 || candidate.hidden_beside.right_m > 0.0;
+}
+
 // Where the lines of two faces meet, unless they are nearly parallel.
 std::optional<Eigen::Vector2d> Intersect(const Face& a, const Face& b) {
   const double cross = a.direction.x() * b.direction.y() - a.direction.y() * b.direction.x();
@@ -544,15 +551,13 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
     // side. The centre then lies half of each side from the front corner along it (the other at
     // least as long as seen, where it was seen at a fair angle but may run on). Not in the paper.
     constexpr double kLeastMeeting = 20.0 * kDegree;
-    const bool left_open = candidate.near_border_side < 0 || candidate.hidden_beside.left_m > 0.0;
-    const bool right_open = candidate.near_border_side > 0 || candidate.hidden_beside.right_m > 0.0;
     const auto fair = [&](const Eigen::Vector2d& ray, const Face& face) {
       const Eigen::Vector2d normal(-face.direction.y(), face.direction.x());
       return std::fabs(normal.dot(ray.normalized())) >= std::sin(kLeastMeeting);
     };
     const bool right_fair = fair(right_ray, faces.first), left_fair = fair(left_ray, faces.second);
-    const bool right_known = plausible(right_end) && right_fair && !right_open;
-    const bool left_known = plausible(left_end) && left_fair && !left_open;
+    const bool right_known = plausible(right_end) && right_fair && !MayRunOn(candidate, 1);
+    const bool left_known = plausible(left_end) && left_fair && !MayRunOn(candidate, -1);
     const std::optional<Eigen::Vector2d> front_corner = Intersect(faces.first, faces.second);
     if (candidate.footprint && right_known != left_known && front_corner) {
       const Eigen::Vector2d whole = (right_known ? a : b) - *front_corner;
@@ -582,9 +587,8 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
     // box beside it): its middle lies half the face's length from the end that is seen, where
     // the face seen is shorter than that (a long side if wider than the footprint's mean side,
     // as LoneFaceDepth takes it; else that mean).
-    const bool left_open = candidate.near_border_side < 0 || candidate.hidden_beside.left_m > 0.0;
-    const bool right_open = candidate.near_border_side > 0 || candidate.hidden_beside.right_m > 0.0;
-    if (candidate.footprint && left_open != right_open) {
+    const bool left_open = MayRunOn(candidate, -1);
+    if (candidate.footprint && left_open != MayRunOn(candidate, 1)) {
       const Eigen::Vector2d seen = left_open ? *right_end : *left_end, open = left_open ? *left_end : *right_end;
       const ClassFootprint& f = *candidate.footprint;
       const double half = 0.5 * (width > f.MeanSide() ? f.length_m : f.MeanSide());
@@ -643,7 +647,7 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   // footprint's length either way (its spread alone made one such view of a sofa outweigh the
   // close views of all of it, and the sofa was mapped 0.75 m off). It is associated as any
   // other. Not in the paper.
-  if (candidate.footprint && (candidate.near_border > 0.0 || candidate.hidden_beside.total_m() > 0.0) &&
+  if (candidate.footprint && (MayRunOn(candidate, -1) || MayRunOn(candidate, 1)) &&
       candidate.width_m < 0.5 * candidate.footprint->width_m) {
     m.point_covariance += std::pow(0.5 * candidate.footprint->length_m, 2) / 3.0 * Eigen::Matrix2d::Identity();
   }

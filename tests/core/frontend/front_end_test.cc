@@ -425,8 +425,8 @@ TEST(ObjectMeasurement, AFaceThatMayRunOnButIsWiderThanTheMeanSideIsALongSide) {
 // A 2 m sofa's front running out of view at the image's left border, its box drawn a few pixels
 // short of the border: seen 0.33 m wide, less than half the footprint's short side (0.9 m), it
 // may lie anywhere within half the footprint's length either way: a variance of at least 1/3 m^2
-// in every direction. Seen 0.69 m wide it is no sliver, and is as sure across the face as its
-// points say.
+// in every direction. Seen 0.69 m wide it is no sliver: along the view it is as sure as its
+// points and the guess of its depth say.
 TEST(ObjectMeasurement, ASliverOfALongObjectAtTheBorderDoesNotTellWhereItsMiddleLies) {
   const auto least_variance = [](double yaw_deg) {
     const LoneFace sofa("sofa", 0.9, 2.0, 0.8, 0.0, {4.0, 2.0}, Pose2(1.0, 2.0, yaw_deg * kDegree));
@@ -449,7 +449,7 @@ TEST(ObjectMeasurement, ASliverOfALongObjectAtTheBorderDoesNotTellWhereItsMiddle
 // sofa's long side; the sofa's box covers the 0.4 m left in view, beside the person's box.
 // Without the person's box that part is taken for the whole face (0.8 m off); with it, the
 // person hides the sofa's left though none of their points could be read, and the sofa's middle
-// lies the footprint's mean side from its end seen.
+// lies half the footprint's mean side from its end seen.
 TEST(ObjectMeasurement, APersonTooNearToReadHidesWhatLiesBesideThem) {
   const World world = ParseWorld(R"({"format": "roomslam-world/1", "name": "passing",
       "walls": [{"from": [0, 0], "to": [9, 0]}, {"from": [9, 0], "to": [9, 4]},
