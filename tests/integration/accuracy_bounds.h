@@ -26,7 +26,8 @@ struct Bounds {
 // 16 is mapped more than 0.6 m from any true one of its class in 1 of the 21 runs at 320x240,
 // and in `l_shape` seed 1 one of 8, 12.5 % against the 10 % (its dining table, a chair
 // before it, 0.60 m off; two of 8 before a sliver of its sofa at the image's border was left
-// unsure, 25 %, the bound kept for the 640x480 runs, not measured since). Measured worst
+// unsure, 25 %; the bound is kept there until the tests run with a lower one: at 640x480 it is
+// 1 of 7, 14 %, on `l_shape` and 1 of 16 on the demo). Measured worst
 // otherwise: ATE 0.035 m, 14 % of the odometry's; every entered room at least 97 % covered.
 constexpr Bounds kDefaultTargets{0.10, 0.25, 0.10, 0.25, 0.25, 0.8, 0};
 // The worlds made to break rectangular rooms (home, open_plan, corridor40) at the default
