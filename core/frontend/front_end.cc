@@ -138,13 +138,18 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
   // Boxes of classes never mapped (people, who move) are no objects, but their points are
   // theirs: kept out of every other box. Not in the paper.
   std::vector<frontend_internal::ObjectCandidate> movers, unread;
+  // A box above the score whose points could not be collected still hides what lies beside it.
+  const auto note_unread = [&](const Detection& d) {
+    if (d.score < s.options.objects.min_score) return;
+    if (auto u = frontend_internal::UnreadObject(d, s.sensor)) unread.push_back(std::move(*u));
+  };
   for (const Detection& d : detections) {
     if (!s.ignored.count(ObjectClassKey(d.class_name))) continue;
     if (auto c = frontend_internal::CollectObjectPoints(s.frame, d, s.sensor.camera, out.walls, others_than(d),
                                                         s.options.objects)) {
       movers.push_back(std::move(*c));
-    } else if (d.score >= s.options.objects.min_score) {
-      if (auto u = frontend_internal::UnreadObject(d, s.sensor)) unread.push_back(std::move(*u));
+    } else {
+      note_unread(d);
     }
   }
   std::vector<const frontend_internal::ObjectCandidate*> mover_points;
@@ -159,8 +164,8 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
         c->footprint = f->second;
       }
       candidates.push_back(std::move(*c));
-    } else if (d.score >= s.options.objects.min_score) {
-      if (auto u = frontend_internal::UnreadObject(d, s.sensor)) unread.push_back(std::move(*u));
+    } else {
+      note_unread(d);
     }
   }
   // A box whose front could only be read where another box overlaps it shows the other object's
@@ -177,6 +182,10 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
       }
     }
   }
+  // A person beside a box, or an object whose points could not be read, hides the part behind
+  // it as an object does.
+  std::vector<const frontend_internal::ObjectCandidate*> hiders = mover_points;
+  for (const auto& u : unread) hiders.push_back(&u);
   for (auto& candidate : candidates) {
     if (!candidate.measurable) continue;
     std::vector<const frontend_internal::ObjectCandidate*> occluders, others;
@@ -185,10 +194,7 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
       others.push_back(&other);
       if (other.front < candidate.front - 0.1) occluders.push_back(&other);
     }
-    // A person beside the box, or an object whose points could not be read, hides the part
-    // behind it as an object does.
-    others.insert(others.end(), mover_points.begin(), mover_points.end());
-    for (const auto& u : unread) others.push_back(&u);
+    others.insert(others.end(), hiders.begin(), hiders.end());
     candidate.hidden_beside = frontend_internal::HiddenBeside(s.frame, candidate, others);
     if (auto m = frontend_internal::MeasureObject(s.frame, candidate, occluders, out.walls,
                                                   s.sensor, s.options.objects)) {

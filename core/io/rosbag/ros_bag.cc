@@ -113,9 +113,9 @@ void CheckRecordLengths(const std::string& path) {
     // against the data's length (a fuzzed bag read past its buffer).
     if (op == '\x07') {
       if (data_length > kMaxHeaderBytes) throw damaged("is a connection of " + std::to_string(data_length) + " bytes");
-      header.resize(data_length);
-      if (!in.read(header.data(), static_cast<std::streamsize>(data_length))) throw damaged("is cut short");
-      if (!FieldsFit(header, [](std::string_view) {})) throw damaged("has a connection field longer than its data");
+      std::string connection(data_length, '\0');
+      if (!in.read(connection.data(), static_cast<std::streamsize>(data_length))) throw damaged("is cut short");
+      if (!FieldsFit(connection, [](std::string_view) {})) throw damaged("has a connection field longer than its data");
     }
     position += 8 + header_length + data_length;
     in.seekg(static_cast<std::streamoff>(position));
