@@ -17,6 +17,7 @@ set(ROOMSLAM_ASSET_FILES
     worlds/open_plan.json
     worlds/ring.json
     worlds/small_rooms.json
+    worlds/studio.json
     worlds/suite.json
     worlds/t_junction.json)
 list(TRANSFORM ROOMSLAM_ASSET_FILES PREPEND ${PROJECT_SOURCE_DIR}/assets/ OUTPUT_VARIABLE asset_paths)

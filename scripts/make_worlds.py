@@ -373,8 +373,42 @@ def corridor40():
     return b
 
 
+def studio():
+    """A flat turned 20 degrees off the map's axes: a 9 x 6 m living room with a 2 m tall
+    cupboard against the west wall beside the way in, a bedroom with a slanted wall, a hall and
+    a bath. The robot leaves the living room for the bedroom and comes back into it."""
+    b = Builder("studio")
+    b.wall((0, 0), (9, 0), doors=[(1.0, 2.0), (6.5, 7.4)])      # south: to the hall, to the bath
+    b.wall((9, 0), (9, 6)), b.wall((9, 6), (0, 6), doors=[(2.0, 3.0)]), b.wall((0, 6), (0, 0))
+    b.wall((0, 6), (0, 10)), b.wall((0, 10), (3.0, 10)), b.wall((3.0, 10), (5.0, 6))   # bedroom
+    b.wall((0, 0), (0, -1.4)), b.wall((0, -1.4), (5.5, -1.4)), b.wall((5.5, -1.4), (5.5, 0))   # hall
+    b.wall((6.0, 0), (6.0, -2.2)), b.wall((6.0, -2.2), (8.2, -2.2)), b.wall((8.2, -2.2), (8.2, 0))   # bath
+    b.room("living", 0, 0, 9, 6)
+    b.polygon_room("bedroom", [(0, 6), (5.0, 6), (3.0, 10), (0, 10)])
+    b.room("hall", 0, -1.4, 5.5, 0)
+    b.room("bath", 6.0, -2.2, 8.2, 0)
+    b.obj("sofa", 4.0, 3.2, [2.0, 0.9, 0.8])
+    b.obj("chair", 2.4, 4.6, [0.6, 0.6, 0.9], yaw=0.6)
+    b.obj("chair", 5.8, 4.7, [0.6, 0.6, 0.9], yaw=-0.5)
+    b.obj("tvmonitor", 4.0, 5.85, [1.2, 0.15, 1.1])
+    b.obj("dining table", 7.4, 1.6, [1.2, 0.8, 0.75], yaw=0.3)
+    b.obj("chair", 7.4, 0.9, [0.5, 0.5, 0.9], yaw=0.3)
+    b.obj("pottedplant", 8.6, 5.6, [0.5, 0.5, 1.2])
+    b.obj("cupboard", 0.3, 2.5, [0.5, 1.6, 2.0], clutter=True)
+    b.obj("bed", 1.1, 8.3, [1.6, 2.0, 0.6])
+    b.obj("book", 2.2, 9.8, [1.0, 0.35, 1.9])
+    b.obj("toilet", 7.7, -1.8, [0.4, 0.6, 0.8])
+    b.obj("sink", 6.4, -1.0, [0.4, 0.5, 0.9])
+    b.obj("bench", 3.5, -1.15, [1.0, 0.4, 0.45])
+    b.path = [[0.6, -0.7], [4.8, -0.7], [1.5, -0.7], [1.5, 1.2], [6.0, 1.2], [6.0, 2.2], [8.2, 3.0], [8.2, 5.0],
+              [6.8, 5.3], [2.5, 5.3], [2.5, 7.2], [1.5, 6.6], [2.8, 7.0], [2.5, 5.3], [1.2, 4.0], [1.2, 2.0],
+              [6.3, 2.3], [6.3, 0.4], [6.9, 0.3], [6.9, -0.8], [7.5, -1.2], [6.9, -0.8], [6.9, 0.3], [1.5, 0.6],
+              [1.5, -0.7], [0.6, -0.7]]
+    return b.rotated(0.35)
+
+
 if __name__ == "__main__":
     folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "assets", "worlds")
     for builder in (demo(), l_shape(), ring(), suite(), t_junction(), hall(), small_rooms(), home(),
-                    open_plan(), corridor40()):
+                    open_plan(), corridor40(), studio()):
         builder.write(folder)

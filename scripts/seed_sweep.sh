@@ -16,7 +16,7 @@ work="${3:-$(mktemp -d)}"
 if [[ "$profile" == realistic ]]; then max_ate=0.25; max_ratio=0.50; else max_ate=0.10; max_ratio=0.25; fi
 echo "| world | seed | odometry ATE | RoomSLAM ATE | ratio | rooms (true) | worst overlap | least covered | median object error | duplicates | no true object within 0.6 m | bounds |"
 echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
-for world in ${WORLDS:-demo l_shape ring suite t_junction hall small_rooms home open_plan corridor40}; do
+for world in ${WORLDS:-demo l_shape ring suite t_junction hall small_rooms home open_plan corridor40 studio}; do
   for seed in $seeds; do
     sequence="$work/$world-$profile-$seed"
     "$bin" simulate "$root/assets/worlds/$world.json" -o "$sequence" --width 320 --height 240 --rate 10 \

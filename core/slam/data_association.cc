@@ -37,6 +37,22 @@ std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pos
   return best_real ? best_real : best_virtual;
 }
 
+std::optional<int> NearerFreeWall(const SlamMap& map, const Room& room, const Pose2& robot,
+                                  const WallMeasurement& measurement, int side, const WallGates& gates) {
+  const auto side_cost =
+      WallGateCost(WallInRobotFrame(map.walls[side].line, robot).Canonical(), measurement.line, gates);
+  const Eigen::Vector2d from = robot * measurement.from, to = robot * measurement.to;
+  std::optional<int> best;
+  double best_cost = side_cost ? *side_cost : 1e18;
+  for (const int id : room.free_walls) {
+    const Wall& wall = map.walls[id];
+    if (!wall.real || !wall.seen || wall.SeenOverlap(from, to) < 0.5 * (to - from).norm()) continue;
+    const auto cost = WallGateCost(WallInRobotFrame(wall.line, robot).Canonical(), measurement.line, gates);
+    if (cost && *cost < best_cost) best_cost = *cost, best = id;
+  }
+  return best;
+}
+
 std::optional<int> SharedWall(const SlamMap& map, int room_id, const Pose2& robot, const WallMeasurement& measurement,
                               const WallGates& gates) {
   const Room& room = map.rooms[room_id];

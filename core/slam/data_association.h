@@ -28,6 +28,13 @@ std::optional<double> WallGateCost(const WallLine& predicted, const WallLine& me
 std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pose2& robot,
                                  const WallMeasurement& measurement, const WallGates& gates);
 
+// A real free wall of the room that lies nearer the measured line than real side `side` (both
+// under the gates; eq. 6's cost), and along whose seen part at least half the measured segment
+// lies: the face of a cupboard measured again, which the wide gate of a re-entry would otherwise
+// let reach the wall behind it. The nearest such, or nullopt. Not in the paper.
+std::optional<int> NearerFreeWall(const SlamMap& map, const Room& room, const Pose2& robot,
+                                  const WallMeasurement& measurement, int side, const WallGates& gates);
+
 // A virtual side of room `room_id` about to turn real may already exist as a real wall of a
 // neighbouring room (the two rooms share it): that wall, within the gates, the closest.
 // Reusing it keeps rooms from overlapping. Not in the paper. The measured stretch must reach

@@ -131,6 +131,7 @@ StepResult RoomSlam::Impl::Step(const FrameInput& input) {
   } else {
     NoteSightLines(measured.far_points);
     entry = ChangeRooms(frame, &backend_ms);
+    if (options.rooms.push_by_sight) PushVirtualSides(measured.far_points);
   }
   int anchor = map.keyframes.empty() ? -1 : map.keyframes.back().id;
   if (entry || NeedsKeyframe(odometry)) anchor = AddGraphPose(frame, odometry, measured, entry, &backend_ms);
@@ -195,6 +196,14 @@ void RoomSlam::Impl::NoteSightLines(const std::vector<Eigen::Vector2d>& far_poin
     if (!wall.real) continue;
     for (const Eigen::Vector2d& p : far_points) wall.NoteSightLine(camera, pose * p);
   }
+}
+
+void RoomSlam::Impl::PushVirtualSides(const std::vector<Eigen::Vector2d>& far_points) {
+  std::vector<Eigen::Vector2d> readings;
+  readings.reserve(far_points.size());
+  for (const Eigen::Vector2d& p : far_points) readings.push_back(pose * p);
+  const Eigen::Vector2d camera = pose * sensor.camera_in_base.translation().head<2>();
+  PushVirtualSidesBySight(&map, current_room, camera, readings);
 }
 
 bool RoomSlam::Impl::ChangeRooms(const SequenceFrame& frame, double* backend_ms) {

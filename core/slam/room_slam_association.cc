@@ -68,6 +68,7 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
                         options.association.wall_theta_deg * kDegree};
   std::array<const WallMeasurement*, 4> chosen{};
   std::vector<const WallMeasurement*> unplaced;  // taken by no side: free walls
+  std::vector<std::pair<const WallMeasurement*, int>> on_free_walls;  // nearer a real free wall than a side
   for (const WallMeasurement& m : walls) {
     if (m.beyond_wall) continue;
     // A wall seen beyond a real wall of this room belongs to another room, unless the camera saw
@@ -76,6 +77,12 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
     const Eigen::Vector2d eye = pose * sensor.camera_in_base.translation().head<2>();
     if (!map.SeenInsideRealWalls(room, eye, middle, options.rooms.outside_margin_m, options.rooms.doorway_m)) continue;
     const auto k = AssociateWall(map, room, pose, m, gates);
+    if (k && map.walls[room.walls[*k]].real) {
+      if (const auto free = NearerFreeWall(map, room, pose, m, room.walls[*k], gates)) {
+        on_free_walls.emplace_back(&m, *free);
+        continue;
+      }
+    }
     if (!k) {
       unplaced.push_back(&m);
     } else if (!chosen[*k] || m.points > chosen[*k]->points) {
@@ -85,12 +92,14 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
       unplaced.push_back(&m);
     }
   }
+  std::vector<int> turned_real;
   for (int k = 0; k < 4; ++k) {
     const WallMeasurement* m = chosen[k];
     if (!m) continue;
     ++info.walls_associated;
     int id = room.walls[k];
     if (!map.walls[id].real) {
+      turned_real.push_back(k);
       const auto shared = options.rooms.share_walls ? SharedWall(map, current_room, pose, *m,
                                                                    {options.association.wall_rho_m,
                                                                     options.association.wall_theta_deg * kDegree})
@@ -104,6 +113,7 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
         room.walls[k] = id = *free;
         std::erase(room.free_walls, id);
       } else if (!ConfirmVirtualWall(&map.walls[id], WallInWorldFrame(m->line, pose))) {
+        turned_real.pop_back();
         continue;  // not yet seen often enough to turn real
       }
     } else if (pending_loop && !map.walls[id].observers.empty() &&
@@ -112,7 +122,13 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
     }
     AddWallObservation(kf, id, *m);
   }
+  for (const int k : turned_real) LeaveSidesOutside(&map, current_room, k, options.rooms.outside_margin_m);
   std::vector<int> matched;  // free walls measured in this graph pose
+  for (const auto& [m, id] : on_free_walls) {
+    if (std::find(matched.begin(), matched.end(), id) != matched.end()) continue;  // one a graph pose
+    matched.push_back(id);
+    AddWallObservation(kf, id, *m);
+  }
   for (const WallMeasurement* m : unplaced) AssociateFreeWall(kf, *m, gates, &matched);
 }
 

@@ -41,6 +41,48 @@ int RoomEntered(const SlamMap& map, int current_room, int wall, const Eigen::Vec
   return best;
 }
 
+// How far from `origin` along the unit direction `along` the nearest room already mapped (but
+// `except`) begins that lies wholly ahead (a room beginning right at `origin`, to rounding,
+// counts: 0) and reaches more than kAcrossM into the band from `low` to `high` across the
+// direction (coordinates along its left normal); 1e18 if none.
+double KnownRoomAhead(const SlamMap& map, int except, const Eigen::Vector2d& origin, const Eigen::Vector2d& along,
+                      double low, double high) {
+  constexpr double kAcrossM = 0.3, kRoundingM = 1e-9;
+  const Eigen::Vector2d beside(-along.y(), along.x());
+  double nearest = 1e18;
+  for (const Room& other : map.rooms) {
+    if (other.id == except || other.merged_into >= 0) continue;
+    double near = 1e18, from = 1e18, to = -1e18;
+    for (const Eigen::Vector2d& corner : map.Corners(other)) {
+      const Eigen::Vector2d p = corner - origin;
+      near = std::min(near, p.dot(along));
+      from = std::min(from, p.dot(beside)), to = std::max(to, p.dot(beside));
+    }
+    if (near > -kRoundingM && from < high - kAcrossM && to > low + kAcrossM) {
+      nearest = std::min(nearest, std::max(near, 0.0));
+    }
+  }
+  return nearest;
+}
+
+// Not in the paper: the new room's sides lie at `distance[l]` from the robot along robot-frame
+// directions axis + l * 90 degrees; each made-up side (`stop[l]`) is brought in to where a known
+// room begins across the new room's width (KnownRoomAhead), so that a side the robot has not
+// seen does not reach into a room already mapped (a bath entered beside a hall, the wall between
+// them not yet seen). A room that holds the robot does not stop a side.
+void StopAtKnownRooms(const SlamMap& map, const Pose2& robot, double axis, const std::array<bool, 4>& stop,
+                      std::array<double, 4>* distance) {
+  const std::array<double, 4> across = *distance;  // the width, as the room was made
+  for (int l = 0; l < 4; ++l) {
+    if (!stop[l]) continue;
+    const double along_theta = robot.theta() + axis + l * kHalfPi;
+    const Eigen::Vector2d along(std::cos(along_theta), std::sin(along_theta));
+    // Across it, side l + 1 lies to the left, side l + 3 to the right.
+    const double right = -across[(l + 3) % 4], left = across[(l + 1) % 4];
+    (*distance)[l] = std::min((*distance)[l], KnownRoomAhead(map, -1, robot.translation(), along, right, left));
+  }
+}
+
 }  // namespace
 
 int CreateRoom(SlamMap* map, const Pose2& robot, int real_wall, const RoomOptions& options) {
@@ -50,13 +92,17 @@ int CreateRoom(SlamMap* map, const Pose2& robot, int real_wall, const RoomOption
   const std::optional<double> dominant = map->DominantDirection();
   const double off = dominant ? 0.25 * WrapAngle(4.0 * (seen.theta + robot.theta() - *dominant)) : 0.0;
   std::array<int, 4> walls{real_wall, -1, -1, -1};
+  std::array<double, 4> distance{seen.rho, rho, rho, rho};
+  const std::array<bool, 4> made_up{false, true, true, true};
   if (std::fabs(off) <= options.off_axis_deg * kDegree) {
-    for (int l = 1; l <= 3; ++l) walls[l] = AddVirtualWall(map, robot, rho, seen.theta + l * kHalfPi);
+    StopAtKnownRooms(*map, robot, seen.theta, made_up, &distance);
+    for (int l = 1; l <= 3; ++l) walls[l] = AddVirtualWall(map, robot, distance[l], seen.theta + l * kHalfPi);
     return map->AddRoom(walls);
   }
   const double axis = seen.theta - off;  // the dominant direction nearest the wall's normal
+  StopAtKnownRooms(*map, robot, axis, made_up, &distance);
   walls[0] = AddVirtualWall(map, robot, seen.rho, axis);
-  for (int l = 1; l <= 3; ++l) walls[l] = AddVirtualWall(map, robot, rho, axis + l * kHalfPi);
+  for (int l = 1; l <= 3; ++l) walls[l] = AddVirtualWall(map, robot, distance[l], axis + l * kHalfPi);
   const int room = map->AddRoom(walls);
   map->rooms[room].free_walls.push_back(real_wall);
   return room;
@@ -67,9 +113,10 @@ int CreateVirtualRoom(SlamMap* map, const Pose2& robot, const RoomOptions& optio
   const std::optional<double> dominant = map->DominantDirection();
   const double axis = dominant ? *dominant - robot.theta() : 0.0;
   std::array<int, 4> walls{};
-  for (int l = 0; l < 4; ++l) {
-    walls[l] = AddVirtualWall(map, robot, options.min_virtual_distance_m, axis + l * kHalfPi);
-  }
+  const double d = options.min_virtual_distance_m;
+  std::array<double, 4> distance{d, d, d, d};
+  StopAtKnownRooms(*map, robot, axis, {true, true, true, true}, &distance);
+  for (int l = 0; l < 4; ++l) walls[l] = AddVirtualWall(map, robot, distance[l], axis + l * kHalfPi);
   return map->AddRoom(walls);
 }
 
@@ -189,6 +236,63 @@ std::optional<std::pair<int, int>> CorridorWalls(const SlamMap& map, const Room&
     }
   }
   return std::nullopt;
+}
+
+bool PushVirtualSidesBySight(SlamMap* map, int room_id, const Eigen::Vector2d& eye,
+                             const std::vector<Eigen::Vector2d>& readings) {
+  constexpr int kLeastSightLines = 8;  // a reading a degree: 8 degrees of the view
+  constexpr double kLeastPushM = 0.1;
+  const Room& room = map->rooms[room_id];
+  bool moved = false;
+  for (int k = 0; k < 4; ++k) {
+    if (map->walls[room.walls[k]].real) continue;
+    const double eye_in = map->InwardDistance(room, k, eye);
+    if (eye_in <= 0.0) continue;
+    const auto corners = map->Corners(room);
+    const Eigen::Vector2d a = corners[(k + 3) % 4], ab = corners[k] - a;  // the side's stretch
+    const double length2 = ab.squaredNorm();
+    if (length2 <= 0.0) continue;
+    std::vector<double> beyond;  // how far past the side each sight line crossing it ended
+    for (const Eigen::Vector2d& r : readings) {
+      const double out = -map->InwardDistance(room, k, r);
+      if (out <= 0.0) continue;
+      const Eigen::Vector2d crossing = eye + (r - eye) * (eye_in / (eye_in + out));
+      const double s = (crossing - a).dot(ab) / length2;
+      if (s >= 0.0 && s <= 1.0) beyond.push_back(out);
+    }
+    if (static_cast<int>(beyond.size()) < kLeastSightLines) continue;
+    const auto quarter = beyond.begin() + static_cast<std::ptrdiff_t>(beyond.size() / 4);
+    std::nth_element(beyond.begin(), quarter, beyond.end());
+    WallLine& line = map->walls[room.walls[k]].line;
+    const double side = eye_in / line.SignedDistance(eye);  // +1 or -1: which side is in
+    // Not into a room already mapped beyond the side, across the side's stretch.
+    const Eigen::Vector2d outward = -side * line.normal();
+    const double across = ab.dot(Eigen::Vector2d(-outward.y(), outward.x()));
+    const double push =
+        std::min(*quarter, KnownRoomAhead(*map, room_id, a, outward, std::min(0.0, across), std::max(0.0, across)));
+    if (push < kLeastPushM) continue;
+    line.rho -= side * push;
+    moved = true;
+  }
+  return moved;
+}
+
+std::vector<int> LeaveSidesOutside(SlamMap* map, int room_id, int k, double outside_margin) {
+  std::vector<int> left;
+  Room& room = map->rooms[room_id];
+  for (int i = 0; i < 4; ++i) {
+    const Wall& side = map->walls[room.walls[i]];
+    if (i == k || !side.real || !side.seen) continue;
+    if (map->InwardDistance(room, k, side.seen_from) >= -outside_margin ||
+        map->InwardDistance(room, k, side.seen_to) >= -outside_margin) {
+      continue;
+    }
+    const WallLine line = side.line;  // AddWall may move the walls
+    left.push_back(room.walls[i]);
+    room.free_walls.push_back(room.walls[i]);
+    room.walls[i] = map->AddWall(line, false);
+  }
+  return left;
 }
 
 std::optional<int> FaceSideTakenBy(const SlamMap& map, const Room& room, const Wall& wall, const Eigen::Vector2d& from,

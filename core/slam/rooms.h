@@ -1,6 +1,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include "core/common/pose2.h"
 #include "core/types/measurements.h"
@@ -42,6 +43,22 @@ struct RoomChange {
 // just beyond it (not in the paper).
 RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, const Pose2& pose,
                       const RoomOptions& options);
+
+// The camera at `eye` (world frame) saw free space up to each of `readings`: a virtual side of
+// the room that at least 8 of the sight lines cross, within the side's stretch, is pushed out to
+// where the nearest quarter of them ended beyond it, if that is 0.1 m or more (readings end at
+// walls and furniture, seldom beyond: the room reaches at least that far), but not into a room
+// already mapped beyond it. Returns whether a side moved. Not in the paper: a side the robot
+// never faced kept its made-up distance however much of the room beyond it the camera saw.
+bool PushVirtualSidesBySight(SlamMap* map, int room, const Eigen::Vector2d& eye,
+                             const std::vector<Eigen::Vector2d>& readings);
+
+// Side k of the room has just turned real: a real side whose seen part lies wholly beyond it
+// (both ends more than `outside_margin` outside the room) was never this room's (a wall seen
+// through a doorway in side k, taken for a side while side k was still virtual). It becomes a
+// free wall of the room, and the side a virtual wall along its line, to be pushed or measured
+// again. Returns the walls that left their sides. Not in the paper.
+std::vector<int> LeaveSidesOutside(SlamMap* map, int room, int k, double outside_margin);
 
 // A free wall of the room just confirmed real, measured from `from` to `to`, that lies beyond a
 // side seen only as a face (a real side seen over less than SlamMap::kFaceM, the free wall's

@@ -34,6 +34,8 @@ struct RoomOptions {                    // paper, Section III-F
   double virtual_push_m = 0.5;          // the constant of DetectRoom
   double outside_margin_m = 0.3;        // a wall seen beyond a real wall belongs to another room
   bool share_walls = true;              // a virtual wall turning real may reuse a neighbour's wall
+  bool push_by_sight = true;            // virtual walls pushed out to what the camera saw beyond
+                                        // them (not in the paper)
   int confirm_keyframes = 3;            // graph poses that must see a line before a virtual
                                         // wall takes it (not in the paper)
   // Not in the paper: the path may cross a real wall's line this far beyond the part of it that

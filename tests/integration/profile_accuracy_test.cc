@@ -128,7 +128,7 @@ std::vector<Case> Cases() {
   std::vector<Case> cases;
   for (const char* profile : {"default", "realistic"}) {
     for (const char* world : {"demo", "l_shape", "ring", "suite", "t_junction", "hall", "small_rooms", "home",
-                              "open_plan", "corridor40"}) {
+                              "open_plan", "corridor40", "studio"}) {
       cases.push_back({world, profile});
     }
   }

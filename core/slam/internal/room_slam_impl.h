@@ -90,6 +90,9 @@ struct RoomSlam::Impl {
   void CalibrateOdometry();
   // Counts where the camera saw through the current room's real walls (Wall::open_bins).
   void NoteSightLines(const std::vector<Eigen::Vector2d>& far_points);
+  // The current room's virtual sides pushed out to what the camera saw beyond them
+  // (PushVirtualSidesBySight, rooms.push_by_sight).
+  void PushVirtualSides(const std::vector<Eigen::Vector2d>& far_points);
   // The room change DetectRoom finds at this frame; true when the robot entered another room.
   bool ChangeRooms(const SequenceFrame& frame, double* backend_ms);
   // A new graph pose: associations, corridors, loops, the room's window and optimisation.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/common/assets.h"
 #include "core/common/error.h"
@@ -112,7 +113,8 @@ TEST(World, MissingFileIsAnInputError) {
 TEST(World, BundledWorldsParseAndHaveRoomsObjectsAndPaths) {
   for (const char* name : {"worlds/demo.json", "worlds/l_shape.json", "worlds/ring.json", "worlds/suite.json",
                            "worlds/t_junction.json", "worlds/hall.json", "worlds/small_rooms.json",
-                           "worlds/home.json", "worlds/open_plan.json", "worlds/corridor40.json"}) {
+                           "worlds/home.json", "worlds/open_plan.json", "worlds/corridor40.json",
+                           "worlds/studio.json"}) {
     const World world = ParseWorld(std::string(BundledAsset(name)), name);
     EXPECT_GE(world.rooms.size(), 3u) << name;
     EXPECT_GE(world.objects.size(), 6u) << name;
@@ -140,6 +142,12 @@ TEST(World, TheWorldsMadeToBreakRectangularRoomsHaveWhatTheyAreFor) {
   EXPECT_NEAR(PolygonArea(open.rooms[0].polygon), 96.0, 1e-9);
   const World corridor = ParseWorld(std::string(BundledAsset("worlds/corridor40.json")), "corridor40.json");
   EXPECT_NEAR(PolygonArea(corridor.rooms[0].polygon), 80.0, 1e-9);
+  // studio: turned 20 degrees off the axes, with clutter too tall to see over (2 m) in it.
+  const World studio = ParseWorld(std::string(BundledAsset("worlds/studio.json")), "studio.json");
+  const Eigen::Vector2d first_wall = studio.walls[0].to - studio.walls[0].from;
+  EXPECT_NEAR(std::atan2(first_wall.y(), first_wall.x()), 0.35, 1e-3);
+  EXPECT_TRUE(std::any_of(studio.objects.begin(), studio.objects.end(),
+                          [](const WorldObject& o) { return o.clutter && o.size.z() >= 2.0; }));
 }
 
 }  // namespace

@@ -188,6 +188,37 @@ TEST(SharedWall, ALineFarAlongAnotherRoomsWallIsNotThatWall) {
   EXPECT_EQ(SharedWall(map, room, robot, face, kGates), east);
 }
 
+TEST(NearerFreeWall, ACupboardsFaceMeasuredAgainIsTheFaceNotTheWallBehindIt) {
+  Fixture f;
+  Room& room = f.map.rooms[f.room];
+  f.map.walls[room.walls[0]].ExtendSeen({3.0, -2.0}, {3.0, 2.0});
+  // A cupboard's face 0.55 m before the east wall, seen from y = -0.8 to 0.8: a real free wall.
+  const int face = f.map.AddWall({2.45, 0.0}, true);
+  f.map.walls[face].ExtendSeen({2.45, -0.8}, {2.45, 0.8});
+  room.free_walls.push_back(face);
+  const Pose2 robot(1.0, 0.0, 0.0);
+  const WallGates reentry{1.0, 25 * kDegree};  // loop_closure.relocalise_rho_m
+  WallMeasurement m = f.Seen(1.47, 0.02);
+  m.from = {1.47, -0.5};
+  m.to = {1.47, 0.5};
+  // The wide gate lets the face reach the side; the free wall lies nearer and takes it.
+  ASSERT_EQ(AssociateWall(f.map, room, robot, m, reentry), 0);
+  EXPECT_EQ(NearerFreeWall(f.map, room, robot, m, room.walls[0], reentry), face);
+  // The wall itself, beside the cupboard: nearer the side.
+  WallMeasurement wall = f.Seen(2.0, 0.0);
+  wall.from = {2.0, 0.9};
+  wall.to = {2.0, 2.0};
+  EXPECT_FALSE(NearerFreeWall(f.map, room, robot, wall, room.walls[0], reentry));
+  // A line near the face's but mostly past the part of it that was seen is not the face.
+  WallMeasurement past = m;
+  past.from = {1.47, 0.4};
+  past.to = {1.47, 2.0};
+  EXPECT_FALSE(NearerFreeWall(f.map, room, robot, past, room.walls[0], reentry));
+  // A free wall not yet confirmed takes nothing.
+  f.map.walls[face].real = false;
+  EXPECT_FALSE(NearerFreeWall(f.map, room, robot, m, room.walls[0], reentry));
+}
+
 // A measurement of `name` at `position` (robot frame) from a box `width` metres wide.
 ObjectMeasurement Measured(const std::string& name, const Eigen::Vector2d& position, double width = 0.5) {
   ObjectMeasurement m;

@@ -41,6 +41,37 @@ TEST(CreateRoom, AFarWallKeepsItsDistance) {
   EXPECT_NEAR(WallInRobotFrame(map.walls[room.walls[2]].line, robot).Canonical().rho, 3.5, 1e-9);
 }
 
+TEST(CreateRoom, AMadeUpSideStopsWhereAKnownRoomBegins) {
+  SlamMap map;
+  // A known hall to the west: x from -4 to -0.5, y from -2 to 0.
+  map.AddRoom({map.AddWall({-0.5, 0.0}, true), map.AddWall({0.0, M_PI / 2}, true), map.AddWall({4.0, M_PI}, true),
+               map.AddWall({2.0, -M_PI / 2}, true)});
+  // The robot has just crossed the wall y = 0 southwards, 0.9 m east of the hall's east wall.
+  const Pose2 robot(0.4, -0.1, -M_PI / 2);
+  const int crossed = map.AddWall({0.0, M_PI / 2}, true);
+  const Room& room = map.rooms[CreateRoom(&map, robot, crossed, RoomOptions{})];
+  double west = 0.0, east = 0.0, south = 0.0;
+  for (int k = 1; k < 4; ++k) {
+    const WallLine line = map.walls[room.walls[k]].line.Canonical();
+    const Eigen::Vector2d normal = line.normal();
+    if (normal.x() < -0.9) west = -line.rho;
+    if (normal.x() > 0.9) east = line.rho;
+    if (normal.y() < -0.9) south = -line.rho;
+  }
+  EXPECT_NEAR(west, -0.5, 1e-9);  // the hall's east wall, not 2 m from the robot
+  EXPECT_NEAR(east, 2.4, 1e-9);   // nothing known there: 2 m
+  EXPECT_NEAR(south, -2.1, 1e-9);
+  // A room the robot stands in, or one off to the side of the new room's width, stops nothing.
+  SlamMap open;
+  open.AddRoom({open.AddWall({3.0, 0.0}, true), open.AddWall({3.0, M_PI / 2}, true), open.AddWall({3.0, M_PI}, true),
+                open.AddWall({3.0, -M_PI / 2}, true)});  // around the robot
+  // x from -8 to -1, y from -6 to -2.2: 1 m to the west, but beside the new room's 4 m width.
+  open.AddRoom({open.AddWall({-1.0, 0.0}, true), open.AddWall({-2.2, M_PI / 2}, true),
+                open.AddWall({8.0, M_PI}, true), open.AddWall({6.0, -M_PI / 2}, true)});
+  const Room& around = open.rooms[CreateVirtualRoom(&open, Pose2(), RoomOptions{})];
+  EXPECT_NEAR(open.Area(around), 16.0, 1e-9);
+}
+
 TEST(DetectRoom, CrossingAVirtualWallPushesItAndTheRobotStays) {
   SlamMap map;
   const int room = CreateVirtualRoom(&map, Pose2(), RoomOptions{});  // walls at 2 m
@@ -240,6 +271,71 @@ TEST(SlamMap, AWallSeenPastTheEndOfAFaceIsInsideTheRoom) {
   // A side seen over kFaceM or more is a wall, not a face: what lies beyond it is another room's.
   map.walls[face].ExtendSeen({1.0, -1.5}, {1.0, 0.5});
   EXPECT_FALSE(map.SeenInsideRealWalls(room, eye, past_the_end, 0.3, 1.0));
+}
+
+TEST(PushVirtualSidesBySight, AVirtualSideMovesToWhereTheNearestQuarterOfTheSightLinesEnded) {
+  // A room 3 m across (y = -1.5 to 1.5, real), its east and west sides virtual at x = 2 and -2.
+  const auto make = [](SlamMap* map) {
+    return map->AddRoom({map->AddWall({2.0, 0.0}, false), map->AddWall({1.5, M_PI / 2}, true),
+                         map->AddWall({2.0, M_PI}, false), map->AddWall({1.5, -M_PI / 2}, true)});
+  };
+  const Eigen::Vector2d eye(0.0, 0.0);
+  // Twenty readings of a wall at x = 4 and four through a doorway in it, at x = 8.
+  std::vector<Eigen::Vector2d> readings;
+  for (int i = 0; i < 20; ++i) readings.emplace_back(4.0, -1.0 + 0.1 * i);
+  for (int i = 0; i < 4; ++i) readings.emplace_back(8.0, 0.1 * i);
+  SlamMap map;
+  const int room = make(&map);
+  EXPECT_TRUE(PushVirtualSidesBySight(&map, room, eye, readings));
+  const auto east = [&](const SlamMap& m, int r) { return m.walls[m.rooms[r].walls[0]].line.Canonical().rho; };
+  EXPECT_NEAR(east(map, room), 4.0, 1e-9);
+  EXPECT_NEAR(map.walls[map.rooms[room].walls[2]].line.Canonical().rho, 2.0, 1e-9);  // nothing seen west
+  // Seven sight lines are not enough; nor are readings whose sight lines cross the side's line
+  // beyond the room's corners (at y = 1.5 and more).
+  SlamMap few;
+  const int few_room = make(&few);
+  EXPECT_FALSE(PushVirtualSidesBySight(&few, few_room, eye, {readings.begin(), readings.begin() + 7}));
+  std::vector<Eigen::Vector2d> past_the_corner;
+  for (int i = 0; i < 20; ++i) past_the_corner.emplace_back(4.0, 3.2 + 0.1 * i);
+  EXPECT_FALSE(PushVirtualSidesBySight(&few, few_room, eye, past_the_corner));
+  EXPECT_NEAR(east(few, few_room), 2.0, 1e-9);
+  // A room already mapped from x = 3 on, across the side's stretch, stops the push there.
+  SlamMap next;
+  next.AddRoom({next.AddWall({6.0, 0.0}, true), next.AddWall({1.5, M_PI / 2}, true), next.AddWall({-3.0, M_PI}, true),
+                next.AddWall({1.5, -M_PI / 2}, true)});
+  const int pushed = make(&next);
+  EXPECT_TRUE(PushVirtualSidesBySight(&next, pushed, eye, readings));
+  EXPECT_NEAR(east(next, pushed), 3.0, 1e-9);
+}
+
+TEST(LeaveSidesOutside, AWallSeenThroughADoorwayLeavesTheSideItTookOnceTheDoorwaysWallIsReal) {
+  SlamMap map;
+  // A corridor along x, its north wall y = 0.65 real, its south and west sides still virtual.
+  const int north = SeenWall(&map, {0.0, 0.65}, {3.0, 0.65});
+  const int west = map.AddWall({2.0, M_PI}, false);
+  const int south = map.AddWall({2.0, -M_PI / 2}, false);
+  // Its east side x = 3.9 was taken from a wall seen through a doorway in the south wall, south
+  // of the corridor (y from -1.9 to -1.1).
+  const int beyond = SeenWall(&map, {3.9, -1.9}, {3.9, -1.1});
+  const int room_id = map.AddRoom({beyond, north, west, south});
+  // The south side turns real at y = -0.65: the east side's seen part lies wholly outside.
+  map.walls[south].line = {0.65, -M_PI / 2};
+  map.walls[south].real = true;
+  EXPECT_EQ(LeaveSidesOutside(&map, room_id, 3, 0.3), std::vector<int>{beyond});
+  const Room& room = map.rooms[room_id];
+  EXPECT_NE(room.walls[0], beyond);
+  EXPECT_FALSE(map.walls[room.walls[0]].real);
+  EXPECT_NEAR(map.walls[room.walls[0]].line.Canonical().rho, 3.9, 1e-9);  // a virtual wall along its line
+  EXPECT_NE(std::find(room.free_walls.begin(), room.free_walls.end(), beyond), room.free_walls.end());
+  EXPECT_TRUE(map.walls[beyond].real);  // kept in the map, as a free wall
+  // A side seen partly inside the room stays.
+  SlamMap other;
+  const int n = SeenWall(&other, {0.0, 0.65}, {3.0, 0.65});
+  const int e = SeenWall(&other, {3.9, -1.9}, {3.9, -0.5});
+  const int s = SeenWall(&other, {0.0, -0.65}, {3.0, -0.65});
+  const int r = other.AddRoom({e, n, other.AddWall({2.0, M_PI}, false), s});
+  EXPECT_TRUE(LeaveSidesOutside(&other, r, 3, 0.3).empty());
+  EXPECT_EQ(other.rooms[r].walls[0], e);
 }
 
 TEST(FaceSideTakenBy, ALongWallBeyondAFaceTakesItsSide) {
