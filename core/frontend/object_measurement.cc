@@ -563,13 +563,13 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
       const Eigen::Vector2d whole = (right_known ? a : b) - *front_corner;
       const Face& other_face = right_known ? faces.second : faces.first;
       // Along the other side, away from the front corner, towards the strips seen on it.
-      Eigen::Vector2d along = other_face.direction;
-      if (along.dot((right_known ? strips.back() : strips.front()) - *front_corner) < 0.0) along = -along;
+      Eigen::Vector2d away = other_face.direction;
+      if (away.dot((right_known ? strips.back() : strips.front()) - *front_corner) < 0.0) away = -away;
       const ClassFootprint& f = *candidate.footprint;
       double other = whole.norm() < f.MeanSide() ? f.length_m : f.width_m;
-      const double seen = along.dot((right_known ? b : a) - *front_corner);
+      const double seen = away.dot((right_known ? b : a) - *front_corner);
       if (right_known ? left_fair : right_fair) other = std::max(other, seen);
-      placed.centre = *front_corner + 0.5 * whole + 0.5 * other * along;
+      placed.centre = *front_corner + 0.5 * whole + 0.5 * other * away;
     }
     return placed;
   }

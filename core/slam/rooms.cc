@@ -277,6 +277,46 @@ bool PushVirtualSidesBySight(SlamMap* map, int room_id, const Eigen::Vector2d& e
   return moved;
 }
 
+int ShareSidesReachedInto(SlamMap* map, int room_id, double margin) {
+  constexpr double kAcrossM = 0.3;
+  const Room& room = map->rooms[room_id];
+  const auto corners = map->Corners(room);
+  int taken = 0;
+  for (int j = 0; j < 4; ++j) {
+    const Wall& side = map->walls[room.walls[j]];
+    const Eigen::Vector2d a = corners[(j + 3) % 4], ab = corners[j] - a;  // side j's stretch
+    const double length = ab.norm();
+    if (!side.real || !side.seen || length <= 0.0) continue;
+    for (Room& other : map->rooms) {
+      if (other.id == room_id || other.merged_into >= 0 ||
+          std::find(other.walls.begin(), other.walls.end(), room.walls[j]) != other.walls.end()) {
+        continue;
+      }
+      const auto theirs = map->Corners(other);
+      const Eigen::Vector2d centre = 0.25 * (theirs[0] + theirs[1] + theirs[2] + theirs[3]);
+      if (map->InwardDistance(room, j, centre) >= -margin) continue;  // not a room beyond side j
+      for (int i = 0; i < 4; ++i) {
+        const Wall& made_up = map->walls[other.walls[i]];
+        if (made_up.real || std::fabs(made_up.line.normal().dot(side.line.normal())) < std::cos(kParallelRad)) {
+          continue;
+        }
+        const Eigen::Vector2d p = theirs[(i + 3) % 4], q = theirs[i];  // its stretch
+        if (map->InwardDistance(room, j, p) <= margin || map->InwardDistance(room, j, q) <= margin) continue;
+        // Across the part of side j that was seen: a room's side made up where this room's
+        // own extent is made up too proves nothing.
+        const double s0 = (p - a).dot(ab) / length, s1 = (q - a).dot(ab) / length;
+        const double w0 = (side.seen_from - a).dot(ab) / length, w1 = (side.seen_to - a).dot(ab) / length;
+        const double across =
+            std::min(std::max(s0, s1), std::max(w0, w1)) - std::max(std::min(s0, s1), std::min(w0, w1));
+        if (across <= kAcrossM) continue;
+        other.walls[i] = room.walls[j];
+        ++taken;
+      }
+    }
+  }
+  return taken;
+}
+
 std::vector<int> LeaveSidesOutside(SlamMap* map, int room_id, int k, double outside_margin) {
   std::vector<int> left;
   Room& room = map->rooms[room_id];

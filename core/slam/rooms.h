@@ -53,6 +53,14 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
 bool PushVirtualSidesBySight(SlamMap* map, int room, const Eigen::Vector2d& eye,
                              const std::vector<Eigen::Vector2d>& readings);
 
+// A virtual side of another room, lying beyond a real side of this room and within kParallelRad
+// of parallel to it, that reaches past that side into this room (both ends of its stretch more
+// than `margin` inside) across more than 0.3 m of the part of the side that was seen, takes the
+// real side for its own: the two rooms share that wall. A side made up before this room was
+// known (a bath's, 2 m from where the robot stood, reaching into the living room it entered
+// later) no longer overlaps it. Returns the sides that took a wall. Not in the paper.
+int ShareSidesReachedInto(SlamMap* map, int room, double margin);
+
 // Side k of the room has just turned real: a real side whose seen part lies wholly beyond it
 // (both ends more than `outside_margin` outside the room) was never this room's (a wall seen
 // through a doorway in side k, taken for a side while side k was still virtual). It becomes a

@@ -308,6 +308,32 @@ TEST(PushVirtualSidesBySight, AVirtualSideMovesToWhereTheNearestQuarterOfTheSigh
   EXPECT_NEAR(east(next, pushed), 3.0, 1e-9);
 }
 
+TEST(ShareSidesReachedInto, AMadeUpSideReachingIntoARoomTakesThatRoomsWall) {
+  // A living room x 2 to 7, y 0 to 6, its west wall seen from y = 0 to 6; a bath west of it,
+  // x 0 to 2, y 4 to 6.5, made first, its east side made up at x = 3 (1 m into the living room).
+  const auto make = [](SlamMap* map, double seen_to, double bath_east) {
+    const int west = SeenWall(map, {2.0, 0.0}, {2.0, seen_to});
+    map->AddRoom({map->AddWall({bath_east, 0.0}, false), SeenWall(map, {2.0, 6.5}, {0.0, 6.5}),
+                  SeenWall(map, {0.0, 6.5}, {0.0, 4.0}), SeenWall(map, {0.0, 4.0}, {2.0, 4.0})});
+    return map->AddRoom({SeenWall(map, {7.0, 0.0}, {7.0, 6.0}), SeenWall(map, {7.0, 6.0}, {2.0, 6.0}), west,
+                         SeenWall(map, {2.0, 0.0}, {7.0, 0.0})});
+  };
+  SlamMap map;
+  const int living = make(&map, 6.0, 3.0);
+  EXPECT_EQ(ShareSidesReachedInto(&map, living, 0.3), 1);
+  EXPECT_EQ(map.rooms[0].walls[0], map.rooms[living].walls[2]);  // the bath's east side is the wall
+  EXPECT_EQ(ShareSidesReachedInto(&map, living, 0.3), 0);        // once
+  // Not where the living room's wall was seen only south of the bath (y = 0 to 3.5), nor where
+  // the made-up side reaches in by less than the margin.
+  SlamMap unseen;
+  const int unseen_living = make(&unseen, 3.5, 3.0);
+  EXPECT_EQ(ShareSidesReachedInto(&unseen, unseen_living, 0.3), 0);
+  SlamMap shallow;
+  const int shallow_living = make(&shallow, 6.0, 2.2);
+  EXPECT_EQ(ShareSidesReachedInto(&shallow, shallow_living, 0.3), 0);
+  EXPECT_FALSE(shallow.walls[shallow.rooms[0].walls[0]].real);
+}
+
 TEST(LeaveSidesOutside, AWallSeenThroughADoorwayLeavesTheSideItTookOnceTheDoorwaysWallIsReal) {
   SlamMap map;
   // A corridor along x, its north wall y = 0.65 real, its south and west sides still virtual.
