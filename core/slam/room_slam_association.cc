@@ -99,7 +99,6 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
     ++info.walls_associated;
     int id = room.walls[k];
     if (!map.walls[id].real) {
-      turned_real.push_back(k);
       const auto shared = options.rooms.share_walls ? SharedWall(map, current_room, pose, *m,
                                                                    {options.association.wall_rho_m,
                                                                     options.association.wall_theta_deg * kDegree})
@@ -113,9 +112,9 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
         room.walls[k] = id = *free;
         std::erase(room.free_walls, id);
       } else if (!ConfirmVirtualWall(&map.walls[id], WallInWorldFrame(m->line, pose))) {
-        turned_real.pop_back();
         continue;  // not yet seen often enough to turn real
       }
+      turned_real.push_back(k);
     } else if (pending_loop && !map.walls[id].observers.empty() &&
                map.walls[id].observers.front() < pending_loop->entry_keyframe) {
       ++pending_loop->evidence;
