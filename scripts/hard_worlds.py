@@ -2,8 +2,10 @@
 """Worlds made to break the method, not bundled and not in the tests, because the method does
 not meet every bound on them yet (see issue 11's notes): `flat2` (a corridor with five rooms,
 a wardrobe, a bookshelf and cartons against walls, turned -0.6 rad) and `house3` (a hall, a
-study, a bath, a living room with a diagonal corner open to a kitchen, a bedroom, turned 0.9 rad).
-Usage: scripts/hard_worlds.py FOLDER   (writes FOLDER/flat2.json and FOLDER/house3.json)"""
+study, a bath, a living room with a diagonal corner open to a kitchen, a bedroom, turned 0.9 rad);
+`askew` (a hall, a living room with a wall leaning 5.7 degrees, a bedroom with one 10 degrees off, a
+study, turned 0.3 rad), made against the back-end's square walls.
+Usage: scripts/hard_worlds.py FOLDER   (writes FOLDER/flat2.json, house3.json and askew.json)"""
 import os
 import sys
 
@@ -107,9 +109,40 @@ def house3():
     return b.rotated(0.9, origin=(0.0, 0.0))
 
 
+def askew():
+    b = Builder("askew")
+    # a hall (x 0..6, y 0..2); north, a living room whose east wall leans 5.7 degrees (inside the
+    # back-end's square gate); south, a bedroom whose south wall runs 10 degrees off (outside it);
+    # east, a study
+    b.wall((0, 0), (6, 0), doors=[(1.5, 2.4)])
+    b.wall((0, 2), (6, 2), doors=[(2.0, 2.9)])
+    b.wall((0, 0), (0, 2)), b.wall((6, 0), (6, 2), doors=[(0.5, 1.4)])
+    b.wall((0, 2), (0, 7)), b.wall((0, 7), (6.5, 7)), b.wall((6, 2), (6.5, 7))
+    b.wall((0, 0), (0, -4.2)), b.wall((0, -4.2), (4, -3.5)), b.wall((4, -3.5), (4, 0))
+    b.wall((6, -2), (6, 0)), b.wall((6, -2), (9, -2)), b.wall((9, -2), (9, 2)), b.wall((9, 2), (6, 2))
+    b.room("hall", 0, 0, 6, 2)
+    b.polygon_room("living", [(0, 2), (6, 2), (6.5, 7), (0, 7)])
+    b.polygon_room("bedroom", [(0, 0), (4, 0), (4, -3.5), (0, -4.2)])
+    b.room("study", 6, -2, 9, 2)
+    b.obj("bench", 4.0, 1.75, [1.2, 0.4, 0.45])
+    b.obj("sofa", 0.5, 5.5, [0.9, 2.0, 0.8])
+    b.obj("chair", 3.5, 5.2, [0.5, 0.5, 0.9], yaw=0.3)
+    b.obj("pottedplant", 0.4, 6.6, [0.4, 0.4, 1.0])
+    b.obj("tvmonitor", 3.2, 6.85, [1.1, 0.15, 1.1])
+    b.obj("bed", 1.0, -1.7, [1.4, 1.8, 0.55])
+    b.obj("chair", 3.4, -1.0, [0.5, 0.5, 0.9])
+    b.obj("chair", 8.2, 1.2, [0.5, 0.5, 0.9])
+    b.obj("bookshelf", 8.7, 0.0, [0.4, 1.6, 2.0], clutter=True)
+    b.obj("pottedplant", 6.5, -1.6, [0.4, 0.4, 1.0])
+    b.path = [[0.8, 1.0], [2.45, 1.0], [2.45, 3.0], [4.5, 4.5], [5.5, 6.0], [1.7, 6.2], [1.3, 3.5], [2.45, 3.0],
+              [2.45, 1.0], [5.0, 1.0], [6.5, 0.95], [8.0, 0.0], [7.0, -1.5], [6.5, 0.95], [5.0, 1.0], [1.95, 1.0],
+              [1.95, -1.0], [3.0, -3.0], [0.8, -3.5], [3.2, -2.0], [1.95, -0.8], [1.95, 1.0], [0.8, 1.0]]
+    return b.rotated(0.3, origin=(0.0, 0.0))
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     os.makedirs(sys.argv[1], exist_ok=True)
-    for builder in (flat2(), house3()):
+    for builder in (flat2(), house3(), askew()):
         builder.write(sys.argv[1])

@@ -58,6 +58,16 @@ bool RoomSlam::Impl::CloseLoop(const PendingLoop& loop, double* backend_ms) {
   return true;
 }
 
+void RoomSlam::Impl::CloseOrLeave(const PendingLoop& loop, double* backend_ms) {
+  if (CloseLoop(loop, backend_ms)) return;
+  if (options.loop_closure.split_rejected) {
+    LeaveWrongRoom(loop);
+  } else {
+    DropLoopEvidence(&map, loop.room, loop.entry_keyframe);
+    relocalising = 0;
+  }
+}
+
 void RoomSlam::Impl::LeaveWrongRoom(const PendingLoop& loop) {
   current_room = SplitOffVisit(&map, loop.room, loop.entry_keyframe, pose, options.rooms);
   relocalising = 0;

@@ -4,10 +4,13 @@
 
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <unordered_set>
 
+#include "core/common/polygon.h"
 #include "core/slam/internal/residuals.h"
 
 namespace roomslam {
@@ -25,14 +28,16 @@ struct GraphJob::Data {
   int AddObservations(const SlamMap& map, int k, const std::unordered_set<int>& walls,
                       const std::unordered_set<int>& objects);
   int AddLandmarkPriors(const SlamMap& map, const GraphSelection& selection);
+  int AddSquareWalls(const SlamMap& map);
 
   std::map<int, std::array<double, 3>> poses;
   std::map<int, std::array<double, 2>> walls, objects;
+  std::map<int, double> room_directions;  // by room id: what its square walls are square to
   std::unordered_set<int> constant_poses;  // context keyframes: never written back
   ceres::Problem problem;
 
   MotionOptions motion;
-  double huber_delta, sigma_rho, sigma_theta;
+  double huber_delta, sigma_rho, sigma_theta, square_sigma, square_gate;
   int without_loop_from = -1;  // GraphSelection::without_loop_from
   bool LeftOut(int k, const std::vector<int>& observers) const {
     return without_loop_from >= 0 && k >= without_loop_from && !observers.empty() &&
@@ -50,21 +55,84 @@ Eigen::Vector3d OdometrySigma(const Pose2& motion, const MotionOptions& o) {
   return {translation, translation, rotation};
 }
 
-GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection) {
+std::optional<SquareWalls> FindSquareWalls(const SlamMap& map, const std::vector<int>& walls, double gate) {
+  constexpr double kQuarter = std::numbers::pi / 2.0;
+  const auto off_square = [](double a, double b) { return std::fabs(std::remainder(a - b, kQuarter)); };
+  const auto weight = [&](int w) { return std::max(map.walls[w].SeenLength(), 0.1); };
+  // The direction most of the seen length lies within the gate of, then the mean of that part.
+  double best_support = 0.0, best_theta = 0.0;
+  for (const int i : walls) {
+    double support = 0.0;
+    for (const int j : walls) {
+      if (off_square(map.walls[j].line.theta, map.walls[i].line.theta) <= gate) support += weight(j);
+    }
+    if (support > best_support) best_support = support, best_theta = map.walls[i].line.theta;
+  }
+  QuarterTurnMean mean;
+  for (const int w : walls) {
+    if (off_square(map.walls[w].line.theta, best_theta) <= gate) mean.Add(map.walls[w].line.theta, weight(w));
+  }
+  const std::optional<double> direction = mean.Mean();
+  if (!direction) return std::nullopt;
+  SquareWalls square{*direction, {}};
+  for (const int w : walls) {
+    if (off_square(map.walls[w].line.theta, *direction) <= gate) square.walls.push_back(w);
+  }
+  if (square.walls.size() < 2) return std::nullopt;
+  return square;
+}
+
+namespace {
+
+// Each room's walls that `in_graph` takes and that are square to each other, by room id.
+template <typename InGraph>
+std::map<int, SquareWalls> SquareGroups(const SlamMap& map, InGraph in_graph, double gate) {
+  std::map<int, SquareWalls> groups;
+  for (const Room& room : map.rooms) {
+    if (room.merged_into >= 0) continue;
+    std::vector<int> members;
+    for (const int w : room.walls) {
+      if (in_graph(w)) members.push_back(w);
+    }
+    for (const int w : room.free_walls) {
+      if (in_graph(w) && std::find(members.begin(), members.end(), w) == members.end()) members.push_back(w);
+    }
+    if (auto square = FindSquareWalls(map, members, gate)) groups.emplace(room.id, std::move(*square));
+  }
+  return groups;
+}
+
+}  // namespace
+
+GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection, const GraphOptions& options) {
   GraphSummary summary;
   const std::unordered_set<int> in(selection.keyframes.begin(), selection.keyframes.end());
   const std::unordered_set<int> walls(selection.walls.begin(), selection.walls.end());
   const std::unordered_set<int> objects(selection.objects.begin(), selection.objects.end());
+  std::unordered_set<int> measured_walls;  // selected walls that enter the graph
   summary.nodes = static_cast<int>(selection.keyframes.size() + walls.size() + objects.size());
   for (const int k : selection.keyframes) {
     const Keyframe& kf = map.keyframes[k];
     summary.edges += in.count(k - 1) > 0 || !selection.fixed_keyframes.count(k);
-    for (const auto& o : kf.walls) summary.edges += walls.count(o.wall) > 0;
+    for (const auto& o : kf.walls) {
+      if (!walls.count(o.wall)) continue;
+      ++summary.edges;
+      measured_walls.insert(o.wall);
+    }
     for (const auto& o : kf.objects) summary.edges += objects.count(o.object) > 0;
   }
   if (selection.landmark_priors) {
-    for (const int w : walls) summary.edges += map.walls[w].prior_information.trace() > 0.0;
+    for (const int w : walls) {
+      if (map.walls[w].prior_information.trace() <= 0.0) continue;
+      ++summary.edges;
+      measured_walls.insert(w);
+    }
     for (const int o : objects) summary.edges += map.objects[o].prior_information.trace() > 0.0;
+  }
+  if (options.backend.square_sigma_deg > 0.0) {
+    const auto groups = SquareGroups(map, [&](int w) { return measured_walls.count(w) > 0; },
+                                     options.backend.square_gate_deg * kDegree);
+    for (const auto& [room, square] : groups) summary.edges += static_cast<int>(square.walls.size());
   }
   return summary;
 }
@@ -74,6 +142,8 @@ GraphJob::Data::Data(const GraphOptions& options)
       huber_delta(options.backend.huber_delta),
       sigma_rho(options.wall_sigma_rho_m),
       sigma_theta(options.wall_sigma_theta_deg * kDegree),
+      square_sigma(options.backend.square_sigma_deg * kDegree),
+      square_gate(options.backend.square_gate_deg * kDegree),
       entry_prior_sigma(options.backend.entry_prior_sigma_m, options.backend.entry_prior_sigma_m,
                         options.backend.entry_prior_sigma_deg * kDegree) {}
 
@@ -161,6 +231,26 @@ int GraphJob::Data::AddLandmarkPriors(const SlamMap& map, const GraphSelection& 
   return edges;
 }
 
+// Each room's walls in the problem (measured or with a prior) that are square to each other,
+// held square to a direction of the room's (SquareWallResidual, under the robust loss).
+int GraphJob::Data::AddSquareWalls(const SlamMap& map) {
+  if (square_sigma <= 0.0) return 0;
+  constexpr double kQuarter = std::numbers::pi / 2.0;
+  int edges = 0;
+  const auto groups = SquareGroups(map, [&](int w) { return walls.count(w) > 0; }, square_gate);
+  for (const auto& [room, square] : groups) {
+    double* direction = &room_directions.try_emplace(room, square.direction).first->second;
+    for (const int w : square.walls) {
+      double* wall = WallBlock(map, w);
+      const double offset = std::round((wall[1] - *direction) / kQuarter) * kQuarter;
+      problem.AddResidualBlock(backend::SquareWallResidual::Create(offset, square_sigma),
+                               new ceres::HuberLoss(huber_delta), wall, direction);
+      ++edges;
+    }
+  }
+  return edges;
+}
+
 GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const GraphOptions& options)
     : data_(std::make_unique<Data>(options)), max_iterations_(options.backend.max_iterations) {
   if (selection.keyframes.empty()) return;
@@ -176,6 +266,7 @@ GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const Gr
   for (const int k : selection.keyframes) summary_.edges += d.AddObservations(map, k, selected_walls, selected_objects);
   if (selection.landmark_priors) {
     summary_.edges += d.AddLandmarkPriors(map, selection);
+    summary_.edges += d.AddSquareWalls(map);
     summary_.nodes = static_cast<int>(selection.keyframes.size() + d.walls.size() + d.objects.size());
     return;
   }
@@ -197,12 +288,14 @@ GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const Gr
   for (const int o : selection.objects) add_context(map.objects[o].observers);
   for (const int k : observers) {
     summary_.edges += d.AddObservations(map, k, selected_walls, selected_objects);
+    if (!d.poses.count(k)) continue;  // none of its measurements entered
     d.constant_poses.insert(k);
     d.problem.SetParameterBlockConstant(d.poses.at(k).data());
   }
   for (const int k : selection.fixed_keyframes) {
     if (d.poses.count(k)) d.problem.SetParameterBlockConstant(d.poses.at(k).data());
   }
+  summary_.edges += d.AddSquareWalls(map);
   summary_.nodes = static_cast<int>(selection.keyframes.size() + d.walls.size() + d.objects.size());
 }
 

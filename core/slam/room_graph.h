@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -113,7 +114,17 @@ LoopCheck CheckLoop(SlamMap* map, const GraphSelection& selection, int entry_key
 // The chi-square distribution's quantile: the chi2 that `probability` of draws stay below.
 double ChiSquareQuantile(double probability, int dof);
 
-// The size the selection's graph would have, without solving.
-GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection);
+// Of a room's walls (ids), those within `gate` (radians) of square to the direction (modulo a
+// quarter turn) that most of their seen length lies within the gate of, and the seen-length
+// weighted mean direction of those: what the graphs hold square (backend.square_sigma_deg).
+// Fewer than two such walls: nothing. Not in the paper.
+struct SquareWalls {
+  double direction = 0.0;  // in (-pi/4, pi/4]
+  std::vector<int> walls;
+};
+std::optional<SquareWalls> FindSquareWalls(const SlamMap& map, const std::vector<int>& walls, double gate);
+
+// The size the selection's graph would have, without solving (a room's graph exactly).
+GraphSummary MeasureGraph(const SlamMap& map, const GraphSelection& selection, const GraphOptions& options);
 
 }  // namespace roomslam

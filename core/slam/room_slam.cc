@@ -263,7 +263,7 @@ int RoomSlam::Impl::AddGraphPose(const SequenceFrame& frame, const Pose2& odomet
     *backend_ms += OptimiseRoom(/*force_synchronous=*/false);
     keyframes_since_optimisation = 0;
   }
-  room_graph = MeasureGraph(map, RoomSelection(current_room));
+  room_graph = MeasureGraph(map, RoomSelection(current_room), options.graph());
   return id;
 }
 

@@ -189,26 +189,50 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
   return change;
 }
 
+namespace {
+
+bool MeasuredBefore(const std::vector<int>& observers, int keyframe) {
+  return !observers.empty() && observers.front() < keyframe;
+}
+
+}  // namespace
+
+void DropLoopEvidence(SlamMap* map, int room_id, int entry_keyframe) {
+  for (const int k : map->rooms[room_id].keyframes) {
+    if (k < entry_keyframe) continue;
+    Keyframe& kf = map->keyframes[k];
+    // A wall counts each of its measurements (and observer entries); an object the graph poses.
+    std::erase_if(kf.walls, [&](const WallObservation& o) {
+      Wall& wall = map->walls[o.wall];
+      if (!MeasuredBefore(wall.observers, entry_keyframe)) return false;
+      wall.observers.erase(std::find(wall.observers.begin(), wall.observers.end(), k));
+      wall.observations = std::max(0, wall.observations - 1);
+      return true;
+    });
+    std::erase_if(kf.objects, [&](const ObjectObservation& o) {
+      Object& object = map->objects[o.object];
+      if (!MeasuredBefore(object.observers, entry_keyframe)) return false;
+      if (std::erase(object.observers, k) > 0) object.observations = std::max(0, object.observations - 1);
+      return true;
+    });
+  }
+}
+
 int SplitOffVisit(SlamMap* map, int room_id, int entry_keyframe, const Pose2& robot, const RoomOptions& options) {
+  DropLoopEvidence(map, room_id, entry_keyframe);
   const int fresh = CreateVirtualRoom(map, robot, options);
   Room& wrong = map->rooms[room_id];
   Room& room = map->rooms[fresh];
-  const auto old = [&](const std::vector<int>& observers) {
-    return !observers.empty() && observers.front() < entry_keyframe;
-  };
   const auto since = std::find_if(wrong.keyframes.begin(), wrong.keyframes.end(),
                                   [&](int k) { return k >= entry_keyframe; });
   for (auto it = since; it != wrong.keyframes.end(); ++it) {
-    Keyframe& kf = map->keyframes[*it];
-    kf.room = fresh;
-    std::erase_if(kf.walls, [&](const WallObservation& o) { return old(map->walls[o.wall].observers); });
-    std::erase_if(kf.objects, [&](const ObjectObservation& o) { return old(map->objects[o.object].observers); });
+    map->keyframes[*it].room = fresh;
     room.keyframes.push_back(*it);
   }
   wrong.keyframes.erase(since, wrong.keyframes.end());
   wrong.active_from = std::min(wrong.active_from, wrong.keyframes.size());
   std::erase_if(wrong.objects, [&](int o) {
-    if (old(map->objects[o].observers)) return false;
+    if (MeasuredBefore(map->objects[o].observers, entry_keyframe)) return false;
     map->objects[o].room = fresh;
     room.objects.push_back(o);
     return true;

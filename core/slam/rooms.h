@@ -76,6 +76,10 @@ std::vector<int> LeaveSidesOutside(SlamMap* map, int room, int k, double outside
 std::optional<int> FaceSideTakenBy(const SlamMap& map, const Room& room, const Wall& wall, const Eigen::Vector2d& from,
                                    const Eigen::Vector2d& to, double outside_margin);
 
+// After a rejected loop (not in the paper): what the room's keyframes since `entry_keyframe`
+// measured of landmarks measured before it, the loop's evidence that did not fit, is forgotten.
+void DropLoopEvidence(SlamMap* map, int room, int entry_keyframe);
+
 // After a rejected loop (not in the paper): the robot was not in `room` since `entry_keyframe`.
 // That visit's keyframes leave it for a new room of virtual walls around the robot, without
 // what they measured of the room's older landmarks; the objects first seen since go with

@@ -137,6 +137,8 @@ std::vector<Section> Describe(SlamOptions& o) {
                    {"background", &o.backend.background},
                    {"max_room_poses", &o.backend.max_room_poses, 10, 1000000},
                    {"marginal_priors", &o.backend.marginal_priors},
+                   {"square_sigma_deg", &o.backend.square_sigma_deg, 0.0, 90.0},
+                   {"square_gate_deg", &o.backend.square_gate_deg, 0.0, 45.0},
                    {"graph", Choice(&o.backend.graph, kGraphModes)}}},
       {"loop_closure", {{"enabled", &o.loop_closure.enabled},
                         {"any_room", &o.loop_closure.any_room},

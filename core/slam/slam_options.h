@@ -101,6 +101,14 @@ struct BackEndOptions {                 // paper, Section III-I
   // information at the final estimates, as if the poses were known.
   bool marginal_priors = false;
   GraphMode graph = GraphMode::kRoom;
+  // Not in the paper: the walls of a room that lie within square_gate_deg of square to each
+  // other (parallel or at right angles, about the direction most of their seen length takes)
+  // are held square to a direction of the room's own in its graphs, this loosely. Built walls
+  // are square far more tightly than odometry keeps its heading through a turn, so a wall first
+  // seen after one (the far side of a large room) is not placed with the turn's heading error.
+  // 0: off.
+  double square_sigma_deg = 1.0;
+  double square_gate_deg = 6.0;
 };
 
 // What the back-end's graphs take: the measurements' noise models and the solver's settings.

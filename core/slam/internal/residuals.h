@@ -143,6 +143,25 @@ struct WallResidual {
   double inverse_sigma_rho_, inverse_sigma_theta_;
 };
 
+// A wall square to its room's direction phi (not in the paper): theta - phi - offset, offset the
+// multiple of a quarter turn it was nearest when the graph was built.
+struct SquareWallResidual {
+  SquareWallResidual(double offset, double sigma) : offset_(offset), inverse_sigma_(1.0 / sigma) {}
+
+  template <typename T>
+  bool operator()(const T* wall, const T* direction, T* r) const {
+    r[0] = WrapAngleT(wall[1] - direction[0] - T(offset_)) * T(inverse_sigma_);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(double offset, double sigma) {
+    return new ceres::AutoDiffCostFunction<SquareWallResidual, 1, 2, 1>(new SquareWallResidual(offset, sigma));
+  }
+
+ private:
+  double offset_, inverse_sigma_;
+};
+
 // A prior on a wall (rho, theta): what finished visits measured of it, summarised.
 struct WallPriorResidual {
   WallPriorResidual(const WallLine& prior, const Eigen::Matrix2d& information)

@@ -156,10 +156,10 @@ struct RoomSlam::Impl {
   // the entry leave it for a new room around the robot, without what they measured of the
   // room's old landmarks, and the objects first seen since go with them.
   void LeaveWrongRoom(const PendingLoop& loop);
-  // A loop closed, or a rejected one left behind (loop_closure.split_rejected).
-  void CloseOrLeave(const PendingLoop& loop, double* backend_ms) {
-    if (!CloseLoop(loop, backend_ms) && options.loop_closure.split_rejected) LeaveWrongRoom(loop);
-  }
+  // A loop closed; or a rejected one left behind (loop_closure.split_rejected), or its evidence
+  // forgotten and the relocalisation's wide gate closed, so that the measurements that did not
+  // fit do not pull the room's graph after all.
+  void CloseOrLeave(const PendingLoop& loop, double* backend_ms);
   // The room's last keyframe before its current visit began, or -1.
   int PreviousVisitEnd(int room_id, int before_keyframe) const;
   // A room that has just become a corridor may be a known corridor entered again with a drifted

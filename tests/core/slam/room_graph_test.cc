@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/common/random.h"
 
@@ -46,7 +48,7 @@ TEST(RoomGraph, WallsCorrectDriftingOdometry) {
   options.walls.sigma_theta_deg = 0.5;
   const GraphSummary summary = OptimiseGraph(&map, selection, options.graph());
   EXPECT_EQ(summary.nodes, 42);
-  EXPECT_EQ(summary.edges, 1 + 39 + 80);  // prior, odometry, wall observations
+  EXPECT_EQ(summary.edges, 1 + 39 + 80 + 2);  // prior, odometry, wall observations, square walls
   EXPECT_LT(summary.final_cost, summary.initial_cost);
   const Pose2& last = map.keyframes.back().pose;
   // Dead reckoning ends 0.3 m off the corridor's centre line and 0.08 rad askew.
@@ -54,7 +56,7 @@ TEST(RoomGraph, WallsCorrectDriftingOdometry) {
   EXPECT_NEAR(last.y(), 0.0, 0.03);
   EXPECT_NEAR(last.theta(), 0.0, 0.02);
   EXPECT_NEAR(map.walls[north].line.rho, 1.0, 0.02);
-  const GraphSummary measured = MeasureGraph(map, selection);
+  const GraphSummary measured = MeasureGraph(map, selection, options.graph());
   EXPECT_EQ(measured.nodes, summary.nodes);
   EXPECT_EQ(measured.edges, summary.edges);
 }
@@ -109,6 +111,88 @@ TEST(RoomGraph, ALoopThatFitsIsKeptAndOneThatDoesNotIsPutBack) {
   EXPECT_FALSE(check.kept);
   EXPECT_GT(check.chi2, check.bound);
   EXPECT_EQ(map.keyframes[10].pose.translation(), before.translation());  // put back as it was
+}
+
+// A robot facing the wall x = 4 turns a quarter turn in place, its odometry turning 4 degrees
+// too far (within what the back-end assumes of a turn), and then sees only the wall y = 3. The
+// wall seen after the turn starts with the turn's heading error; held square to the wall before
+// it, it and the poses that saw it are turned most of the way back.
+double HeadingErrorAfterATurnDeg(double square_sigma_deg, double square_gate_deg, SlamMap* map_out = nullptr) {
+  SlamMap map;
+  const int east = map.AddWall({4.0, 0.0}, true);
+  const int north = map.AddWall({3.0, M_PI / 2}, true);
+  const int room = map.AddRoom({east, north, map.AddWall({2.0, M_PI}, false), map.AddWall({2.0, -M_PI / 2}, false)});
+  constexpr double kTurn = M_PI / 2, kError = 4.0 * M_PI / 180.0;
+  Pose2 odometry;
+  for (int k = 0; k < 16; ++k) {
+    const double done = std::clamp((k - 4) / 6.0, 0.0, 1.0);  // turning from keyframe 4 to 10
+    const Pose2 truth(0.0, 0.0, kTurn * done);
+    odometry = Pose2(0.0, 0.0, (kTurn + kError) * done);
+    Keyframe kf;
+    kf.id = k;
+    kf.room = room;
+    kf.odometry = kf.pose = odometry;
+    kf.entry = k == 0;
+    const int seen = k < 5 ? east : k >= 10 ? north : -1;
+    if (seen >= 0) {
+      const WallLine line = WallInRobotFrame(map.walls[seen].line, truth);
+      kf.walls.push_back({seen, line.Canonical(), line.rho >= 0 ? 1 : -1});
+      map.walls[seen].observers.push_back(k);
+    }
+    map.keyframes.push_back(kf);
+    map.rooms[room].keyframes.push_back(k);
+  }
+  // The north wall as its first measurement put it, from the dead-reckoned pose.
+  map.walls[north].line = {3.0, M_PI / 2 + kError};
+  GraphSelection selection{map.rooms[room].keyframes, {east, north}, {}, {}, true};
+  SlamOptions options;
+  options.backend.square_sigma_deg = square_sigma_deg;
+  options.backend.square_gate_deg = square_gate_deg;
+  options.backend.max_iterations = 50;
+  OptimiseGraph(&map, selection, options.graph());
+  const double error = (map.keyframes.back().pose.theta() - kTurn) * 180.0 / M_PI;
+  if (map_out) *map_out = std::move(map);
+  return error;
+}
+
+TEST(RoomGraph, AWallFirstSeenAfterATurnIsHeldSquareToTheWallBeforeIt) {
+  const double off = HeadingErrorAfterATurnDeg(0.0, 6.0);
+  SlamMap map;
+  const double held = HeadingErrorAfterATurnDeg(1.0, 6.0, &map);
+  const double outside_gate = HeadingErrorAfterATurnDeg(1.0, 3.0);
+  EXPECT_GT(std::fabs(off), 3.5);  // nothing corrects the turn
+  // Most of the way back: the robust loss holds a wall 4 degrees off square less than quadratically.
+  EXPECT_LT(std::fabs(held), 2.0);
+  EXPECT_NEAR(map.walls[1].line.theta, M_PI / 2, 1.5 * M_PI / 180.0);
+  // The turn's error was inside the gate; with a gate narrower than it, the walls are not held.
+  EXPECT_GT(std::fabs(outside_gate), 3.5);
+}
+
+// Walls of a room are held square only when within the gate of the direction most of their
+// seen length takes: a diagonal wall is left out, and so is a room with one wall of each kind.
+TEST(FindSquareWalls, TheDirectionMostOfTheSeenLengthTakesAndTheWallsWithinTheGate) {
+  SlamMap map;
+  const auto wall = [&](double theta_deg, double length) {
+    const double theta = theta_deg * M_PI / 180.0;
+    const int id = map.AddWall({1.0, theta}, true);
+    const Eigen::Vector2d foot(std::cos(theta), std::sin(theta)), along(-std::sin(theta), std::cos(theta));
+    map.walls[id].ExtendSeen(foot, foot + length * along);
+    return id;
+  };
+  const int a = wall(10.0, 4.0), b = wall(101.0, 3.0), c = wall(-170.5, 4.0);  // square, within a degree
+  const int diagonal = wall(55.0, 5.0), face = wall(14.0, 0.5);                  // 45 degrees off; 4 off
+  const double gate = 6.0 * M_PI / 180.0;
+  const std::optional<SquareWalls> square = FindSquareWalls(map, {a, diagonal, b, face, c}, gate);
+  ASSERT_TRUE(square);
+  EXPECT_EQ(square->walls, (std::vector<int>{a, b, face, c}));
+  // The seen-length weighted mean, modulo a quarter turn: (4*10 + 3*11 + 4*9.5 + 0.5*14) / 11.5.
+  EXPECT_NEAR(square->direction * 180.0 / M_PI, (40.0 + 33.0 + 38.0 + 7.0) / 11.5, 0.1);
+  // The diagonal wall's direction has more seen length than any single one of the others, not
+  // more than them together; a gate of 3 degrees leaves the face out.
+  EXPECT_EQ(FindSquareWalls(map, {a, diagonal, b, face, c}, 3.0 * M_PI / 180.0)->walls, (std::vector<int>{a, b, c}));
+  EXPECT_FALSE(FindSquareWalls(map, {a, diagonal}, gate));  // one wall of each direction
+  EXPECT_FALSE(FindSquareWalls(map, {a}, gate));
+  EXPECT_FALSE(FindSquareWalls(map, {}, gate));
 }
 
 TEST(RoomGraph, OdometrySigmaFollowsTheMotionModel) {

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/slam/room_graph.h"
+#include "core/slam/slam_options.h"
+
 namespace roomslam {
 namespace {
 
@@ -573,6 +576,46 @@ TEST(SplitOffVisit, AVisitOfTheWrongRoomGetsARoomOfItsOwn) {
   EXPECT_EQ(map.rooms[fresh].objects, std::vector<int>{1});
   EXPECT_EQ(map.rooms[room].objects, std::vector<int>{0});
   EXPECT_TRUE(map.Contains(map.rooms[fresh], {0.5, 0.0}));
+  // The old landmarks no longer count the moved keyframes among their observers, so a graph of
+  // the first visit, which brings in the landmarks' other observers, finds only real ones.
+  EXPECT_EQ(map.walls[wall].observers, (std::vector<int>{0, 1}));
+  EXPECT_EQ(map.objects[0].observers, (std::vector<int>{0, 1}));
+  GraphSelection first_visit{{0}, {wall}, {}, {0}};
+  EXPECT_NO_THROW(OptimiseGraph(&map, first_visit, SlamOptions{}.graph()));
+}
+
+// A rejected loop whose robot stays in the room: what the visit measured of the room's old
+// landmarks goes, what it measured first stays.
+TEST(DropLoopEvidence, TheVisitsMeasurementsOfOldLandmarksGoAndTheirCountsWithThem) {
+  SlamMap map;
+  const int old_wall = SeenWall(&map, {2, -3}, {2, 3});
+  const int room = CreateRoom(&map, Pose2(), old_wall, RoomOptions{});
+  const int new_wall = map.AddWall({3.0, M_PI / 2}, true);
+  for (int k = 0; k < 4; ++k) {
+    Keyframe kf;
+    kf.id = k;
+    kf.room = room;
+    kf.walls.push_back({old_wall, {2.0, 0.0}, 1});
+    ++map.walls[old_wall].observations;
+    map.walls[old_wall].observers.push_back(k);
+    if (k >= 2) {
+      kf.walls.push_back({new_wall, {3.0, M_PI / 2}, 1});
+      ++map.walls[new_wall].observations;
+      map.walls[new_wall].observers.push_back(k);
+    }
+    map.keyframes.push_back(kf);
+    map.rooms[room].keyframes.push_back(k);
+  }
+  DropLoopEvidence(&map, room, 2);
+  EXPECT_EQ(map.keyframes[1].walls.size(), 1u);  // before the entry: untouched
+  for (const int k : {2, 3}) {
+    ASSERT_EQ(map.keyframes[k].walls.size(), 1u) << k;
+    EXPECT_EQ(map.keyframes[k].walls[0].wall, new_wall);
+  }
+  EXPECT_EQ(map.walls[old_wall].observers, (std::vector<int>{0, 1}));
+  EXPECT_EQ(map.walls[old_wall].observations, 2);
+  EXPECT_EQ(map.walls[new_wall].observers, (std::vector<int>{2, 3}));
+  EXPECT_EQ(map.walls[new_wall].observations, 2);
 }
 
 TEST(MapSnapshot, LeavesOutObjectsSeenTooFewTimes) {
