@@ -99,7 +99,7 @@ struct BackEndOptions {                 // paper, Section III-I
   // its marginal covariance there (Ceres' Covariance, the visit's first pose held), which
   // carries the uncertainty of the visit's poses; false: the sum of the measurements'
   // information at the final estimates, as if the poses were known.
-  bool marginal_priors = false;
+  bool marginal_priors = true;
   GraphMode graph = GraphMode::kRoom;
   // Not in the paper: the walls of a room that lie within square_gate_deg of square to each
   // other (parallel or at right angles, about the direction most of their seen length takes)

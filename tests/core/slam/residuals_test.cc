@@ -12,6 +12,7 @@ namespace {
 using backend::ObjectResidual;
 using backend::OdometryResidual;
 using backend::PosePriorResidual;
+using backend::SquareWallResidual;
 using backend::WallResidual;
 
 // Central differences of a cost function's residuals with respect to one parameter block.
@@ -139,6 +140,22 @@ TEST(OdometryResidual, ZeroAtTheMeasuredMotionAndJacobiansMatch) {
   ExpectJacobiansMatchNumerical(*cost, {{1.0, 2.0, 0.5}, {1.5, 2.2, 1.4}}, 3);
   std::unique_ptr<ceres::CostFunction> prior(PosePriorResidual::Create(a, {0.1, 0.1, 0.1}));
   ExpectJacobiansMatchNumerical(*prior, {{1.2, 1.8, 0.4}}, 3);
+}
+
+TEST(SquareWallResidual, ZeroWhereTheWallIsSquareToTheDirectionAcrossAFullTurn) {
+  // A wall at theta = pi - 0.01 (canonically near -pi) a quarter turn off a direction of -pi/2:
+  // offset 3 pi / 2 as built, wrapped, the residual is the 0.01 rad it lies off square.
+  std::unique_ptr<ceres::CostFunction> cost(SquareWallResidual::Create(1.5 * M_PI, 0.01));
+  const double wall[2] = {2.0, M_PI - 0.01}, off_direction[1] = {-M_PI / 2};
+  const double* parameters[2] = {wall, off_direction};
+  double r = 0.0;
+  ASSERT_TRUE(cost->Evaluate(parameters, &r, nullptr));
+  EXPECT_NEAR(r, -1.0, 1e-9);
+  const double square_wall[2] = {2.0, -M_PI};
+  parameters[0] = square_wall;
+  ASSERT_TRUE(cost->Evaluate(parameters, &r, nullptr));
+  EXPECT_NEAR(r, 0.0, 1e-9);
+  ExpectJacobiansMatchNumerical(*cost, {{2.0, 0.3}, {-0.2}}, 1);
 }
 
 TEST(Residuals, AnglesWrapAcrossPi) {
