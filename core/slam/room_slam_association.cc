@@ -75,7 +75,10 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
     // it past that wall's end.
     const Eigen::Vector2d middle = pose * (0.5 * (m.from + m.to));
     const Eigen::Vector2d eye = pose * sensor.camera_in_base.translation().head<2>();
-    if (!map.SeenInsideRealWalls(room, eye, middle, options.rooms.outside_margin_m, options.rooms.doorway_m)) continue;
+    if (!map.SeenInsideRealWalls(room, eye, middle, options.rooms.outside_margin_m, options.rooms.doorway_m)) {
+      if (map.BehindFace(room, eye, middle, options.rooms.outside_margin_m)) unplaced.push_back(&m);
+      continue;
+    }
     const auto k = AssociateWall(map, room, pose, m, gates);
     if (k && map.walls[room.walls[*k]].real) {
       if (const auto free = NearerFreeWall(map, room, pose, m, room.walls[*k], gates)) {
@@ -188,19 +191,21 @@ void RoomSlam::Impl::AssociateFreeWall(Keyframe* kf, const WallMeasurement& m, c
   if (std::find(matched->begin(), matched->end(), *id) != matched->end()) return;  // one a graph pose
   matched->push_back(*id);
   Wall& wall = map.walls[*id];
-  if (!wall.real) {
-    if (!ConfirmVirtualWall(&wall, world)) {
-      wall.line = wall.candidate;
-      return;
-    }
-    // Confirmed: a long wall beyond a side seen only as a face takes the side.
-    if (const auto k = FaceSideTakenBy(map, room, wall, from, to, options.rooms.outside_margin_m)) {
-      std::erase(room.free_walls, *id);
-      room.free_walls.push_back(room.walls[*k]);
-      room.walls[*k] = *id;
-    }
+  const bool confirmed_now = !wall.real;
+  if (!wall.real && !ConfirmVirtualWall(&wall, world)) {
+    wall.line = wall.candidate;
+    return;
   }
   AddWallObservation(kf, *id, m);
+  // A wall beyond a side that was a face takes the side.
+  const Wall& seen = map.walls[*id];
+  const auto k = confirmed_now ? FaceSideTakenBy(map, room, seen, from, to, options.rooms.outside_margin_m)
+                               : FaceSideTakenBy(map, room, seen, seen.seen_from, seen.seen_to, options.rooms.outside_margin_m, false);
+  if (k) {
+    std::erase(room.free_walls, *id);
+    room.free_walls.push_back(room.walls[*k]);
+    room.walls[*k] = *id;
+  }
 }
 
 void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeasurement>& objects) {

@@ -360,15 +360,25 @@ std::vector<int> LeaveSidesOutside(SlamMap* map, int room_id, int k, double outs
 }
 
 std::optional<int> FaceSideTakenBy(const SlamMap& map, const Room& room, const Wall& wall, const Eigen::Vector2d& from,
-                                   const Eigen::Vector2d& to, double outside_margin) {
-  if ((to - from).norm() < SlamMap::kFaceM) return std::nullopt;
+                                   const Eigen::Vector2d& to, double outside_margin, bool just_confirmed) {
   const Eigen::Vector2d middle = 0.5 * (from + to);
+  const bool long_enough = (to - from).norm() >= SlamMap::kFaceM;
   for (int k = 0; k < 4; ++k) {
     const Wall& side = map.walls[room.walls[k]];
-    if (!side.real || side.SeenLength() >= SlamMap::kFaceM) continue;
+    if (!side.real || &side == &wall) continue;
     if (std::fabs(side.line.normal().dot(wall.line.normal())) < std::cos(kParallelRad)) continue;
-    if (map.InwardDistance(room, k, middle) >= -outside_margin) continue;
-    return k;
+    const double outside = -map.InwardDistance(room, k, middle);
+    if (outside <= outside_margin) continue;
+    if (just_confirmed && long_enough && side.SeenLength() < SlamMap::kFaceM) return k;
+    // Close behind the side, between its neighbours, and seen past its end: the side was a face.
+    const auto between = [&](const Eigen::Vector2d& p) {
+      return map.InwardDistance(room, (k + 1) % 4, p) >= -outside_margin &&
+             map.InwardDistance(room, (k + 3) % 4, p) >= -outside_margin;
+    };
+    if (outside <= SlamMap::kBehindFaceM && wall.seen && between(wall.seen_from) && between(wall.seen_to) &&
+        std::max(side.BeyondSeen(wall.seen_from), side.BeyondSeen(wall.seen_to)) > SlamMap::kPastFaceEndM) {
+      return k;
+    }
   }
   return std::nullopt;
 }

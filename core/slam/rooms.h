@@ -68,13 +68,18 @@ int ShareSidesReachedInto(SlamMap* map, int room, double margin);
 // again. Returns the walls that left their sides. Not in the paper.
 std::vector<int> LeaveSidesOutside(SlamMap* map, int room, int k, double outside_margin);
 
-// A free wall of the room just confirmed real, measured from `from` to `to`, that lies beyond a
-// side seen only as a face (a real side seen over less than SlamMap::kFaceM, the free wall's
-// stretch at least that long, within kParallelRad of parallel to it, its middle more than
-// `outside_margin` outside the side) takes that side: the side's index, the first such. A
-// cupboard's face taken for a side no longer hides the wall behind it. Not in the paper.
+// A real free wall of the room, `from` to `to` (its measured stretch when `just_confirmed`, else
+// its seen part), within kParallelRad of parallel to a real side and its middle more than
+// `outside_margin` outside it, takes that side when either
+// - it was just confirmed, its stretch is at least SlamMap::kFaceM and the side was seen over
+//   less (a side seen only as a face), or
+// - it lies at most SlamMap::kBehindFaceM outside the side, its seen part between the side's
+//   two neighbours and reaching more than SlamMap::kPastFaceEndM past the side's seen part (the
+//   wall behind a face, seen past the face's end, whatever their lengths).
+// The side's index, the first such. A cupboard's face taken for a side no longer hides the wall
+// behind it. Not in the paper.
 std::optional<int> FaceSideTakenBy(const SlamMap& map, const Room& room, const Wall& wall, const Eigen::Vector2d& from,
-                                   const Eigen::Vector2d& to, double outside_margin);
+                                   const Eigen::Vector2d& to, double outside_margin, bool just_confirmed = true);
 
 // After a rejected loop (not in the paper): what the room's keyframes since `entry_keyframe`
 // measured of landmarks measured before it, the loop's evidence that did not fit, is forgotten.

@@ -174,6 +174,21 @@ bool SlamMap::SeenInsideRealWalls(const Room& room, const Eigen::Vector2d& eye, 
   return true;
 }
 
+bool SlamMap::BehindFace(const Room& room, const Eigen::Vector2d& eye, const Eigen::Vector2d& point,
+                         double margin) const {
+  for (int k = 0; k < 4; ++k) {
+    const Wall& wall = walls[room.walls[k]];
+    const double outside = -InwardDistance(room, k, point);
+    if (!wall.real || !wall.seen || outside <= margin || outside > kBehindFaceM) continue;
+    if (InwardDistance(room, (k + 1) % 4, point) < -margin || InwardDistance(room, (k + 3) % 4, point) < -margin) {
+      continue;
+    }
+    const double de = wall.line.SignedDistance(eye), dp = wall.line.SignedDistance(point);
+    if (de * dp < 0.0 && wall.BeyondSeen(eye + (point - eye) * (de / (de - dp))) > kPastFaceEndM) return true;
+  }
+  return false;
+}
+
 double SlamMap::Area(const Room& room) const {
   const auto c = Corners(room);
   double twice = 0.0;

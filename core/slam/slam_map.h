@@ -177,10 +177,18 @@ class SlamMap {
   // `beyond_seen` past the part of it that was seen does not count: the camera saw past its end,
   // to the wall behind it. Not in the paper.
   static constexpr double kFaceM = 1.5;
+  // A wall behind a face lies at most kBehindFaceM behind the side, seen more than
+  // kPastFaceEndM past the side's end.
+  static constexpr double kBehindFaceM = 1.0, kPastFaceEndM = 0.3;
   bool SeenInsideRealWalls(const Room& room, const Eigen::Vector2d& eye, const Eigen::Vector2d& point,
                            double margin, double beyond_seen) const;
   // The signed distance of a point from wall k, positive towards the room's inside.
   double InwardDistance(const Room& room, int k, const Eigen::Vector2d& point) const;
+  // Whether a point outside a real side (more than `margin`, at most kBehindFaceM), between the
+  // side's two neighbours, is seen from `eye` past the side's seen end by more than
+  // kPastFaceEndM: it may lie on the wall behind a face (a wardrobe's, a carton stack's) that was
+  // taken for the side, whatever their lengths. Not in the paper.
+  bool BehindFace(const Room& room, const Eigen::Vector2d& eye, const Eigen::Vector2d& point, double margin) const;
 
   // The covariance an object observation enters a graph with: the measurement's plus the
   // object's spread turned into the keyframe's frame, times 1 + (n - 1) `view_correlation` for

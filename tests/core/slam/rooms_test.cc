@@ -391,6 +391,35 @@ TEST(FaceSideTakenBy, ALongWallBeyondAFaceTakesItsSide) {
   EXPECT_FALSE(FaceSideTakenBy(map, room, map.walls[behind], {2.5, -1.0}, {2.5, 1.0}, 0.3));
 }
 
+// A wardrobe's face taken for the side 1 m ahead, seen over 2 m (a wall, by its length), with
+// the wall 0.5 m behind it seen past the face's end.
+TEST(FaceSideTakenBy, AWallCloseBehindAFaceSeenPastItsEndTakesTheSideWhateverTheLengths) {
+  SlamMap map;
+  const int face = SeenWall(&map, {1.0, -1.5}, {1.0, 0.5});
+  const int room_id = CreateRoom(&map, Pose2(), face, RoomOptions{});
+  const Room& room = map.rooms[room_id];
+  const int side = static_cast<int>(std::find(room.walls.begin(), room.walls.end(), face) - room.walls.begin());
+  ASSERT_LT(side, 4);
+  const auto taken = [&](int wall) {
+    return FaceSideTakenBy(map, room, map.walls[wall], map.walls[wall].seen_from, map.walls[wall].seen_to, 0.3,
+                           /*just_confirmed=*/false);
+  };
+  const int behind = SeenWall(&map, {1.5, 0.8}, {1.5, 1.6});  // 0.8 m of it, past the face's end
+  EXPECT_EQ(taken(behind), side);
+  // Not when it lies farther behind than kBehindFaceM, is seen only alongside the face, or lies
+  // beyond a neighbouring side (the next room's wall, seen round a corner).
+  EXPECT_FALSE(taken(SeenWall(&map, {2.5, 0.8}, {2.5, 1.6})));
+  EXPECT_FALSE(taken(SeenWall(&map, {1.5, -1.0}, {1.5, 0.0})));
+  EXPECT_FALSE(taken(SeenWall(&map, {1.5, 2.5}, {1.5, 3.5})));
+
+  // Seen from the robot, a point on it lies behind the face; one behind the seen face does not.
+  const Eigen::Vector2d eye(0.0, 0.0);
+  EXPECT_TRUE(map.BehindFace(room, eye, {1.5, 1.4}, 0.3));    // the sight line passes 0.43 m past the end
+  EXPECT_FALSE(map.BehindFace(room, eye, {1.5, 0.0}, 0.3));   // through the face
+  EXPECT_FALSE(map.BehindFace(room, eye, {1.5, 0.9}, 0.3));   // 0.1 m past: within kPastFaceEndM
+  EXPECT_FALSE(map.BehindFace(room, eye, {2.5, 2.0}, 0.3));   // 1.5 m behind
+}
+
 TEST(Wall, CountsWhereTheCameraSawThroughIt) {
   SlamMap map;
   Wall& wall = map.walls[SeenWall(&map, {0.0, 0.0}, {10.0, 0.0})];  // the line y = 0
