@@ -199,8 +199,9 @@ void RoomSlam::Impl::AssociateFreeWall(Keyframe* kf, const WallMeasurement& m, c
   AddWallObservation(kf, *id, m);
   // A wall beyond a side that was a face takes the side.
   const Wall& seen = map.walls[*id];
-  const auto k = confirmed_now ? FaceSideTakenBy(map, room, seen, from, to, options.rooms.outside_margin_m)
-                               : FaceSideTakenBy(map, room, seen, seen.seen_from, seen.seen_to, options.rooms.outside_margin_m, false);
+  const double margin = options.rooms.outside_margin_m;
+  const auto k = confirmed_now ? FaceSideTakenBy(map, room, seen, from, to, margin)
+                               : FaceSideTakenBy(map, room, seen, seen.seen_from, seen.seen_to, margin, false);
   if (k) {
     std::erase(room.free_walls, *id);
     room.free_walls.push_back(room.walls[*k]);
