@@ -371,11 +371,9 @@ std::optional<int> FaceSideTakenBy(const SlamMap& map, const Room& room, const W
     if (outside <= outside_margin) continue;
     if (just_confirmed && long_enough && side.SeenLength() < SlamMap::kFaceM) return k;
     // Close behind the side, between its neighbours, and seen past its end: the side was a face.
-    const auto between = [&](const Eigen::Vector2d& p) {
-      return map.InwardDistance(room, (k + 1) % 4, p) >= -outside_margin &&
-             map.InwardDistance(room, (k + 3) % 4, p) >= -outside_margin;
-    };
-    if (outside <= SlamMap::kBehindFaceM && wall.seen && between(wall.seen_from) && between(wall.seen_to) &&
+    if (outside <= SlamMap::kBehindFaceM && wall.seen &&
+        map.BetweenNeighbours(room, k, wall.seen_from, outside_margin) &&
+        map.BetweenNeighbours(room, k, wall.seen_to, outside_margin) &&
         std::max(side.BeyondSeen(wall.seen_from), side.BeyondSeen(wall.seen_to)) > SlamMap::kPastFaceEndM) {
       return k;
     }

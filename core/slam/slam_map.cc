@@ -174,15 +174,17 @@ bool SlamMap::SeenInsideRealWalls(const Room& room, const Eigen::Vector2d& eye, 
   return true;
 }
 
+bool SlamMap::BetweenNeighbours(const Room& room, int k, const Eigen::Vector2d& point, double margin) const {
+  return InwardDistance(room, (k + 1) % 4, point) >= -margin && InwardDistance(room, (k + 3) % 4, point) >= -margin;
+}
+
 bool SlamMap::BehindFace(const Room& room, const Eigen::Vector2d& eye, const Eigen::Vector2d& point,
                          double margin) const {
   for (int k = 0; k < 4; ++k) {
     const Wall& wall = walls[room.walls[k]];
     const double outside = -InwardDistance(room, k, point);
     if (!wall.real || !wall.seen || outside <= margin || outside > kBehindFaceM) continue;
-    if (InwardDistance(room, (k + 1) % 4, point) < -margin || InwardDistance(room, (k + 3) % 4, point) < -margin) {
-      continue;
-    }
+    if (!BetweenNeighbours(room, k, point, margin)) continue;
     const double de = wall.line.SignedDistance(eye), dp = wall.line.SignedDistance(point);
     if (de * dp < 0.0 && wall.BeyondSeen(eye + (point - eye) * (de / (de - dp))) > kPastFaceEndM) return true;
   }

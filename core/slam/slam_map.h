@@ -189,6 +189,8 @@ class SlamMap {
   // kPastFaceEndM: it may lie on the wall behind a face (a wardrobe's, a carton stack's) that was
   // taken for the side, whatever their lengths. Not in the paper.
   bool BehindFace(const Room& room, const Eigen::Vector2d& eye, const Eigen::Vector2d& point, double margin) const;
+  // Whether a point lies inside (within `margin`) the two sides next to side k.
+  bool BetweenNeighbours(const Room& room, int k, const Eigen::Vector2d& point, double margin) const;
 
   // The covariance an object observation enters a graph with: the measurement's plus the
   // object's spread turned into the keyframe's frame, times 1 + (n - 1) `view_correlation` for
