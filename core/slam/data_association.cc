@@ -53,10 +53,32 @@ std::optional<int> NearerFreeWall(const SlamMap& map, const Room& room, const Po
   return best;
 }
 
+namespace {
+
+// How far inside a seen part the crossing of two walls meeting at a corner may lie: the ends of
+// seen parts are measured to about this.
+constexpr double kCornerM = 0.3;
+
+}  // namespace
+
+bool MeetAtCorner(const Wall& wall, const WallLine& line, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                  double min_angle_rad) {
+  if (!wall.seen || std::fabs(std::sin(line.theta - wall.line.theta)) <= std::sin(min_angle_rad)) return false;
+  const auto crossing = Intersect(wall.line, line);
+  if (!crossing) return false;
+  const Eigen::Vector2d along(-std::sin(wall.line.theta), std::cos(wall.line.theta));
+  const double x = along.dot(*crossing);
+  // (minmax of an initializer list: of two temporaries it would return dangling references)
+  const auto [m_lo, m_hi] = std::minmax({along.dot(from), along.dot(to)});
+  const auto [s_lo, s_hi] = std::minmax({along.dot(wall.seen_from), along.dot(wall.seen_to)});
+  return (m_hi - kCornerM <= x && x <= s_lo + kCornerM) || (s_hi - kCornerM <= x && x <= m_lo + kCornerM);
+}
+
 std::optional<int> SharedWall(const SlamMap& map, int room_id, const Pose2& robot, const WallMeasurement& measurement,
-                              const WallGates& gates) {
+                              const WallGates& gates, double corner_rad) {
   const Room& room = map.rooms[room_id];
   const Eigen::Vector2d from = robot * measurement.from, to = robot * measurement.to;
+  const WallLine line = WallInWorldFrame(measurement.line, robot);
   std::optional<int> best;
   double best_cost = 1e18;
   for (const Room& other : map.rooms) {
@@ -68,6 +90,7 @@ std::optional<int> SharedWall(const SlamMap& map, int room_id, const Pose2& robo
           std::min(wall.BeyondSeen(from), wall.BeyondSeen(to)) > SlamMap::kFaceM) {
         continue;
       }
+      if (MeetAtCorner(wall, line, from, to, corner_rad)) continue;
       const auto cost = WallGateCost(WallInRobotFrame(wall.line, robot).Canonical(), measurement.line, gates);
       if (cost && *cost < best_cost) best_cost = *cost, best = w;
     }

@@ -40,9 +40,18 @@ std::optional<int> NearerFreeWall(const SlamMap& map, const Room& room, const Po
 // Reusing it keeps rooms from overlapping. Not in the paper. The measured stretch must reach
 // within SlamMap::kFaceM of what was seen of that wall: a line that merely continues another
 // room's wall far along it (a cupboard's face in line with the next room's wall, metres away)
-// is not that wall.
+// is not that wall; nor is a wall that the measured line meets at a corner (MeetAtCorner, at
+// more than `corner_rad`).
 std::optional<int> SharedWall(const SlamMap& map, int room_id, const Pose2& robot, const WallMeasurement& measurement,
-                              const WallGates& gates);
+                              const WallGates& gates, double corner_rad);
+
+// Whether the measured segment from-to (world frame) on `line` and the seen part of `wall` lie on
+// either side of the point where the two lines cross, neither reaching more than 0.3 m past it,
+// the lines more than `min_angle_rad` apart: two walls meeting at a corner (the hall's end wall
+// and the next room's leaning wall), not one wall seen from two rooms whose headings drifted
+// apart. Not in the paper.
+bool MeetAtCorner(const Wall& wall, const WallLine& line, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                  double min_angle_rad);
 
 // The object a measurement belongs to: squared Mahalanobis distance (eq. 4) with
 // S = R^-1 Sigma_o R^-T + Q (eq. 5, Q the rigid-body covariance) under `chi2`, the smallest, of

@@ -104,7 +104,8 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
     if (!map.walls[id].real) {
       const auto shared = options.rooms.share_walls ? SharedWall(map, current_room, pose, *m,
                                                                    {options.association.wall_rho_m,
-                                                                    options.association.wall_theta_deg * kDegree})
+                                                                    options.association.wall_theta_deg * kDegree},
+                                                                   options.rooms.corner_deg * kDegree)
                                                       : std::nullopt;
       const auto free = MatchFreeWall(*m, room, gates);
       if (shared) {

@@ -116,6 +116,7 @@ std::vector<Section> Describe(SlamOptions& o) {
                  {"virtual_push_m", &o.rooms.virtual_push_m, 0.01, 100.0},
                  {"outside_margin_m", &o.rooms.outside_margin_m, 0.0, 10.0},
                  {"share_walls", &o.rooms.share_walls},
+                 {"corner_deg", &o.rooms.corner_deg, 0.0, 90.0},
                  {"push_by_sight", &o.rooms.push_by_sight},
                  {"confirm_keyframes", &o.rooms.confirm_keyframes, 1, 1000},
                  {"doorway_m", &o.rooms.doorway_m, 0.0, kBig},

@@ -34,6 +34,10 @@ struct RoomOptions {                    // paper, Section III-F
   double virtual_push_m = 0.5;          // the constant of DetectRoom
   double outside_margin_m = 0.3;        // a wall seen beyond a real wall belongs to another room
   bool share_walls = true;              // a virtual wall turning real may reuse a neighbour's wall
+  // Not in the paper: ...unless the two lines, more than this apart, cross between the measured
+  // stretch and the wall's seen part (two walls meeting at a corner; the headings of two rooms'
+  // estimates drift apart by less).
+  double corner_deg = 2.5;
   bool push_by_sight = true;            // virtual walls pushed out to what the camera saw beyond
                                         // them (not in the paper)
   int confirm_keyframes = 3;            // graph poses that must see a line before a virtual

@@ -32,6 +32,7 @@ struct Fixture {
 };
 
 const WallGates kGates{0.2, 25 * kDegree};
+const double kCorner = 2.5 * kDegree;
 
 TEST(WallAssociation, MatchesARealWallWithinBothGates) {
   Fixture f;
@@ -174,18 +175,57 @@ TEST(SharedWall, ALineFarAlongAnotherRoomsWallIsNotThatWall) {
   face.line = {3.0, 0.0};
   face.from = {3.0, -0.5};
   face.to = {3.0, 0.1};
-  EXPECT_FALSE(SharedWall(map, room, robot, face, kGates));
+  EXPECT_FALSE(SharedWall(map, room, robot, face, kGates, kCorner));
   // Seen from y = 0.5 to 1.5, 1 m short of the seen part (a doorway's width), it is that wall.
   WallMeasurement near = face;
   near.from = {3.0, 2.5};
   near.to = {3.0, 3.5};
-  EXPECT_EQ(SharedWall(map, room, robot, near, kGates), east);
+  EXPECT_EQ(SharedWall(map, room, robot, near, kGates, kCorner), east);
   // Overlapping the seen part, too; a wall never seen is taken on the gates alone.
   near.from = {3.0, 3.0};
   near.to = {3.0, 5.0};
-  EXPECT_EQ(SharedWall(map, room, robot, near, kGates), east);
+  EXPECT_EQ(SharedWall(map, room, robot, near, kGates, kCorner), east);
   map.walls[east].seen = false;
-  EXPECT_EQ(SharedWall(map, room, robot, face, kGates), east);
+  EXPECT_EQ(SharedWall(map, room, robot, face, kGates, kCorner), east);
+}
+
+// The room to the north has an east wall leaning 5 degrees, from the corner (4, 2) up to y = 5.5;
+// the robot's room to the south ends at x = 4. Its east wall, seen up to that corner, meets the
+// leaning wall there: two walls, however close their lines come at the robot.
+TEST(SharedWall, AWallMeetingTheMeasuredLineAtACornerIsNotThatWall) {
+  auto leaning_map = [](double lean) {
+    SlamMap map;
+    const WallLine line{4.0 * std::cos(lean) - 2.0 * std::sin(lean), -lean};  // through (4, 2)
+    const int east = map.AddWall(line, true);
+    map.walls[east].ExtendSeen({4.0, 2.0}, {4.0 + 3.5 * std::tan(lean), 5.5});
+    map.AddRoom({east, map.AddWall({6.0, M_PI / 2}, true), map.AddWall({0.0, M_PI}, true),
+                 map.AddWall({-2.0, -M_PI / 2}, true)});
+    map.AddRoom({map.AddWall({5.0, 0.0}, false), map.AddWall({2.0, M_PI / 2}, true), map.AddWall({0.0, M_PI}, true),
+                 map.AddWall({2.0, -M_PI / 2}, true)});
+    return map;
+  };
+  const int east = 0, room = 1;
+  const Pose2 robot(1.0, 1.0, 0.0);
+  WallMeasurement end;  // x = 4 from y = 0.8 to the corner
+  end.line = {3.0, 0.0};
+  end.from = {3.0, -0.2};
+  end.to = {3.0, 1.0};
+  SlamMap map = leaning_map(5.0 * kDegree);
+  EXPECT_TRUE(
+      MeetAtCorner(map.walls[east], WallInWorldFrame(end.line, robot), robot * end.from, robot * end.to, kCorner));
+  EXPECT_FALSE(SharedWall(map, room, robot, end, kGates, kCorner));
+  EXPECT_EQ(SharedWall(map, room, robot, end, kGates, M_PI / 2), east) << "the gates alone take it";
+  // Measured along the leaning wall's seen part, the same line is that wall seen with 5 degrees
+  // of heading error: the lines cross inside both seen stretches.
+  WallMeasurement along = end;
+  along.from = {3.0, 1.5};
+  along.to = {3.0, 3.0};
+  EXPECT_FALSE(MeetAtCorner(map.walls[east], WallInWorldFrame(along.line, robot), robot * along.from,
+                            robot * along.to, kCorner));
+  EXPECT_EQ(SharedWall(map, room, robot, along, kGates, kCorner), east);
+  // A wall 1.5 degrees off, crossing at the corner, is one wall whose estimates drifted apart.
+  map = leaning_map(1.5 * kDegree);
+  EXPECT_EQ(SharedWall(map, room, robot, end, kGates, kCorner), east);
 }
 
 TEST(NearerFreeWall, ACupboardsFaceMeasuredAgainIsTheFaceNotTheWallBehindIt) {
