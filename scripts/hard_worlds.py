@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Worlds made to break the method, not bundled and not in the tests (see issue 11's notes;
-`flat2` now meets every bound on seeds 1 to 3 at both profiles, `house3` and `askew` do not): `flat2` (a corridor with five rooms,
+all three now meet every bound on seeds 1 to 3 at both profiles): `flat2` (a corridor with five rooms,
 a wardrobe, a bookshelf and cartons against walls, turned -0.6 rad) and `house3` (a hall, a
 study, a bath, a living room with a diagonal corner open to a kitchen, a bedroom, turned 0.9 rad);
 `askew` (a hall, a living room with a wall leaning 5.7 degrees, a bedroom with one 10 degrees off, a

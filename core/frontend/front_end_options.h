@@ -29,6 +29,9 @@ struct WallDetectorOptions {            // paper, Section III-D
   int min_inliers = 12;
   double min_line_length_m = 0.6;       // shorter lines are discarded
   double max_gap_m = 0.4;               // a line's inliers are split at larger gaps
+  // Runs of a line across gaps of at most this (a doorway) count their lengths together towards
+  // min_line_length_m: the stubs either side of a door. 0: each run on its own. Not in the paper.
+  double doorway_gap_m = 1.0;
   double group_rho_m = 0.12;            // lines of different rows closer than these are grouped
   double group_theta_deg = 6.0;
   int min_group_lines = 2;              // a group of more lines than one is a wall

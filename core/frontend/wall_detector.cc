@@ -18,6 +18,8 @@ struct RowLine {
 };
 
 // Splits collinear points at gaps wider than `max_gap` and keeps the long, well-supported runs.
+// Runs across gaps of at most a doorway's width count their lengths together: the two short
+// stubs of a wall either side of a door are that wall (not in the paper).
 void AddRuns(int row, std::vector<Eigen::Vector2d> points, const WallDetectorOptions& options,
              std::vector<RowLine>* lines) {
   const auto fit = FitLine(Eigen::Map<const Eigen::Matrix2Xd>(points.front().data(), 2,
@@ -27,18 +29,32 @@ void AddRuns(int row, std::vector<Eigen::Vector2d> points, const WallDetectorOpt
   std::sort(points.begin(), points.end(), [&](const auto& a, const auto& b) {
     return a.dot(direction) < b.dot(direction);
   });
+  struct Run {
+    std::size_t start, end;  // [start, end) in points
+    double length;
+  };
+  std::vector<Run> runs;
   std::size_t start = 0;
   for (std::size_t i = 1; i <= points.size(); ++i) {
-    const bool gap = i == points.size() ||
-                     (points[i] - points[i - 1]).dot(direction) > options.max_gap_m;
-    if (!gap) continue;
-    const std::size_t count = i - start;
-    const double length = (points[i - 1] - points[start]).dot(direction);
-    if (static_cast<int>(count) >= options.min_inliers && length >= options.min_line_length_m) {
+    if (i < points.size() && (points[i] - points[i - 1]).dot(direction) <= options.max_gap_m) continue;
+    if (static_cast<int>(i - start) >= options.min_inliers) {
+      runs.push_back({start, i, (points[i - 1] - points[start]).dot(direction)});
+    }
+    start = i;
+  }
+  for (std::size_t first = 0; first < runs.size();) {
+    std::size_t last = first;  // runs [first, last] are one wall across doorways
+    double length = runs[first].length;
+    while (last + 1 < runs.size() &&
+           (points[runs[last + 1].start] - points[runs[last].end - 1]).dot(direction) <= options.doorway_gap_m) {
+      length += runs[++last].length;
+    }
+    for (std::size_t r = first; r <= last; ++r) {
+      if (length < options.min_line_length_m) continue;
       RowLine run;
       run.row = row;
-      run.points.assign(points.begin() + static_cast<std::ptrdiff_t>(start),
-                        points.begin() + static_cast<std::ptrdiff_t>(i));
+      run.points.assign(points.begin() + static_cast<std::ptrdiff_t>(runs[r].start),
+                        points.begin() + static_cast<std::ptrdiff_t>(runs[r].end));
       const auto refit = FitLine(Eigen::Map<const Eigen::Matrix2Xd>(
           run.points.front().data(), 2, static_cast<Eigen::Index>(run.points.size())));
       if (refit) {
@@ -46,7 +62,7 @@ void AddRuns(int row, std::vector<Eigen::Vector2d> points, const WallDetectorOpt
         lines->push_back(std::move(run));
       }
     }
-    start = i;
+    first = last + 1;
   }
 }
 

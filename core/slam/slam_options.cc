@@ -68,6 +68,7 @@ std::vector<Section> Describe(SlamOptions& o) {
         {"min_inliers", &o.walls.min_inliers, 2, 100000},
         {"min_line_length_m", &o.walls.min_line_length_m, 0.0, 100.0},
         {"max_gap_m", &o.walls.max_gap_m, 0.01, 100.0},
+        {"doorway_gap_m", &o.walls.doorway_gap_m, 0.0, 100.0},
         {"group_rho_m", &o.walls.group_rho_m, 0.0, 10.0},
         {"group_theta_deg", &o.walls.group_theta_deg, 0.0, 90.0},
         {"min_group_lines", &o.walls.min_group_lines, 1, 200},

@@ -107,6 +107,32 @@ TEST(WallDetector, AWallWithADoorwayIsMeasuredAsTwoPiecesWithTheGapBetween) {
   EXPECT_NEAR((east->to - east->from).norm(), std::fabs(east->pieces[1].to.y() - east->pieces[0].from.y()), 1e-9);
 }
 
+TEST(WallDetector, TheStubsEitherSideOfADoorShorterThanALineAreTogetherAWall) {
+  // A 2 m end wall, a 0.9 m door in it: 0.55 m either side, each shorter than min_line_length_m.
+  const World world = ParseWorld(R"({"format": "roomslam-world/1", "name": "stubs",
+      "walls": [{"from": [0, 0], "to": [6, 0]}, {"from": [6, 0], "to": [6, 0.55]}, {"from": [6, 1.45], "to": [6, 2]},
+                {"from": [6, 2], "to": [0, 2]}, {"from": [0, 2], "to": [0, 0]}],
+      "path": [[4.0, 1.0], [4.5, 1.0]]})",
+                                 "stubs.json");
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(4.0, 1.0, 0.0);
+  const Rendered r = Render(world, sensor, pose);
+  auto end_wall = [&](const FrontEndOptions& options) -> std::optional<WallMeasurement> {
+    for (const WallMeasurement& m : FrontEnd(options, sensor).Process(r.depth, r.color, {}).walls) {
+      if (AngleDistance(m.line.theta, 0.0) < 0.05 && std::fabs(m.line.rho - 2.0) < 0.05) return m;
+    }
+    return std::nullopt;
+  };
+  const auto wall = end_wall(FrontEndOptions{});
+  ASSERT_TRUE(wall);
+  ASSERT_EQ(wall->pieces.size(), 2u);
+  EXPECT_NEAR(wall->pieces[0].to.y(), -0.45, 0.1);  // robot frame: the door from y = -0.45 to 0.45
+  EXPECT_NEAR(wall->pieces[1].from.y(), 0.45, 0.1);
+  FrontEndOptions each_on_its_own;
+  each_on_its_own.walls.doorway_gap_m = 0.0;
+  EXPECT_FALSE(end_wall(each_on_its_own));
+}
+
 TEST(WallDetector, AFaceTheCameraSeesOverIsNoWall) {
   // A 1.4 m high face (a cupboard's back, a counter) 3 m ahead of the robot, the room's east wall
   // 1.5 m behind it. The lowest two sampled rows meet the face; the rows above see the wall past it.
