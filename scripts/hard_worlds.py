@@ -1,11 +1,15 @@
 #!/usr/bin/env python3
-"""Worlds made to break the method, not bundled and not in the tests (see issue 11's notes;
-all three now meet every bound on seeds 1 to 3 at both profiles): `flat2` (a corridor with five rooms,
-a wardrobe, a bookshelf and cartons against walls, turned -0.6 rad) and `house3` (a hall, a
-study, a bath, a living room with a diagonal corner open to a kitchen, a bedroom, turned 0.9 rad);
-`askew` (a hall, a living room with a wall leaning 5.7 degrees, a bedroom with one 10 degrees off, a
-study, turned 0.3 rad), made against the back-end's square walls.
-Usage: scripts/hard_worlds.py FOLDER   (writes FOLDER/flat2.json, house3.json and askew.json)"""
+"""Worlds made to break the method, not bundled and not in the tests (see issue 11's notes):
+`flat2` (a corridor with five rooms, a wardrobe, a bookshelf and cartons against walls, turned
+-0.6 rad), `house3` (a hall, a study, a bath, a living room with a diagonal corner open to a
+kitchen, a bedroom, turned 0.9 rad), `askew` (a hall, a living room with a wall leaning 5.7
+degrees, a bedroom with one 10 degrees off, a study, turned 0.3 rad), made against the back-end's
+square walls, and `manor` (a 16 m corridor, a 2 x 2 m closet, a bath and a room with two cut
+corners on one side, a 12 x 8 m great room with two doors, a kitchen island, two pillars and a
+cut corner on the other, and a bedroom through a door in the corridor's end wall as wide as the
+corridor; turned 0.5 rad). `flat2`, `house3` and `askew` meet every bound on seeds 1 to 3 at both
+profiles; `manor` on five of the six runs.
+Usage: scripts/hard_worlds.py FOLDER   (writes FOLDER/flat2.json, house3.json, askew.json and manor.json)"""
 import os
 import sys
 
@@ -140,9 +144,59 @@ def askew():
     return b.rotated(0.3, origin=(0.0, 0.0))
 
 
+def manor():
+    b = Builder("manor")
+    # a 16 m corridor (y 0..1.2); north: a 2 x 2 m closet, a bath, a room with two cut corners;
+    # south: a 12 x 8 m great room (two doors, a kitchen island, two pillars, a cut corner);
+    # east, through a door in the corridor's end wall, a bedroom
+    b.wall((0, 0), (16, 0), doors=[(4.0, 5.0), (11.0, 12.0)])
+    b.wall((0, 1.2), (16, 1.2), doors=[(1.5, 2.3), (4.0, 4.8), (8.0, 8.9)])
+    b.wall((0, 0), (0, 1.2))
+    b.wall((16, -1.4), (16, 2.6), doors=[(1.6, 2.4)])
+    b.wall((1, 1.2), (1, 3.2)), b.wall((1, 3.2), (3, 3.2)), b.wall((3, 1.2), (3, 4.2))
+    b.wall((3, 4.2), (6, 4.2)), b.wall((6, 1.2), (6, 4.4))
+    b.wall((6, 4.4), (6.8, 5.2)), b.wall((6.8, 5.2), (10.2, 5.2))
+    b.wall((10.2, 5.2), (11, 4.4)), b.wall((11, 4.4), (11, 1.2))
+    b.wall((2, 0), (2, -6.5)), b.wall((2, -6.5), (3.5, -8)), b.wall((3.5, -8), (14, -8)), b.wall((14, -8), (14, 0))
+    b.wall((16, 2.6), (20, 2.6)), b.wall((20, 2.6), (20, -1.4)), b.wall((20, -1.4), (16, -1.4))
+    b.room("corridor", 0, 0, 16, 1.2)
+    b.room("closet", 1, 1.2, 3, 3.2)
+    b.room("bath", 3, 1.2, 6, 4.2)
+    b.polygon_room("study", [(6, 1.2), (11, 1.2), (11, 4.4), (10.2, 5.2), (6.8, 5.2), (6, 4.4)])
+    b.polygon_room("great", [(2, 0), (14, 0), (14, -8), (3.5, -8), (2, -6.5)])
+    b.room("bedroom", 16, -1.4, 20, 2.6)
+    b.obj("book", 2.7, 2.2, [0.4, 1.0, 1.9])
+    b.obj("toilet", 5.7, 3.9, [0.4, 0.6, 0.8])
+    b.obj("sink", 3.3, 3.95, [0.45, 0.5, 0.9])
+    b.obj("bed", 10.1, 2.4, [1.6, 2.0, 0.55])
+    b.obj("wardrobe", 6.3, 2.5, [0.55, 1.6, 2.1], clutter=True)
+    b.obj("pottedplant", 10.5, 4.0, [0.4, 0.4, 1.0])
+    b.obj("island", 8.0, -4.0, [2.4, 1.0, 0.9], clutter=True)
+    b.obj("pillar", 5.0, -5.5, [0.4, 0.4, 2.5], clutter=True)
+    b.obj("pillar", 11.0, -2.5, [0.4, 0.4, 2.5], clutter=True)
+    b.obj("sofa", 4.0, -7.4, [2.0, 0.9, 0.8])
+    b.obj("tvmonitor", 9.5, -7.9, [1.2, 0.15, 1.1])
+    b.obj("dining table", 12.8, -6.6, [1.4, 0.9, 0.75])
+    b.obj("chair", 12.8, -5.8, [0.5, 0.5, 0.9])
+    b.obj("refrigerator", 13.6, -1.0, [0.7, 0.7, 1.8])
+    b.obj("oven", 13.65, -2.2, [0.6, 0.6, 0.9])
+    b.obj("sink", 13.7, -3.2, [0.5, 0.4, 0.9])
+    b.obj("pottedplant", 2.4, -0.4, [0.4, 0.4, 1.0])
+    b.obj("bed", 19.2, -0.4, [1.6, 2.0, 0.55])
+    b.obj("wardrobe", 16.3, -0.9, [0.5, 0.9, 2.1], clutter=True)
+    b.obj("chair", 19.5, 2.1, [0.5, 0.5, 0.9])
+    b.path = [[0.6, 0.6], [1.9, 0.6], [1.9, 2.4], [1.9, 0.6], [4.4, 0.6], [4.4, 2.5], [5.2, 3.3], [3.9, 3.3],
+              [4.4, 2.4], [4.4, 0.6], [8.45, 0.6], [8.45, 2.6], [7.0, 4.0], [9.0, 4.4], [8.45, 2.6], [8.45, 0.6],
+              [15.4, 0.6], [16.6, 0.6], [17.2, 2.0], [18.8, 2.1], [17.4, -0.8], [16.6, 0.6], [15.4, 0.6],
+              [11.5, 0.6], [11.5, -1.2], [12.5, -4.0], [10.0, -6.8], [6.0, -6.8], [3.5, -6.5], [3.5, -4.0],
+              [4.5, -2.0], [6.5, -2.0], [9.0, -2.2], [9.8, -4.0], [8.0, -5.6], [6.0, -4.5], [4.5, -1.5],
+              [4.5, 0.6], [0.6, 0.6]]
+    return b.rotated(0.5, origin=(0.0, 0.0))
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     os.makedirs(sys.argv[1], exist_ok=True)
-    for builder in (flat2(), house3(), askew()):
+    for builder in (flat2(), house3(), askew(), manor()):
         builder.write(sys.argv[1])

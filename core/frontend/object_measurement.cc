@@ -144,6 +144,39 @@ bool RunsOutOfView(const Frame& frame, const Detection& box, int v0, int v1, int
   return rows > 0 && 2 * running >= rows;
 }
 
+namespace {
+
+// Something undetected before the object (a kitchen island before a television) hides the lower
+// part of its box, and the box's top rows see past it: to the object, the box's depths breaking,
+// with an empty stretch of more than kGapM, between the near thing and what the top rows see; or
+// to nothing within the depth's reach, the object lying beyond it. The depth from which the
+// object's own points begin (infinity: none of them are), or nullopt. A near thing that reaches
+// the top rows too (a plant's leaves before the wall behind it, a chair's back before a table) is
+// taken to be the object. Not in the paper.
+std::optional<float> OccluderCut(const ObjectCandidate& c, int width) {
+  constexpr double kGapM = 0.5, kTopRows = 0.2, kNearInTop = 0.05;
+  const int top_until = c.v0 + static_cast<int>(kTopRows * (c.v1 - c.v0));
+  std::vector<float> top, sorted = c.depths;
+  for (std::size_t k = 0; k < c.pixels.size(); ++k) {
+    if (static_cast<int>(c.pixels[k] / width) <= top_until) top.push_back(c.depths[k]);
+  }
+  if (top.empty()) return std::numeric_limits<float>::infinity();
+  std::nth_element(top.begin(), top.begin() + static_cast<std::ptrdiff_t>(top.size() / 2), top.end());
+  const float top_depth = top[top.size() / 2];
+  std::sort(sorted.begin(), sorted.end());
+  // The widest empty stretch of depths nearer than what the top rows see.
+  float gap = 0.0f, cut = 0.0f;
+  for (std::size_t k = 1; k < sorted.size() && sorted[k] <= top_depth; ++k) {
+    if (sorted[k] - sorted[k - 1] > gap) gap = sorted[k] - sorted[k - 1], cut = sorted[k];
+  }
+  if (gap <= kGapM) return std::nullopt;
+  const auto near_in_top = std::count_if(top.begin(), top.end(), [&](float d) { return d < cut; });
+  if (near_in_top > kNearInTop * static_cast<double>(top.size())) return std::nullopt;
+  return cut;
+}
+
+}  // namespace
+
 std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Detection& box,
                                                    const CameraIntrinsics& camera,
                                                    const std::vector<WallMeasurement>& walls,
@@ -216,6 +249,18 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
     }
   }
   if (static_cast<int>(c.pixels.size()) < options.min_points) return std::nullopt;
+  if (const auto cut = OccluderCut(c, width)) {
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < c.pixels.size(); ++k) {
+      if (c.depths[k] < *cut) continue;
+      c.pixels[kept] = c.pixels[k];
+      c.depths[kept++] = c.depths[k];
+    }
+    c.pixels.resize(kept);
+    c.depths.resize(kept);
+    std::erase_if(own_depths, [&](double d) { return d < *cut; });
+    if (static_cast<int>(c.pixels.size()) < options.min_points) return std::nullopt;
+  }
   // The front face: a low percentile of the depths (robust to a few stray nearer points), read
   // where no other box overlaps when enough of the box is its own: a chair before a table
   // would otherwise give the table the chair's front.

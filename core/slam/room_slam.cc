@@ -130,6 +130,9 @@ StepResult RoomSlam::Impl::Step(const FrameInput& input) {
     info.room_event = "created";
   } else {
     NoteSightLines(measured.far_points);
+    if (options.rooms.close_open_ends) {
+      CloseOpenEnd(&map, current_room, pose.translation(), options.rooms.open_span_m);
+    }
     entry = ChangeRooms(frame, &backend_ms);
     if (options.rooms.push_by_sight) PushVirtualSides(measured.far_points);
   }

@@ -301,6 +301,45 @@ bool PushVirtualSidesBySight(SlamMap* map, int room_id, const Eigen::Vector2d& e
   return moved;
 }
 
+int CloseOpenEnd(SlamMap* map, int room_id, const Eigen::Vector2d& robot, double open_span) {
+  constexpr double kPastEndM = 2 * Wall::kOpenBinM;  // where the opening is probed, past the end
+  const Room& room = map->rooms[room_id];
+  for (int k = 0; k < 4; ++k) {
+    Wall& side = map->walls[room.walls[k]];
+    if (side.real) continue;
+    const auto corners = map->Corners(room);
+    const Eigen::Vector2d centre = 0.25 * (corners[0] + corners[1] + corners[2] + corners[3]);
+    const Eigen::Vector2d outward = (side.line.SignedDistance(centre) >= 0.0 ? -1.0 : 1.0) * side.line.normal();
+    std::optional<Eigen::Vector2d> farthest;
+    bool open = true;
+    for (const int n : {(k + 1) % 4, (k + 3) % 4}) {
+      const Wall& neighbour = map->walls[room.walls[n]];
+      if (!neighbour.real || !neighbour.seen) {
+        open = false;
+        break;
+      }
+      Eigen::Vector2d along(-std::sin(neighbour.line.theta), std::cos(neighbour.line.theta));
+      if (along.dot(outward) < 0.0) along = -along;
+      const Eigen::Vector2d end =
+          outward.dot(neighbour.seen_from) > outward.dot(neighbour.seen_to) ? neighbour.seen_from : neighbour.seen_to;
+      if (map->InwardDistance(room, k, end) <= 0.0 || neighbour.OpenSpan(end + kPastEndM * along) <= open_span) {
+        open = false;
+        break;
+      }
+      if (!farthest || outward.dot(end) > outward.dot(*farthest)) farthest = end;
+    }
+    if (!open || !farthest) continue;
+    const WallLine line{side.line.normal().dot(*farthest), side.line.theta};
+    const double robot_in = line.SignedDistance(robot) * line.SignedDistance(centre);
+    if (robot_in <= 0.0) continue;  // the robot already past the ends: too late to tell
+    side.line = line;
+    side.real = true;
+    side.candidate_count = 0;
+    return k;
+  }
+  return -1;
+}
+
 int ShareSidesReachedInto(SlamMap* map, int room_id, double margin) {
   constexpr double kAcrossM = 0.3;
   const Room& room = map->rooms[room_id];

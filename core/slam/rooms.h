@@ -61,6 +61,15 @@ bool PushVirtualSidesBySight(SlamMap* map, int room, const Eigen::Vector2d& eye,
 // later) no longer overlaps it. Returns the sides that took a wall. Not in the paper.
 int ShareSidesReachedInto(SlamMap* map, int room, double margin);
 
+// A virtual side both of whose neighbours are real walls that the camera saw through past their
+// seen ends, towards the side, over more than `open_span` each: the room's walls end there, and
+// beyond lies another room, seen through an opening as wide as the room (a corridor's end opening
+// into a room; a door in an end wall whose stubs are too short to measure). The side turns real
+// on the line through the farther of the two ends, if `robot` is inside it, so that crossing it
+// leaves the room; it has no measurements until the room beyond measures it. Returns the side, or
+// -1. Not in the paper.
+int CloseOpenEnd(SlamMap* map, int room, const Eigen::Vector2d& robot, double open_span);
+
 // Side k of the room has just turned real: a real side whose seen part lies wholly beyond it
 // (both ends more than `outside_margin` outside the room) was never this room's (a wall seen
 // through a doorway in side k, taken for a side while side k was still virtual). It becomes a

@@ -49,6 +49,10 @@ struct RoomOptions {                    // paper, Section III-F
   // open_span_m (a part of the wall the camera did not see, looking along it, is not a gap).
   double doorway_m = 1.0;
   double open_span_m = 2.0;
+  // Not in the paper: a virtual side whose two neighbours the camera saw through past their ends
+  // over more than open_span_m turns real where they end (an opening as wide as the room), so
+  // that the robot passing it enters another room (CloseOpenEnd).
+  bool close_open_ends = true;
   // Not in the paper: a room is built along the building's dominant wall directions; a wall
   // more than this off them (a diagonal wall) does not turn a new room but is kept as a free
   // wall of it.

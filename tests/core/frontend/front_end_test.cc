@@ -212,6 +212,37 @@ Detection BoxOf(const Rendered& r, int object, const std::string& class_name) {
 
 Detection ChairBox(const Rendered& r) { return BoxOf(r, 0, "chair"); }
 
+// A kitchen island, no detector class, stands before a television and hides the lower part of
+// its box (the whole object's, as the default profile's detector gives it).
+TEST(ObjectMeasurement, AnUndetectedThingBeforeTheObjectIsNotTheObject) {
+  auto world_with_tv_at = [](double x, bool island) {
+    std::string json = R"({"format": "roomslam-world/1", "name": "island",
+        "walls": [{"from": [0, 0], "to": [9, 0]}, {"from": [9, 0], "to": [9, 4]},
+                  {"from": [9, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]}],
+        "objects": [{"class": "tvmonitor", "position": [X, 2.0], "size": [0.15, 1.2, 1.1]})";
+    if (island) json += R"(, {"class": "island", "clutter": true, "position": [2.3, 2.0], "size": [0.6, 2.0, 0.9]})";
+    json += R"(], "path": [[0.5, 2.0], [1.0, 2.0]]})";
+    json.replace(json.find('X'), 1, std::to_string(x));
+    return ParseWorld(json, "island.json");
+  };
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(0.5, 2.0, 0.0);
+  auto measured_tv = [&](double x) -> std::optional<Eigen::Vector2d> {
+    const Detection box = BoxOf(Render(world_with_tv_at(x, false), sensor, pose), 0, "tvmonitor");
+    const Rendered r = Render(world_with_tv_at(x, true), sensor, pose);
+    for (const ObjectMeasurement& m : FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, {box}).objects) {
+      if (m.class_name == "tvmonitor") return pose * m.position;
+    }
+    return std::nullopt;
+  };
+  // 3.5 m away, the top of its box sees the television over the island; 6 m away, beyond the
+  // depth's reach, the box shows the island alone. Either way the island is not the television.
+  for (const double x : {4.0, 6.5}) {
+    const auto tv = measured_tv(x);
+    EXPECT_TRUE(!tv || tv->x() > 3.5) << "a television placed at x = " << tv->x() << ", the island's";
+  }
+}
+
 TEST(ObjectMeasurement, PlacesTheChairNearItsCentreWithBothCovariances) {
   const World world = Room();
   const SensorSetup sensor = Sensor();

@@ -257,6 +257,45 @@ TEST(DetectRoom, ASetAsideSideBecomesTheFreeWallAheadOfTheRobot) {
   EXPECT_EQ(room.free_walls, (std::vector<int>{far, face}));
 }
 
+// A corridor along x, its walls y = -0.6 and 0.6 seen from x = 0 to 10, its east end still
+// virtual at x = 12; beyond x = 10 lies a room wider than it, seen through the end's doorway.
+TEST(CloseOpenEnd, ACorridorWhoseWallsAreSeenThroughPastTheirEndsEndsWhereTheyDo) {
+  auto corridor = [](SlamMap* map) {
+    const int south = SeenWall(map, {0.0, -0.6}, {10.0, -0.6});
+    const int north = SeenWall(map, {0.0, 0.6}, {10.0, 0.6});
+    return map->AddRoom({map->AddWall({12.0, 0.0}, false), north, map->AddWall({2.0, M_PI}, false), south});
+  };
+  // Sight lines from (9.5, 0) to readings 3 m out to either side, crossing both walls' lines
+  // from 0.2 to 2.8 m past their ends.
+  auto see_past_the_ends = [](SlamMap* map, int room, bool both) {
+    for (double crossing = 10.2; crossing <= 12.8; crossing += 0.05) {
+      const double reading_x = 9.5 + (crossing - 9.5) * 3.0 / 0.6;
+      for (int twice = 0; twice < 2; ++twice) {
+        map->walls[map->rooms[room].walls[1]].NoteSightLine({9.5, 0.0}, {reading_x, 3.0});
+        if (both) map->walls[map->rooms[room].walls[3]].NoteSightLine({9.5, 0.0}, {reading_x, -3.0});
+      }
+    }
+  };
+  RoomOptions options;  // open_span_m 2
+  SlamMap map;
+  const int room = corridor(&map);
+  EXPECT_EQ(CloseOpenEnd(&map, room, {9.5, 0.0}, options.open_span_m), -1) << "not seen through";
+  see_past_the_ends(&map, room, /*both=*/false);
+  EXPECT_EQ(CloseOpenEnd(&map, room, {9.5, 0.0}, options.open_span_m), -1) << "one wall ends, the other may not";
+  see_past_the_ends(&map, room, /*both=*/true);
+  SlamMap late = map;
+  EXPECT_EQ(CloseOpenEnd(&late, room, {10.3, 0.0}, options.open_span_m), -1) << "the robot already past the ends";
+  ASSERT_EQ(CloseOpenEnd(&map, room, {9.5, 0.0}, options.open_span_m), 0);
+  const Wall& end = map.walls[map.rooms[room].walls[0]];
+  EXPECT_TRUE(end.real);
+  EXPECT_NEAR(end.line.SignedDistance({10.0, 0.0}), 0.0, 1e-9);
+  EXPECT_NEAR(AngleDistance(end.line.theta, 0.0), 0.0, 1e-9);
+  // Walking through the opening leaves the corridor for a new room beyond it.
+  const RoomChange change = DetectRoom(&map, room, Pose2(9.95, 0, 0), Pose2(10.05, 0, 0), options);
+  EXPECT_EQ(change.kind, RoomChange::Kind::kCreatedRoom);
+  EXPECT_EQ(map.rooms[change.room].walls[0], map.rooms[room].walls[0]);
+}
+
 TEST(SlamMap, AWallSeenPastTheEndOfAFaceIsInsideTheRoom) {
   SlamMap map;
   // A side 1 m ahead seen only from y = -0.5 to 0.5 (a cupboard's face taken for it).
