@@ -25,7 +25,7 @@ void AddRuns(int row, std::vector<Eigen::Vector2d> points, const WallDetectorOpt
   const auto fit = FitLine(Eigen::Map<const Eigen::Matrix2Xd>(points.front().data(), 2,
                                                               static_cast<Eigen::Index>(points.size())));
   if (!fit) return;
-  const Eigen::Vector2d direction(-std::sin(fit->theta), std::cos(fit->theta));
+  const Eigen::Vector2d direction = fit->direction();
   std::sort(points.begin(), points.end(), [&](const auto& a, const auto& b) {
     return a.dot(direction) < b.dot(direction);
   });
@@ -216,7 +216,7 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
     wall.line = *fit;
     wall.lines = static_cast<int>(group.members.size());
     wall.points = static_cast<int>(points.size());
-    const Eigen::Vector2d direction(-std::sin(fit->theta), std::cos(fit->theta));
+    const Eigen::Vector2d direction = fit->direction();
     // Each row's run is contiguous; their union along the wall is what its points cover.
     std::vector<std::pair<double, double>> spans;
     for (const RowLine* member : group.members) {

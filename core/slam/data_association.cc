@@ -66,7 +66,7 @@ bool MeetAtCorner(const Wall& wall, const WallLine& line, const Eigen::Vector2d&
   if (!wall.seen || std::fabs(std::sin(line.theta - wall.line.theta)) <= std::sin(min_angle_rad)) return false;
   const auto crossing = Intersect(wall.line, line);
   if (!crossing) return false;
-  const Eigen::Vector2d along(-std::sin(wall.line.theta), std::cos(wall.line.theta));
+  const Eigen::Vector2d along = wall.line.direction();
   const double x = along.dot(*crossing);
   // (minmax of an initializer list: of two temporaries it would return dangling references)
   const auto [m_lo, m_hi] = std::minmax({along.dot(from), along.dot(to)});

@@ -89,7 +89,7 @@ std::optional<int> RoomSlam::Impl::KnownCorridor(int room_id) const {
   const auto pair = CorridorWalls(map, room, options.loop_closure);
   if (!pair) return std::nullopt;
   const WallLine a = map.walls[room.walls[pair->first]].line.Canonical();
-  const Eigen::Vector2d axis(-std::sin(a.theta), std::cos(a.theta));
+  const Eigen::Vector2d axis = a.direction();
   const WallLine b = map.walls[room.walls[pair->second]].line.Canonical();
   // The centre line, as a line parallel to a, halfway to b.
   const double offset = a.SignedDistance(b.rho * b.normal());

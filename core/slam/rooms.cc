@@ -304,11 +304,11 @@ bool PushVirtualSidesBySight(SlamMap* map, int room_id, const Eigen::Vector2d& e
 int CloseOpenEnd(SlamMap* map, int room_id, const Eigen::Vector2d& robot, double open_span) {
   constexpr double kPastEndM = 2 * Wall::kOpenBinM;  // where the opening is probed, past the end
   const Room& room = map->rooms[room_id];
+  const auto corners = map->Corners(room);
+  const Eigen::Vector2d centre = 0.25 * (corners[0] + corners[1] + corners[2] + corners[3]);
   for (int k = 0; k < 4; ++k) {
     Wall& side = map->walls[room.walls[k]];
     if (side.real) continue;
-    const auto corners = map->Corners(room);
-    const Eigen::Vector2d centre = 0.25 * (corners[0] + corners[1] + corners[2] + corners[3]);
     const Eigen::Vector2d outward = (side.line.SignedDistance(centre) >= 0.0 ? -1.0 : 1.0) * side.line.normal();
     std::optional<Eigen::Vector2d> farthest;
     bool open = true;
@@ -318,7 +318,7 @@ int CloseOpenEnd(SlamMap* map, int room_id, const Eigen::Vector2d& robot, double
         open = false;
         break;
       }
-      Eigen::Vector2d along(-std::sin(neighbour.line.theta), std::cos(neighbour.line.theta));
+      Eigen::Vector2d along = neighbour.line.direction();
       if (along.dot(outward) < 0.0) along = -along;
       const Eigen::Vector2d end =
           outward.dot(neighbour.seen_from) > outward.dot(neighbour.seen_to) ? neighbour.seen_from : neighbour.seen_to;

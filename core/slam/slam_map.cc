@@ -202,12 +202,8 @@ double SlamMap::Area(const Room& room) const {
   return 0.5 * std::fabs(twice);
 }
 
-namespace {
-Eigen::Vector2d Along(const WallLine& line) { return {-std::sin(line.theta), std::cos(line.theta)}; }
-}  // namespace
-
 void Wall::ExtendSeen(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d t = Along(line), foot = line.rho * line.normal();
+  const Eigen::Vector2d t = line.direction(), foot = line.rho * line.normal();
   double low = std::min(t.dot(a), t.dot(b)), high = std::max(t.dot(a), t.dot(b));
   if (seen) {
     low = std::min({low, t.dot(seen_from), t.dot(seen_to)});
@@ -220,14 +216,14 @@ void Wall::ExtendSeen(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 
 double Wall::BeyondSeen(const Eigen::Vector2d& point) const {
   if (!seen) return 0.0;
-  const Eigen::Vector2d t = Along(line);
+  const Eigen::Vector2d t = line.direction();
   const double s = t.dot(point), a = t.dot(seen_from), b = t.dot(seen_to);
   return std::max({0.0, std::min(a, b) - s, s - std::max(a, b)});
 }
 
 double Wall::SeenOverlap(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const {
   if (!seen) return 0.0;
-  const Eigen::Vector2d t = Along(line);
+  const Eigen::Vector2d t = line.direction();
   const double low = std::max(std::min(t.dot(a), t.dot(b)), std::min(t.dot(seen_from), t.dot(seen_to)));
   const double high = std::min(std::max(t.dot(a), t.dot(b)), std::max(t.dot(seen_from), t.dot(seen_to)));
   return std::max(0.0, high - low);
@@ -238,7 +234,7 @@ void Wall::NoteSightLine(const Eigen::Vector2d& camera, const Eigen::Vector2d& r
   const double dc = line.SignedDistance(camera), dr = line.SignedDistance(reading);
   if (dc * dr >= 0.0 || std::fabs(dr) < 0.25 || std::fabs(dc) < 0.1) return;
   const Eigen::Vector2d crossing = camera + (reading - camera) * (dc / (dc - dr));
-  ++open_bins[static_cast<int>(std::floor(Along(line).dot(crossing) / kOpenBinM))];
+  ++open_bins[static_cast<int>(std::floor(line.direction().dot(crossing) / kOpenBinM))];
 }
 
 double Wall::OpenSpan(const Eigen::Vector2d& point) const {
@@ -246,7 +242,7 @@ double Wall::OpenSpan(const Eigen::Vector2d& point) const {
     const auto it = open_bins.find(bin);
     return it != open_bins.end() && it->second >= 2;
   };
-  const int at = static_cast<int>(std::floor(Along(line).dot(point) / kOpenBinM));
+  const int at = static_cast<int>(std::floor(line.direction().dot(point) / kOpenBinM));
   int start = at;
   if (!open(start)) start = open(at - 1) ? at - 1 : open(at + 1) ? at + 1 : at;
   if (!open(start)) return 0.0;
@@ -257,7 +253,7 @@ double Wall::OpenSpan(const Eigen::Vector2d& point) const {
 }
 
 void Wall::NoteCovered(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d t = Along(line);
+  const Eigen::Vector2d t = line.direction();
   const double low = std::min(t.dot(a), t.dot(b)), high = std::max(t.dot(a), t.dot(b));
   // The bins whose centres the segment reaches.
   const int first = static_cast<int>(std::ceil(low / kOpenBinM - 0.5));
@@ -267,7 +263,7 @@ void Wall::NoteCovered(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 
 std::vector<std::array<Eigen::Vector2d, 2>> Wall::CoveredPieces(int min_count) const {
   std::vector<std::array<Eigen::Vector2d, 2>> pieces;
-  const Eigen::Vector2d t = Along(line), foot = line.rho * line.normal();
+  const Eigen::Vector2d t = line.direction(), foot = line.rho * line.normal();
   auto point = [&](int bin_edge) { return Eigen::Vector2d(foot + bin_edge * kOpenBinM * t); };
   std::optional<int> start, end;  // the run being built: bins [start, end]
   for (const auto& [bin, count] : covered_bins) {
@@ -285,7 +281,7 @@ std::vector<std::array<Eigen::Vector2d, 2>> Wall::CoveredPieces(int min_count) c
 
 void Wall::Absorb(const Wall& other) {
   // The other wall's bins count along its own direction: reversed, bin b is bin -b-1 here.
-  const bool reversed = Along(line).dot(Along(other.line)) < 0.0;
+  const bool reversed = line.direction().dot(other.line.direction()) < 0.0;
   for (const auto& [bin, count] : other.open_bins) open_bins[reversed ? -bin - 1 : bin] += count;
   for (const auto& [bin, count] : other.covered_bins) covered_bins[reversed ? -bin - 1 : bin] += count;
   if (other.seen) ExtendSeen(other.seen_from, other.seen_to);

@@ -8,6 +8,8 @@ namespace roomslam {
 
 Eigen::Vector2d WallLine::normal() const { return {std::cos(theta), std::sin(theta)}; }
 
+Eigen::Vector2d WallLine::direction() const { return {-std::sin(theta), std::cos(theta)}; }
+
 double WallLine::SignedDistance(const Eigen::Vector2d& point) const {
   return normal().dot(point) - rho;
 }

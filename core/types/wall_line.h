@@ -15,6 +15,7 @@ struct WallLine {
   double theta = 0.0;
 
   Eigen::Vector2d normal() const;
+  Eigen::Vector2d direction() const;  // along the line: the normal turned a quarter turn left
   // Signed distance of a point from the line, positive on the far side from the normal's base.
   double SignedDistance(const Eigen::Vector2d& point) const;
   WallLine Canonical() const;

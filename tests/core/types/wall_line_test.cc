@@ -56,6 +56,14 @@ TEST(WallLine, CanonicalFormIsUniqueAndPreservesTheLine) {
   EXPECT_NEAR(c.SignedDistance(on_line), 0.0, 1e-12);
 }
 
+TEST(WallLine, DirectionRunsAlongTheLineAQuarterTurnLeftOfTheNormal) {
+  const WallLine line{2.0, 0.7};
+  const Eigen::Vector2d n = line.normal(), d = line.direction();
+  EXPECT_NEAR(d.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(n.x() * d.y() - n.y() * d.x(), 1.0, 1e-12);  // normal x direction: left turn
+  EXPECT_NEAR(line.SignedDistance(line.rho * n + 3.0 * d), 0.0, 1e-12);
+}
+
 TEST(WallLine, FitsLinesToNoisyPoints) {
   Random random(2);
   Eigen::Matrix2Xd points(2, 200);
