@@ -7,8 +7,7 @@ degrees, a bedroom with one 10 degrees off, a study, turned 0.3 rad), made again
 square walls, and `manor` (a 16 m corridor, a 2 x 2 m closet, a bath and a room with two cut
 corners on one side, a 12 x 8 m great room with two doors, a kitchen island, two pillars and a
 cut corner on the other, and a bedroom through a door in the corridor's end wall as wide as the
-corridor; turned 0.5 rad). `flat2`, `house3` and `askew` meet every bound on seeds 1 to 3 at both
-profiles; `manor` on five of the six runs.
+corridor; turned 0.5 rad). All four meet every bound on seeds 1 to 3 at both profiles.
 Usage: scripts/hard_worlds.py FOLDER   (writes FOLDER/flat2.json, house3.json, askew.json and manor.json)"""
 import os
 import sys

@@ -100,6 +100,9 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
   s.builder.Build(depth, &s.frame);
   const int width = depth.width, height = depth.height;
   FrontEndOutput out;
+  for (const Detection& d : detections) {
+    if (d.score >= s.options.objects.min_score) out.detected.push_back(ObjectClassKey(d.class_name));
+  }
 
   // Object boxes are masked out of the wall rows: a tall cupboard is not a wall.
   s.mask.clear();

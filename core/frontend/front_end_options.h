@@ -39,6 +39,10 @@ struct WallDetectorOptions {            // paper, Section III-D
   // of its length is a low face (a sofa's back, a counter), not a wall; 1: never (not in the paper)
   double seen_over_share = 0.5;
   double seen_over_margin_m = 0.25;     // what is seen past the line lies at least this far behind it
+  // Rays from above that read nothing where a wall would meet them no farther than the line's own
+  // readings and within this angle of its normal also see past it, where nothing above reads
+  // the line (a low face at the edge of the sensor's reach); 0: never. Not in the paper.
+  double seen_over_empty_incidence_deg = 60.0;
   bool mask_detected_objects = true;    // ignore pixels inside object boxes (not in the paper)
   double sigma_rho_m = 0.05;            // wall measurement noise Q_w used in optimisation
   double sigma_theta_deg = 2.0;

@@ -108,39 +108,81 @@ bool Near(const WallLine& a, const WallLine& b, const WallDetectorOptions& optio
          AngleDistance(a.theta, b.theta) < options.group_theta_deg * kDegree;
 }
 
-// The share of a wall's pieces that sampled rows above its highest line see past: rays from the
-// camera that cross the line within a piece and end at least `margin` behind it. A wall reaches
-// the ceiling and hides what lies behind it; a sofa's back or a counter does not. Not in the
-// paper. Bins of 0.1 m along the line.
-double SeenOverShare(const WallMeasurement& wall, int top_row, const std::vector<std::vector<Eigen::Vector2d>>& rows,
-                     const Eigen::Vector2d& camera_xy, double margin) {
+// What one sampled row gives the seen-over test: its readings within the height band, and the
+// base-frame rays (depth 1 m) of its columns that read nothing within the cloud's range.
+struct RowView {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<Eigen::Vector3f> empty_rays;
+};
+
+// The share of a wall's pieces that sampled rows above its highest line see past. A wall reaches
+// the ceiling and hides what lies behind it; a sofa's back or a counter does not. A piece is seen
+// past where a ray from above crosses the line within it and ends at least seen_over_margin_m
+// behind it; or where no ray from above reads anything at the line and rays of at least two rows
+// read nothing at all though a wall would have answered them: a low face at the edge of the
+// sensor's reach, with nothing within reach behind it (one row reading nothing is a dropout).
+// Those rays count only where they would meet the wall within the height band, no farther from
+// the camera than `reach` (the line's own readings) and within seen_over_empty_incidence_deg of
+// its normal (a wall seen at a grazing angle returns nothing). Not in the paper. Bins of 0.1 m
+// along the line.
+double SeenOverShare(const WallMeasurement& wall, int top_row, const std::vector<RowView>& rows,
+                     const Eigen::Vector3f& origin, double reach, const WallDetectorOptions& options) {
   constexpr double kBin = 0.1;
+  struct Bin {
+    bool over = false, answered = false;
+    int empty_rows = 0, last_empty_row = -1;  // the rows above with a ray reading nothing here
+  };
   const Eigen::Vector2d normal = wall.line.normal();
-  const Eigen::Vector2d direction(-normal.y(), normal.x());
-  double total = 0.0;
-  std::vector<std::pair<double, std::vector<bool>>> pieces;  // each piece's start along, and its bins
-  for (const WallMeasurement::Piece& piece : wall.pieces) {
-    const double from = std::min(piece.from.dot(direction), piece.to.dot(direction));
-    const double to = std::max(piece.from.dot(direction), piece.to.dot(direction));
-    const auto bins = static_cast<std::size_t>(std::max(1.0, std::ceil((to - from) / kBin)));
-    pieces.push_back({from, std::vector<bool>(bins, false)});
-    total += static_cast<double>(bins);
-  }
+  const Eigen::Vector2d direction = wall.line.direction();
+  const Eigen::Vector2d camera_xy = origin.head<2>().cast<double>();
   const double camera_side = normal.dot(camera_xy) - wall.line.rho;
   if (camera_side >= 0.0) return 0.0;  // the camera is not in front of the line
-  double over = 0.0;
+  std::vector<std::pair<double, std::vector<Bin>>> pieces;  // each piece's start along, and its bins
+  for (const WallMeasurement::Piece& piece : wall.pieces) {
+    const auto [from, to] = std::minmax({piece.from.dot(direction), piece.to.dot(direction)});
+    const auto bins = static_cast<std::size_t>(std::max(1.0, std::ceil((to - from) / kBin)));
+    pieces.push_back({from, std::vector<Bin>(bins)});
+  }
+  const auto bin_at = [&](double along) -> Bin* {
+    for (auto& [from, bins] : pieces) {
+      const double offset = (along - from) / kBin;
+      if (offset >= 0.0 && offset < static_cast<double>(bins.size())) return &bins[static_cast<std::size_t>(offset)];
+    }
+    return nullptr;
+  };
+  const double min_cosine = std::cos(options.seen_over_empty_incidence_deg * kDegree);
   for (int k = 0; k < top_row; ++k) {
-    for (const Eigen::Vector2d& p : rows[static_cast<std::size_t>(k)]) {
+    const RowView& row = rows[static_cast<std::size_t>(k)];
+    for (const Eigen::Vector2d& p : row.points) {
       const double behind = normal.dot(p) - wall.line.rho;
-      if (behind < margin) continue;
+      if (behind <= -options.seen_over_margin_m) continue;  // something before the line
       const double t = -camera_side / (behind - camera_side);  // where the ray crosses the line
-      const double along = (camera_xy + t * (p - camera_xy)).dot(direction);
-      for (auto& [from, bins] : pieces) {
-        const double offset = (along - from) / kBin;
-        if (offset < 0.0 || offset >= static_cast<double>(bins.size())) continue;
-        const auto bin = static_cast<std::size_t>(offset);
-        if (!bins[bin]) bins[bin] = true, over += 1.0;
+      Bin* bin = bin_at((camera_xy + t * (p - camera_xy)).dot(direction));
+      if (!bin) continue;
+      if (behind >= options.seen_over_margin_m) {
+        bin->over = true;
+      } else {
+        bin->answered = true;
       }
+    }
+    if (options.seen_over_empty_incidence_deg <= 0.0) continue;
+    for (const Eigen::Vector3f& ray : row.empty_rays) {
+      const Eigen::Vector2d ray_xy = ray.head<2>().cast<double>();
+      const double approach = normal.dot(ray_xy);  // the line's normal points away from the camera
+      if (approach <= min_cosine * static_cast<double>(ray.norm())) continue;  // grazing, or away
+      const double depth = -camera_side / approach;
+      const Eigen::Vector3d hit = origin.cast<double>() + depth * ray.cast<double>();
+      if (hit.z() < options.min_point_height_m || hit.z() > options.max_point_height_m) continue;
+      if ((hit.head<2>() - camera_xy).norm() > reach) continue;
+      Bin* bin = bin_at(hit.head<2>().dot(direction));
+      if (bin && bin->last_empty_row != k) ++bin->empty_rows, bin->last_empty_row = k;
+    }
+  }
+  double total = 0.0, over = 0.0;
+  for (const auto& [from, bins] : pieces) {
+    for (const Bin& bin : bins) {
+      total += 1.0;
+      if (bin.over || (!bin.answered && bin.empty_rows >= 2)) over += 1.0;
     }
   }
   return over / total;
@@ -156,7 +198,7 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
   // so that min_inliers and the RANSAC iterations mean the same at any image size.
   const int step = std::max(1, static_cast<int>(std::lround(camera.PixelsForAngle(options.column_spacing_deg * kDegree))));
   std::vector<RowLine> lines;
-  std::vector<std::vector<Eigen::Vector2d>> row_points(static_cast<std::size_t>(options.rows_sampled));
+  std::vector<RowView> row_views(static_cast<std::size_t>(options.rows_sampled));
   const bool check_seen_over = options.seen_over_share < 1.0;
   for (int k = 0; k < options.rows_sampled; ++k) {
     const double fraction =
@@ -166,14 +208,22 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
                                              k / (options.rows_sampled - 1);
     const int v = std::clamp(static_cast<int>(std::lround(fraction * (height - 1))), 0, height - 1);
     std::vector<Eigen::Vector2d> points;
+    RowView& view = row_views[static_cast<std::size_t>(k)];
     for (int u = 0; u < width; u += step) {
       const std::size_t i = static_cast<std::size_t>(v) * width + u;
-      if (!frame.Valid(i) || (!mask.empty() && mask[i])) continue;
+      if (!mask.empty() && mask[i]) continue;
+      if (!frame.Valid(i)) {
+        // Nothing read, or only beyond the cloud's range (a reading nearer than it is something).
+        if (check_seen_over && (frame.raw[i] == 0 || frame.raw[i] > frame.valid_to)) {
+          view.empty_rays.push_back((*frame.rays)[i]);
+        }
+        continue;
+      }
       const Eigen::Vector3f p = frame.Point(i);
       if (p.z() < options.min_point_height_m || p.z() > options.max_point_height_m) continue;
       points.emplace_back(p.x(), p.y());
     }
-    if (check_seen_over) row_points[static_cast<std::size_t>(k)] = points;
+    if (check_seen_over) view.points = points;
     FitRow(k, std::move(points), options, &lines);
   }
 
@@ -238,7 +288,9 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
     if (check_seen_over) {
       int top_row = options.rows_sampled;
       for (const RowLine* member : group.members) top_row = std::min(top_row, member->row);
-      if (SeenOverShare(wall, top_row, row_points, camera_xy, options.seen_over_margin_m) > options.seen_over_share) {
+      double reach = 0.0;  // the farthest of the line's own readings from the camera
+      for (const Eigen::Vector2d& p : points) reach = std::max(reach, (p - camera_xy).norm());
+      if (SeenOverShare(wall, top_row, row_views, frame.origin, reach, options) > options.seen_over_share) {
         continue;
       }
     }

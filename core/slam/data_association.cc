@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <string>
 
@@ -183,6 +184,24 @@ std::vector<ObjectAssignment> AssignObjects(const SlamMap& map, const Room& room
     }
   }
   return assigned;
+}
+
+bool ConfusedFor(const SlamMap& map, const Object& minor, const Object& major, double share, int min_observations) {
+  if (share <= 0.0 || minor.observations < min_observations || minor.observations > share * major.observations) {
+    return false;
+  }
+  if ((minor.position - major.position).norm() >= 0.5 * major.width_m) return false;
+  // Where it was measured, the detector saw nothing of the bigger one's class: its box was the
+  // bigger one's (a chair at a table is measured where the table's box, behind it, is not).
+  for (const int k : minor.observers) {
+    const std::vector<std::string>& detected = map.keyframes[k].detected;
+    if (std::find(detected.begin(), detected.end(), major.class_key) != detected.end()) return false;
+  }
+  // Observers are kept in increasing order (AssociateObjects, Object::Absorb).
+  std::vector<int> both;
+  std::set_intersection(minor.observers.begin(), minor.observers.end(), major.observers.begin(),
+                        major.observers.end(), std::back_inserter(both));
+  return both.empty();
 }
 
 }  // namespace roomslam

@@ -81,6 +81,18 @@ std::vector<ObjectAssignment> AssignObjects(const SlamMap& map, const Room& room
                                             const std::vector<const ObjectMeasurement*>& measurements, double chi2,
                                             double cross_class_m, double max_m = 0.0);
 
+// Whether `minor` is `major` under another class: a detector that called the object by another
+// name in a few frames made a second object of it, placed off by that class's shape (a sofa's
+// end measured as a chair's front lies 0.6 m from the sofa's centre). Such an object lies within
+// half of the bigger one's widest box, was measured from at most `share` of the graph poses that
+// measured the bigger one and never from one of them, and in none of its graph poses' frames
+// (Keyframe::detected) did the detector give a box of the bigger one's class: two objects side
+// by side are seen together (a chair at a table is measured where the table, behind it, is
+// seen but not measured). Judged once the smaller one is measured from `min_observations` graph
+// poses (an object is confirmed then): every object is first measured where its neighbour was
+// not. Not in the paper.
+bool ConfusedFor(const SlamMap& map, const Object& minor, const Object& major, double share, int min_observations);
+
 // Eq. (4)-(5) for one pair, for tests and diagnostics.
 double SquaredMahalanobis(const Object& object, const Pose2& robot, const ObjectMeasurement& measurement);
 

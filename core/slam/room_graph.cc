@@ -8,7 +8,10 @@
 #include <map>
 #include <numbers>
 #include <optional>
+#include <set>
+#include <stdexcept>
 #include <unordered_set>
+#include <vector>
 
 #include "core/common/polygon.h"
 #include "core/slam/internal/residuals.h"
@@ -30,9 +33,16 @@ struct GraphJob::Data {
   int AddLandmarkPriors(const SlamMap& map, const GraphSelection& selection);
   int AddSquareWalls(const SlamMap& map);
 
-  std::map<int, std::array<double, 3>> poses;
-  std::map<int, std::array<double, 2>> walls, objects;
-  std::map<int, double> room_directions;  // by room id: what its square walls are square to
+  // Every parameter block lives in `buffer`, reserved (Reserve) before the first is made, in the
+  // order they are made: Ceres orders a covariance computation's blocks by their addresses, and
+  // blocks scattered over the heap (a map's nodes) made the marginals, and so the map, differ in
+  // their last digits from one run to the next.
+  std::vector<double> buffer;
+  void Reserve(std::size_t values) { buffer.reserve(values); }
+  double* Allocate(std::size_t size);
+  std::map<int, double*> poses;           // x, y, theta
+  std::map<int, double*> walls, objects;  // rho, theta; x, y
+  std::map<int, double*> room_directions;  // by room id: what its square walls are square to
   std::unordered_set<int> constant_poses;  // context keyframes: never written back
   ceres::Problem problem;
 
@@ -147,25 +157,39 @@ GraphJob::Data::Data(const GraphOptions& options)
       entry_prior_sigma(options.backend.entry_prior_sigma_m, options.backend.entry_prior_sigma_m,
                         options.backend.entry_prior_sigma_deg * kDegree) {}
 
+double* GraphJob::Data::Allocate(std::size_t size) {
+  // Within the capacity reserved, resizing moves nothing: the blocks made before stay where they are.
+  if (buffer.size() + size > buffer.capacity()) throw std::logic_error("GraphJob: more parameter blocks than reserved");
+  buffer.resize(buffer.size() + size);
+  return buffer.data() + buffer.size() - size;
+}
+
 double* GraphJob::Data::PoseBlock(const SlamMap& map, int k) {
-  auto [it, added] = poses.try_emplace(k);
+  auto [it, added] = poses.try_emplace(k, nullptr);
   if (added) {
     const Pose2& p = map.keyframes[k].pose;
-    it->second = {p.x(), p.y(), p.theta()};
+    it->second = Allocate(3);
+    it->second[0] = p.x(), it->second[1] = p.y(), it->second[2] = p.theta();
   }
-  return it->second.data();
+  return it->second;
 }
 
 double* GraphJob::Data::WallBlock(const SlamMap& map, int w) {
-  auto [it, added] = walls.try_emplace(w);
-  if (added) it->second = {map.walls[w].line.rho, map.walls[w].line.theta};
-  return it->second.data();
+  auto [it, added] = walls.try_emplace(w, nullptr);
+  if (added) {
+    it->second = Allocate(2);
+    it->second[0] = map.walls[w].line.rho, it->second[1] = map.walls[w].line.theta;
+  }
+  return it->second;
 }
 
 double* GraphJob::Data::ObjectBlock(const SlamMap& map, int o) {
-  auto [it, added] = objects.try_emplace(o);
-  if (added) it->second = {map.objects[o].position.x(), map.objects[o].position.y()};
-  return it->second.data();
+  auto [it, added] = objects.try_emplace(o, nullptr);
+  if (added) {
+    it->second = Allocate(2);
+    it->second[0] = map.objects[o].position.x(), it->second[1] = map.objects[o].position.y();
+  }
+  return it->second;
 }
 
 // Odometry between consecutive keyframes; where the one before is not in the selection, the
@@ -239,7 +263,9 @@ int GraphJob::Data::AddSquareWalls(const SlamMap& map) {
   int edges = 0;
   const auto groups = SquareGroups(map, [&](int w) { return walls.count(w) > 0; }, square_gate);
   for (const auto& [room, square] : groups) {
-    double* direction = &room_directions.try_emplace(room, square.direction).first->second;
+    auto [it, added] = room_directions.try_emplace(room, nullptr);
+    if (added) *(it->second = Allocate(1)) = square.direction;
+    double* direction = it->second;
     for (const int w : square.walls) {
       double* wall = WallBlock(map, w);
       const double offset = std::round((wall[1] - *direction) / kQuarter) * kQuarter;
@@ -262,14 +288,6 @@ GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const Gr
   newest_keyframe_ = *std::max_element(selection.keyframes.begin(), selection.keyframes.end());
   newest_before_ = map.keyframes[newest_keyframe_].pose;
 
-  summary_.edges += d.AddPoseEdges(map, selection, in);
-  for (const int k : selection.keyframes) summary_.edges += d.AddObservations(map, k, selected_walls, selected_objects);
-  if (selection.landmark_priors) {
-    summary_.edges += d.AddLandmarkPriors(map, selection);
-    summary_.edges += d.AddSquareWalls(map);
-    summary_.nodes = static_cast<int>(selection.keyframes.size() + d.walls.size() + d.objects.size());
-    return;
-  }
   // Other keyframes that observed a selected landmark, found through the landmarks' observer
   // lists so that building the job does not grow with the length of the run.
   // Each landmark contributes its newest kMaxContext observers from outside the selection: a
@@ -286,14 +304,26 @@ GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const Gr
   };
   for (const int w : selection.walls) add_context(map.walls[w].observers);
   for (const int o : selection.objects) add_context(map.objects[o].observers);
+  // Poses: the selection's and the context's; walls and objects: the selection's, and a room
+  // direction for each square wall at most.
+  d.Reserve(3 * (selection.keyframes.size() + observers.size()) + 3 * selection.walls.size() +
+            2 * selection.objects.size());
+  summary_.edges += d.AddPoseEdges(map, selection, in);
+  for (const int k : selection.keyframes) summary_.edges += d.AddObservations(map, k, selected_walls, selected_objects);
+  if (selection.landmark_priors) {
+    summary_.edges += d.AddLandmarkPriors(map, selection);
+    summary_.edges += d.AddSquareWalls(map);
+    summary_.nodes = static_cast<int>(selection.keyframes.size() + d.walls.size() + d.objects.size());
+    return;
+  }
   for (const int k : observers) {
     summary_.edges += d.AddObservations(map, k, selected_walls, selected_objects);
     if (!d.poses.count(k)) continue;  // none of its measurements entered
     d.constant_poses.insert(k);
-    d.problem.SetParameterBlockConstant(d.poses.at(k).data());
+    d.problem.SetParameterBlockConstant(d.poses.at(k));
   }
   for (const int k : selection.fixed_keyframes) {
-    if (d.poses.count(k)) d.problem.SetParameterBlockConstant(d.poses.at(k).data());
+    if (d.poses.count(k)) d.problem.SetParameterBlockConstant(d.poses.at(k));
   }
   summary_.edges += d.AddSquareWalls(map);
   summary_.nodes = static_cast<int>(selection.keyframes.size() + d.walls.size() + d.objects.size());
@@ -321,15 +351,15 @@ void GraphJob::Solve() {
 LandmarkCovariances GraphJob::Covariances(int anchor, const std::vector<int>& poses) {
   LandmarkCovariances result;
   Data& d = *data_;
-  if (d.poses.count(anchor)) d.problem.SetParameterBlockConstant(d.poses.at(anchor).data());
+  if (d.poses.count(anchor)) d.problem.SetParameterBlockConstant(d.poses.at(anchor));
   std::vector<std::pair<const double*, const double*>> blocks;
-  for (const auto& [w, p] : d.walls) blocks.emplace_back(p.data(), p.data());
-  for (const auto& [o, p] : d.objects) blocks.emplace_back(p.data(), p.data());
+  for (const auto& [w, p] : d.walls) blocks.emplace_back(p, p);
+  for (const auto& [o, p] : d.objects) blocks.emplace_back(p, p);
   std::vector<int> wanted;  // the asked-for poses the problem holds and may vary
   for (const int k : poses) {
     if (k == anchor || !d.poses.count(k) || d.constant_poses.count(k)) continue;
     wanted.push_back(k);
-    blocks.emplace_back(d.poses.at(k).data(), d.poses.at(k).data());
+    blocks.emplace_back(d.poses.at(k), d.poses.at(k));
   }
   if (blocks.empty()) return result;
   ceres::Covariance::Options options;
@@ -337,16 +367,16 @@ LandmarkCovariances GraphJob::Covariances(int anchor, const std::vector<int>& po
   options.num_threads = 1;
   ceres::Covariance covariance(options);
   if (!covariance.Compute(blocks, &d.problem)) return result;
-  const auto get = [&](const std::array<double, 2>& p) {
+  const auto get = [&](const double* p) {
     Eigen::Matrix<double, 2, 2, Eigen::RowMajor> c;
-    covariance.GetCovarianceBlock(p.data(), p.data(), c.data());
+    covariance.GetCovarianceBlock(p, p, c.data());
     return Eigen::Matrix2d(c);
   };
   for (const auto& [w, p] : d.walls) result.walls[w] = get(p);
   for (const auto& [o, p] : d.objects) result.objects[o] = get(p);
   for (const int k : wanted) {
     Eigen::Matrix<double, 3, 3, Eigen::RowMajor> c;
-    covariance.GetCovarianceBlock(d.poses.at(k).data(), d.poses.at(k).data(), c.data());
+    covariance.GetCovarianceBlock(d.poses.at(k), d.poses.at(k), c.data());
     result.poses[k] = c;
   }
   return result;

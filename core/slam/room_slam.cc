@@ -250,6 +250,7 @@ int RoomSlam::Impl::AddGraphPose(const SequenceFrame& frame, const Pose2& odomet
   Keyframe& kf = map.keyframes[id];
   AssociateWalls(&kf, measured.walls);
   AssociateObjects(&kf, measured.objects);
+  kf.detected = measured.detected;
   ShareSidesReachedInto(&map, current_room, options.rooms.outside_margin_m);
   if (relocalising > 0) --relocalising;
   const bool was_corridor = map.rooms[current_room].corridor;

@@ -251,6 +251,7 @@ void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeas
     object.covariance = total.inverse();
     object.VoteClass(m.class_name);
     object.AddMeasured(world);
+    object.width_m = std::max(object.width_m, m.width_m);
     if (object.observers.empty() || object.observers.back() != kf->id) ++object.observations;
     object.observers.push_back(kf->id);
     const Eigen::Vector2d look = world - pose.translation();
@@ -264,6 +265,8 @@ void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeas
 void RoomSlam::Impl::MergeCoincidentObjects() {
   const double apart = options.association.cross_class_m;
   if (apart <= 0.0 || current_room < 0) return;
+  const double share = options.association.confused_object_share;
+  const int confirmed = options.association.min_object_observations;
   bool merged = true;
   while (merged) {
     merged = false;
@@ -272,10 +275,17 @@ void RoomSlam::Impl::MergeCoincidentObjects() {
       for (std::size_t j = i + 1; j < ids.size() && !merged; ++j) {
         const Object& a = map.objects[ids[i]];
         const Object& b = map.objects[ids[j]];
-        if ((a.position - b.position).norm() >= apart) continue;
         // Ties keep the older object.
         const bool keep_a = a.observations >= b.observations;
-        map.MergeObject(keep_a ? b.id : a.id, keep_a ? a.id : b.id);
+        const int from = keep_a ? b.id : a.id, into = keep_a ? a.id : b.id;
+        if ((a.position - b.position).norm() < apart) {
+          map.MergeObject(from, into);
+        } else if (ConfusedFor(map, map.objects[from], map.objects[into], share, confirmed)) {
+          // Its measurements placed it by the other class's shape: they are dropped, not merged.
+          map.DropObject(from);
+        } else {
+          continue;
+        }
         merged = true;
       }
     }

@@ -349,6 +349,7 @@ void Object::Absorb(const Object& other) {
     measured_count = count;
   }
   for (int b = 0; b < kViewBins; ++b) view_bins[b] += other.view_bins[b];
+  width_m = std::max(width_m, other.width_m);
   // Observers may repeat (two boxes in one graph pose); observations counts the graph poses.
   observers.insert(observers.end(), other.observers.begin(), other.observers.end());
   std::sort(observers.begin(), observers.end());
@@ -368,6 +369,17 @@ void SlamMap::MergeObject(int from, int into) {
   source.room = -1;
   source.observations = 0;
   source.observers.clear();
+}
+
+void SlamMap::DropObject(int id) {
+  Object& object = objects[id];
+  for (const int k : object.observers) {
+    std::erase_if(keyframes[k].objects, [&](const ObjectObservation& o) { return o.object == id; });
+  }
+  if (object.room >= 0) std::erase(rooms[object.room].objects, id);
+  object.room = -1;
+  object.observations = 0;
+  object.observers.clear();
 }
 
 int Object::SimilarViews(int bin) const {

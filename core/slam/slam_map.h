@@ -74,6 +74,7 @@ struct Object {
   Eigen::Matrix2d prior_information = Eigen::Matrix2d::Zero();
   int room = -1;
   int observations = 0;         // graph poses that measured it
+  double width_m = 0.0;         // the widest of its measurements' boxes, at the object's front
   std::vector<int> observers;
   // How often each class was measured (first spelling seen, count); class_name is the majority.
   std::vector<std::pair<std::string, int>> class_votes;
@@ -140,6 +141,7 @@ struct Keyframe {
   bool retired = false;     // its visit is over: its measurements live on in landmark priors
   std::vector<WallObservation> walls;
   std::vector<ObjectObservation> objects;
+  std::vector<std::string> detected;  // FrontEndOutput::detected of its frame
 };
 
 class SlamMap {
@@ -208,6 +210,9 @@ class SlamMap {
   // Object `from` is object `into`: its observations become `into`'s, and it leaves the map
   // (no room, no observations). Not in the paper.
   void MergeObject(int from, int into);
+  // Object `from` was never one: its observations are dropped, and it leaves the map. Not in
+  // the paper.
+  void DropObject(int id);
 
   // The building's dominant wall direction modulo 90 degrees, in (-pi/4, pi/4]: the
   // seen-length-weighted circular mean of 4 theta over the real walls. nullopt before any wall

@@ -75,6 +75,12 @@ struct AssociationOptions {             // paper, Section III-G
   // two objects cannot stand in one place); an object's class is the majority of its
   // measurements'. 0: the paper's same-class association. Not in the paper.
   double cross_class_m = 0.3;
+  // An object measured from at most this share of the graph poses that measured a bigger one,
+  // never from one of them, within half the bigger one's widest box of it, and where the
+  // detector gave no box of the bigger one's class, is the bigger one under another class: once
+  // confirmed, it is dropped, with its measurements, which placed it by the other class's shape
+  // (0: never). Not in the paper.
+  double confused_object_share = 0.25;
   // Measurements of an object from about one direction share that view's bias (the depth of a
   // face seen alone, a top out of sight): n of them count as n / (1 + (n - 1) rho) measurements
   // (0: independent, as in the paper). Not in the paper.

@@ -58,6 +58,9 @@ struct FrontEndOutput {
   // The farthest reading of each of a fan of image columns (one a degree), on the floor plane in
   // the base frame: the camera saw free space all the way there. Not in the paper.
   std::vector<Eigen::Vector2d> far_points;
+  // The class of each of the frame's boxes of objects.min_score or more (ObjectClassKey), measured
+  // or not: what the detector saw. Not in the paper.
+  std::vector<std::string> detected;
   CloudPoints cloud;
 };
 

@@ -166,6 +166,47 @@ TEST(WallDetector, AFaceTheCameraSeesOverIsNoWall) {
   EXPECT_EQ(ahead(full.walls, 3.0), 1);
 }
 
+TEST(WallDetector, AFaceAtTheEdgeOfReachWithNothingWithinReachBehindItIsNoWall) {
+  // A 1.7 m high face 4.3 m ahead of the robot in a hall 12 m long: the rows above the face read
+  // nothing within the cloud's 5 m, where a wall in its place would have been read by all of them.
+  const World world = ParseWorld(R"({"format": "roomslam-world/1", "name": "far",
+      "walls": [{"from": [0, 0], "to": [12, 0]}, {"from": [12, 0], "to": [12, 4]},
+                {"from": [12, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]},
+                {"from": [6, 0.8], "to": [6, 3.2], "height": 1.7}],
+      "path": [[1.7, 2.0], [2.0, 2.0]]})",
+                                 "far.json");
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(1.7, 2.0, 0.0);
+  const Rendered r = Render(world, sensor, pose);
+  const auto ahead = [](const std::vector<WallMeasurement>& walls) {
+    return std::count_if(walls.begin(), walls.end(), [&](const WallMeasurement& m) {
+      return AngleDistance(m.line.theta, 0.0) < 0.05 && std::fabs(m.line.rho - 4.3) < 0.1;
+    });
+  };
+  EXPECT_EQ(ahead(FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, {}).walls), 0);
+  // Rays that read nothing counted for nothing: the face is a wall.
+  FrontEndOptions readings_only;
+  readings_only.walls.seen_over_empty_incidence_deg = 0.0;
+  EXPECT_EQ(ahead(FrontEnd(readings_only, sensor).Process(r.depth, r.color, {}).walls), 1);
+  // A full-height wall in its place is read by the rows above and measured.
+  World tall = world;
+  tall.walls.back().height = 2.5;
+  const Rendered t = Render(tall, sensor, pose);
+  EXPECT_EQ(ahead(FrontEnd(FrontEndOptions{}, sensor).Process(t.depth, t.color, {}).walls), 1);
+  // So is that wall where any one of the sampled rows reads nothing (a dropout): the highest
+  // of its rows within the height band among them, which leaves one empty row above the rest.
+  const WallDetectorOptions rows = FrontEndOptions{}.walls;
+  for (int k = 0; k < rows.rows_sampled; ++k) {
+    const double fraction = rows.top_row_fraction + (rows.bottom_row_fraction - rows.top_row_fraction) * k /
+                                                        (rows.rows_sampled - 1);
+    const auto v = static_cast<std::size_t>(std::lround(fraction * (t.depth.height - 1)));
+    Rendered dropout = t;
+    std::fill_n(dropout.depth.pixels.begin() + static_cast<std::ptrdiff_t>(v * t.depth.width), t.depth.width, 0);
+    EXPECT_EQ(ahead(FrontEnd(FrontEndOptions{}, sensor).Process(dropout.depth, dropout.color, {}).walls), 1)
+        << "row " << k << " reading nothing";
+  }
+}
+
 TEST(WallDetector, IsRepeatable) {
   const World world = Room();
   const SensorSetup sensor = Sensor();

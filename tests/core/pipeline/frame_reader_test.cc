@@ -101,5 +101,41 @@ TEST_F(FrameReaderTest, ARunReadAheadGivesTheSequentialRunsResults) {
   EXPECT_EQ(results[0].map.objects.size(), results[1].map.objects.size());
 }
 
+// Run after run, one sequence makes one map, to the last digit, however the heap was left: the
+// marginal covariances that retired visits leave as priors once depended on where the parameter
+// blocks happened to lie (Ceres orders a covariance computation's blocks by address), and a run
+// reading ahead in threads wrote a map.json differing in its last digits from one run to the next.
+TEST(RunRepeatability, TwoRunsOfOneSequenceMakeTheSameMapToTheLastDigit) {
+  TempDir dir;
+  const fs::path folder = dir / "hall";
+  testing::SimulateBundledWorld("hall", folder, 160, 120, 5.0);
+  const Sequence sequence = Sequence::Open(folder, {});
+  std::vector<MapSnapshot> maps;
+  for (int run = 0; run < 3; ++run) {
+    // What the run before freed, in a shuffled order: where the next allocations land.
+    std::vector<std::vector<double>> holes;
+    for (int i = 0; i < 2000; ++i) holes.emplace_back(2 + (i * 7919) % 11);
+    for (std::size_t i = 0; i < holes.size(); i += 1 + run) std::vector<double>().swap(holes[(i * 104729) % holes.size()]);
+    RoomSlam slam(SlamOptions{}, sequence.sensor(), MakeObjectDetector(DetectorOptions{}, sequence));
+    maps.push_back(RunEstimator(sequence, &slam, {}, RunOptions{4, 2}).map);
+  }
+  ASSERT_GE(maps[0].rooms.size(), 2u) << "rooms retired, and their marginals taken";
+  for (int run = 1; run < 3; ++run) {
+    const MapSnapshot &a = maps[0], &b = maps[static_cast<std::size_t>(run)];
+    ASSERT_EQ(a.objects.size(), b.objects.size());
+    for (std::size_t i = 0; i < a.objects.size(); ++i) {
+      EXPECT_EQ(a.objects[i].position.x(), b.objects[i].position.x()) << "run " << run << ", object " << i;
+      EXPECT_EQ(a.objects[i].position.y(), b.objects[i].position.y()) << "run " << run << ", object " << i;
+    }
+    ASSERT_EQ(a.rooms.size(), b.rooms.size());
+    for (std::size_t r = 0; r < a.rooms.size(); ++r) {
+      for (std::size_t k = 0; k < a.rooms[r].polygon.size(); ++k) {
+        EXPECT_EQ(a.rooms[r].polygon[k].x(), b.rooms[r].polygon[k].x()) << "run " << run << ", room " << r;
+        EXPECT_EQ(a.rooms[r].polygon[k].y(), b.rooms[r].polygon[k].y()) << "run " << run << ", room " << r;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace roomslam

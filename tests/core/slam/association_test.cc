@@ -412,6 +412,78 @@ TEST(ObjectMerge, TheObjectKeptTakesTheOthersMeasurementsAndObservations) {
   EXPECT_EQ(f.map.rooms[f.room].objects, (std::vector<int>{bench}));
 }
 
+TEST(ObjectMerge, AnObjectMeasuredOnlyWhereABiggerOneWasNotIsThatOneUnderAnotherClass) {
+  // A sofa measured from graph poses 0 to 11, its widest box 2 m; a "chair" 0.6 m from it,
+  // measured from graph poses 12 and 13, where the detector called the sofa a chair.
+  SlamMap map;
+  for (int k = 0; k < 16; ++k) {
+    Keyframe kf;
+    kf.id = k;
+    kf.detected = {k < 12 ? "sofa" : "chair"};
+    map.keyframes.push_back(kf);
+  }
+  Object sofa, chair;
+  sofa.class_key = "sofa";
+  sofa.width_m = 2.0;
+  for (int k = 0; k < 12; ++k) sofa.observers.push_back(k);
+  sofa.observations = 12;
+  chair.class_key = "chair";
+  chair.position = {0.6, 0.0};
+  chair.width_m = 0.9;
+  chair.observers = {12, 13};
+  chair.observations = 2;
+  EXPECT_TRUE(ConfusedFor(map, chair, sofa, 0.25, 2));
+  EXPECT_FALSE(ConfusedFor(map, sofa, chair, 0.25, 2)) << "the bigger one is not the smaller's";
+  EXPECT_FALSE(ConfusedFor(map, chair, sofa, 0.0, 2)) << "off";
+  EXPECT_FALSE(ConfusedFor(map, chair, sofa, 0.25, 3)) << "not yet confirmed, a candidate is not judged";
+  // A chair beside the sofa is measured from the graph poses that measure the sofa (here one
+  // whose box of the sofa was called a bench, and joined it across classes).
+  map.keyframes[5].detected = {"bench", "chair"};
+  Object beside = chair;
+  beside.observers = {5, 13};
+  EXPECT_FALSE(ConfusedFor(map, beside, sofa, 0.25, 2));
+  // Or at least seen with it: the sofa's box was there, but not measured.
+  map.keyframes[13].detected = {"chair", "sofa"};
+  EXPECT_FALSE(ConfusedFor(map, chair, sofa, 0.25, 2));
+  map.keyframes[13].detected = {"chair"};
+  // Measured from more than a quarter of the sofa's graph poses, it is an object of its own.
+  Object often = chair;
+  often.observers = {12, 13, 14, 15};
+  often.observations = 4;
+  EXPECT_FALSE(ConfusedFor(map, often, sofa, 0.25, 2));
+  // Farther from the sofa's centre than half its widest box, it stands beside it.
+  Object away = chair;
+  away.position = {1.1, 0.0};
+  EXPECT_FALSE(ConfusedFor(map, away, sofa, 0.25, 2));
+}
+
+TEST(ObjectMerge, ADroppedObjectTakesItsObservationsOutOfTheGraph) {
+  Fixture f;
+  const int sofa = AddObject(&f, "sofa", {1.0, 0.0});
+  const int chair = AddObject(&f, "chair", {1.6, 0.0});
+  for (int k = 0; k < 2; ++k) {
+    Keyframe kf;
+    kf.id = k;
+    kf.room = f.room;
+    f.map.keyframes.push_back(kf);
+  }
+  f.map.keyframes[0].objects.push_back({sofa, {1.0, 0.0}, Eigen::Matrix2d::Identity(), 3});
+  f.map.keyframes[1].objects.push_back({chair, {1.6, 0.0}, Eigen::Matrix2d::Identity(), 3});
+  f.map.keyframes[1].objects.push_back({sofa, {1.0, 0.0}, Eigen::Matrix2d::Identity(), 3});
+  f.map.objects[sofa].observers = {0, 1};
+  f.map.objects[chair].observers = {1};
+  const Object before = f.map.objects[sofa];
+  f.map.DropObject(chair);
+  EXPECT_EQ(f.map.rooms[f.room].objects, (std::vector<int>{sofa}));
+  EXPECT_EQ(f.map.objects[chair].observations, 0);
+  EXPECT_TRUE(f.map.objects[chair].observers.empty());
+  ASSERT_EQ(f.map.keyframes[1].objects.size(), 1u);
+  EXPECT_EQ(f.map.keyframes[1].objects[0].object, sofa);
+  EXPECT_EQ(f.map.keyframes[0].objects.size(), 1u);
+  EXPECT_TRUE(f.map.objects[sofa].position.isApprox(before.position)) << "nothing of the chair's joins it";
+  EXPECT_EQ(f.map.objects[sofa].observers, before.observers);
+}
+
 TEST(ObjectObservations, MeasurementsFromOneDirectionCountAsCorrelated) {
   SlamMap map;
   map.view_correlation = 0.5;
