@@ -210,7 +210,7 @@ class SlamMap {
   // Object `from` is object `into`: its observations become `into`'s, and it leaves the map
   // (no room, no observations). Not in the paper.
   void MergeObject(int from, int into);
-  // Object `from` was never one: its observations are dropped, and it leaves the map. Not in
+  // Object `id` was never one: its observations are dropped, and it leaves the map. Not in
   // the paper.
   void DropObject(int id);
 
