@@ -165,8 +165,7 @@ double SeenOverShare(const WallMeasurement& wall, int top_row, const std::vector
         bin->answered = true;
       }
     }
-    if (options.seen_over_empty_incidence_deg <= 0.0) continue;
-    for (const Eigen::Vector3f& ray : row.empty_rays) {
+    for (const Eigen::Vector3f& ray : row.empty_rays) {  // none unless the option is on (DetectWalls)
       const Eigen::Vector2d ray_xy = ray.head<2>().cast<double>();
       const double approach = normal.dot(ray_xy);  // the line's normal points away from the camera
       if (approach <= min_cosine * static_cast<double>(ray.norm())) continue;  // grazing, or away
@@ -200,6 +199,7 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
   std::vector<RowLine> lines;
   std::vector<RowView> row_views(static_cast<std::size_t>(options.rows_sampled));
   const bool check_seen_over = options.seen_over_share < 1.0;
+  const bool check_empty = check_seen_over && options.seen_over_empty_incidence_deg > 0.0;
   for (int k = 0; k < options.rows_sampled; ++k) {
     const double fraction =
         options.rows_sampled == 1
@@ -214,7 +214,7 @@ std::vector<WallMeasurement> DetectWalls(const Frame& frame, const std::vector<s
       if (!mask.empty() && mask[i]) continue;
       if (!frame.Valid(i)) {
         // Nothing read, or only beyond the cloud's range (a reading nearer than it is something).
-        if (check_seen_over && (frame.raw[i] == 0 || frame.raw[i] > frame.valid_to)) {
+        if (check_empty && (frame.raw[i] == 0 || frame.raw[i] > frame.valid_to)) {
           view.empty_rays.push_back((*frame.rays)[i]);
         }
         continue;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -39,7 +40,8 @@ struct GraphJob::Data {
   // their last digits from one run to the next.
   std::vector<double> buffer;
   void Reserve(std::size_t values) { buffer.reserve(values); }
-  double* Allocate(std::size_t size);
+  // The block of `id` in `index`, made in `buffer` from `initial` the first time it is asked for.
+  double* Block(std::map<int, double*>* index, int id, std::initializer_list<double> initial);
   std::map<int, double*> poses;           // x, y, theta
   std::map<int, double*> walls, objects;  // rho, theta; x, y
   std::map<int, double*> room_directions;  // by room id: what its square walls are square to
@@ -157,39 +159,30 @@ GraphJob::Data::Data(const GraphOptions& options)
       entry_prior_sigma(options.backend.entry_prior_sigma_m, options.backend.entry_prior_sigma_m,
                         options.backend.entry_prior_sigma_deg * kDegree) {}
 
-double* GraphJob::Data::Allocate(std::size_t size) {
-  // Within the capacity reserved, resizing moves nothing: the blocks made before stay where they are.
-  if (buffer.size() + size > buffer.capacity()) throw std::logic_error("GraphJob: more parameter blocks than reserved");
-  buffer.resize(buffer.size() + size);
-  return buffer.data() + buffer.size() - size;
+double* GraphJob::Data::Block(std::map<int, double*>* index, int id, std::initializer_list<double> initial) {
+  auto [it, added] = index->try_emplace(id, nullptr);
+  if (added) {
+    // Within the capacity reserved, growing moves nothing: the blocks made before stay where they are.
+    if (buffer.size() + initial.size() > buffer.capacity()) {
+      throw std::logic_error("GraphJob: more parameter blocks than reserved");
+    }
+    it->second = buffer.data() + buffer.size();
+    buffer.insert(buffer.end(), initial);
+  }
+  return it->second;
 }
 
 double* GraphJob::Data::PoseBlock(const SlamMap& map, int k) {
-  auto [it, added] = poses.try_emplace(k, nullptr);
-  if (added) {
-    const Pose2& p = map.keyframes[k].pose;
-    it->second = Allocate(3);
-    it->second[0] = p.x(), it->second[1] = p.y(), it->second[2] = p.theta();
-  }
-  return it->second;
+  const Pose2& p = map.keyframes[k].pose;
+  return Block(&poses, k, {p.x(), p.y(), p.theta()});
 }
 
 double* GraphJob::Data::WallBlock(const SlamMap& map, int w) {
-  auto [it, added] = walls.try_emplace(w, nullptr);
-  if (added) {
-    it->second = Allocate(2);
-    it->second[0] = map.walls[w].line.rho, it->second[1] = map.walls[w].line.theta;
-  }
-  return it->second;
+  return Block(&walls, w, {map.walls[w].line.rho, map.walls[w].line.theta});
 }
 
 double* GraphJob::Data::ObjectBlock(const SlamMap& map, int o) {
-  auto [it, added] = objects.try_emplace(o, nullptr);
-  if (added) {
-    it->second = Allocate(2);
-    it->second[0] = map.objects[o].position.x(), it->second[1] = map.objects[o].position.y();
-  }
-  return it->second;
+  return Block(&objects, o, {map.objects[o].position.x(), map.objects[o].position.y()});
 }
 
 // Odometry between consecutive keyframes; where the one before is not in the selection, the
@@ -263,9 +256,7 @@ int GraphJob::Data::AddSquareWalls(const SlamMap& map) {
   int edges = 0;
   const auto groups = SquareGroups(map, [&](int w) { return walls.count(w) > 0; }, square_gate);
   for (const auto& [room, square] : groups) {
-    auto [it, added] = room_directions.try_emplace(room, nullptr);
-    if (added) *(it->second = Allocate(1)) = square.direction;
-    double* direction = it->second;
+    double* direction = Block(&room_directions, room, {square.direction});
     for (const int w : square.walls) {
       double* wall = WallBlock(map, w);
       const double offset = std::round((wall[1] - *direction) / kQuarter) * kQuarter;
