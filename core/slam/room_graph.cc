@@ -45,6 +45,8 @@ struct GraphJob::Data {
   std::map<int, double*> poses;           // x, y, theta
   std::map<int, double*> walls, objects;  // rho, theta; x, y
   std::map<int, double*> room_directions;  // by room id: what its square walls are square to
+  std::map<int, double*> scalars;          // one: the odometry scale (GraphSelection::odometry_scale_sigma)
+  double* odometry_scale = nullptr;
   std::unordered_set<int> constant_poses;  // context keyframes: never written back
   ceres::Problem problem;
 
@@ -190,13 +192,26 @@ double* GraphJob::Data::ObjectBlock(const SlamMap& map, int o) {
 int GraphJob::Data::AddPoseEdges(const SlamMap& map, const GraphSelection& selection,
                                  const std::unordered_set<int>& in) {
   int edges = 0;
+  if (selection.odometry_scale_sigma > 0.0) {
+    odometry_scale = Block(&scalars, 0, {1.0});
+    problem.AddResidualBlock(backend::ScalarPriorResidual::Create(1.0, selection.odometry_scale_sigma), nullptr,
+                             odometry_scale);
+    ++edges;
+  }
   for (const int k : selection.keyframes) {
     const Keyframe& kf = map.keyframes[k];
     double* pose = PoseBlock(map, k);
     if (in.count(k - 1)) {
-      const Pose2 step = map.keyframes[k - 1].odometry.inverse() * kf.odometry;
-      problem.AddResidualBlock(backend::OdometryResidual::Create(step, OdometrySigma(step, motion)), nullptr,
-                               PoseBlock(map, k - 1), pose);
+      const Pose2 step = odometry_scale ? map.keyframes[k - 1].raw_odometry.inverse() * kf.raw_odometry
+                                        : map.keyframes[k - 1].odometry.inverse() * kf.odometry;
+      const Eigen::Vector3d sigma = OdometrySigma(step, motion);
+      if (odometry_scale) {
+        problem.AddResidualBlock(backend::OdometryResidual::CreateScaled(step, sigma), nullptr,
+                                 PoseBlock(map, k - 1), pose, odometry_scale);
+      } else {
+        problem.AddResidualBlock(backend::OdometryResidual::Create(step, sigma), nullptr, PoseBlock(map, k - 1),
+                                 pose);
+      }
       ++edges;
     } else if (!selection.fixed_keyframes.count(k)) {
       const Pose2 prior = kf.entry ? kf.entry_prior : kf.pose;
@@ -295,10 +310,11 @@ GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const Gr
   };
   for (const int w : selection.walls) add_context(map.walls[w].observers);
   for (const int o : selection.objects) add_context(map.objects[o].observers);
-  // Poses: the selection's and the context's; walls and objects: the selection's, and a room
-  // direction for each square wall at most.
-  d.Reserve(3 * (selection.keyframes.size() + observers.size()) + 3 * selection.walls.size() +
-            2 * selection.objects.size());
+  // Poses: the selection's and the context's; walls and objects: the selection's; a direction
+  // for each room at most (rooms can outnumber walls: a 3 x 3 grid of rooms has 8 lines), and
+  // the odometry scale.
+  d.Reserve(3 * (selection.keyframes.size() + observers.size()) + 2 * selection.walls.size() +
+            2 * selection.objects.size() + map.rooms.size() + 1);
   summary_.edges += d.AddPoseEdges(map, selection, in);
   for (const int k : selection.keyframes) summary_.edges += d.AddObservations(map, k, selected_walls, selected_objects);
   if (selection.landmark_priors) {
@@ -335,6 +351,7 @@ void GraphJob::Solve() {
   summary_.iterations = static_cast<int>(summary.iterations.size());
   summary_.initial_cost = summary.initial_cost;
   summary_.final_cost = summary.final_cost;
+  if (data_->odometry_scale) summary_.odometry_scale = *data_->odometry_scale;
   summary_.milliseconds =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

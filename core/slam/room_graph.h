@@ -27,6 +27,12 @@ struct GraphSelection {
   // When >= 0: the measurements by keyframes from this one on of landmarks first measured
   // before it are left out, the graph without a loop's evidence (the loop check).
   int without_loop_from = -1;
+  // When > 0: the odometry is taken from the keyframes' readings as they came (raw_odometry),
+  // their translations times one scale that the graph estimates, with a prior of 1 and this
+  // sigma (the whole map's graph at the end of a run, which sees how far the robot went between
+  // the walls of every room, in place of the online calibration's scale, which changed along
+  // the run). Not in the paper.
+  double odometry_scale_sigma = 0.0;
 };
 
 struct GraphSummary {
@@ -35,6 +41,7 @@ struct GraphSummary {
   int iterations = 0;
   double milliseconds = 0.0;
   double initial_cost = 0.0, final_cost = 0.0;
+  double odometry_scale = 1.0;     // GraphSelection::odometry_scale_sigma's estimate
 };
 
 // The odometry noise assumed for a motion: the back-end's Q_r (docs/configuration.md).

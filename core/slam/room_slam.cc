@@ -48,14 +48,53 @@ GraphSelection RoomSlam::Impl::GlobalSelection() const {
   return selection;
 }
 
-int RoomSlam::Impl::AddKeyframe(int frame, double timestamp, const Pose2& odometry, bool entry) {
+// Not in the paper. The per-room graphs leave a room where the poses of its visits put it: a
+// drift that no room could see (wheels slipping along a corridor, which fixes nothing along its
+// axis) stays in every room mapped after it, even once a later visit of an earlier room has
+// caught the robot up. At the end of the run, one optimisation over the whole map, from the
+// per-room estimates, weighs every path between two rooms, and estimates one scale on the
+// odometry's distances from how far the robot went between the walls of every room (a wheel
+// radius off stretches the corridors between them, which show no scale; backend.final_*).
+// Each room's virtual walls then follow the rigid motion that best carries its graph poses to
+// where they went, so that its sides stay together.
+void RoomSlam::Impl::OptimiseWholeMap() {
+  std::vector<Pose2> before;
+  before.reserve(map.keyframes.size());
+  for (const Keyframe& kf : map.keyframes) before.push_back(kf.pose);
+  GraphSelection selection = GlobalSelection();
+  selection.odometry_scale_sigma = options.backend.final_scale_sigma;
+  OptimiseGraph(&map, selection, options.graph());
+  std::vector<bool> carried(map.walls.size(), false);
+  for (const Room& room : map.rooms) {
+    if (room.merged_into >= 0 || room.keyframes.empty()) continue;
+    Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();
+    double sine = 0.0, cosine = 0.0;
+    for (const int k : room.keyframes) {
+      from += before[k].translation();
+      to += map.keyframes[k].pose.translation();
+      const double turn = map.keyframes[k].pose.theta() - before[k].theta();
+      sine += std::sin(turn), cosine += std::cos(turn);
+    }
+    const double n = static_cast<double>(room.keyframes.size());
+    const Pose2 turned(Eigen::Vector2d::Zero(), std::atan2(sine, cosine));
+    const Pose2 motion(to / n - turned * (from / n), turned.theta());
+    for (const int w : room.walls) {
+      if (map.walls[w].real || carried[w]) continue;
+      map.walls[w].line = WallInWorldFrame(map.walls[w].line, motion);
+      carried[w] = true;
+    }
+  }
+}
+
+int RoomSlam::Impl::AddKeyframe(const SequenceFrame& frame, const Pose2& odometry, bool entry) {
   ROOMSLAM_CHECK(current_room >= 0 && current_room < static_cast<int>(map.rooms.size()));
   Keyframe kf;
   kf.id = static_cast<int>(map.keyframes.size());
-  kf.frame = frame;
-  kf.timestamp = timestamp;
+  kf.frame = frame.index;
+  kf.timestamp = frame.timestamp;
   kf.pose = pose;
   kf.odometry = odometry;
+  kf.raw_odometry = frame.odometry;
   kf.room = current_room;
   kf.entry = entry;
   kf.entry_prior = pose;
@@ -245,7 +284,7 @@ bool RoomSlam::Impl::ChangeRooms(const SequenceFrame& frame, double* backend_ms)
 
 int RoomSlam::Impl::AddGraphPose(const SequenceFrame& frame, const Pose2& odometry, const FrontEndOutput& measured,
                                  bool entry, double* backend_ms) {
-  const int id = AddKeyframe(frame.index, frame.timestamp, odometry, entry);
+  const int id = AddKeyframe(frame, odometry, entry);
   info.keyframe = id;
   Keyframe& kf = map.keyframes[id];
   AssociateWalls(&kf, measured.walls);
@@ -341,6 +380,7 @@ void RoomSlam::Finish() {
   if (s.pending_loop && s.pending_loop->evidence > 0) s.CloseOrLeave(*s.pending_loop, &backend_ms);
   s.pending_loop.reset();
   if (s.current_room >= 0) s.OptimiseRoom(/*force_synchronous=*/true);
+  if (s.options.backend.final_global && s.options.backend.graph == GraphMode::kRoom) s.OptimiseWholeMap();
 }
 
 MapSnapshot RoomSlam::Snapshot() const {

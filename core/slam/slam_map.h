@@ -134,7 +134,8 @@ struct Keyframe {
   int frame = 0;
   double timestamp = 0.0;
   Pose2 pose;               // r_i, world frame
-  Pose2 odometry;           // z_r|i
+  Pose2 odometry;           // z_r|i, as calibrated online (motion.calibrate_scale)
+  Pose2 raw_odometry;       // the reading as it came (the whole-map graph scales it itself)
   int room = -1;
   bool entry = false;       // first keyframe of a visit to its room
   Pose2 entry_prior;        // where the previous room left the robot (entry keyframes)

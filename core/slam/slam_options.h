@@ -115,6 +115,13 @@ struct BackEndOptions {                 // paper, Section III-I
   // information at the final estimates, as if the poses were known.
   bool marginal_priors = true;
   GraphMode graph = GraphMode::kRoom;
+  // Not in the paper: at the end of the run, one optimisation of every graph pose, real wall and
+  // object together, from the per-room estimates (RoomSlam::Finish).
+  bool final_global = true;
+  // In that graph, one scale on every odometry translation, estimated with a prior of 1 and this
+  // sigma: the rooms measure how far the robot went between their walls. 0: the odometry as
+  // calibrated online (motion.calibrate_scale).
+  double final_scale_sigma = 0.05;
   // Not in the paper: the walls of a room that lie within square_gate_deg of square to each
   // other (parallel or at right angles, about the direction most of their seen length takes)
   // are held square to a direction of the room's own in its graphs, this loosely. Built walls

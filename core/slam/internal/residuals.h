@@ -27,27 +27,59 @@ inline Eigen::Matrix2d SqrtInformation(const Eigen::Matrix2d& covariance) {
 }
 
 // Odometry between two graph poses: the measured motion u = z_a^-1 z_b against r_a^-1 r_b.
+// With a third block, u's translation is taken times that scale (the whole-map graph's estimate
+// of what the odometry's distances are off by, not in the paper).
 struct OdometryResidual {
   OdometryResidual(const Pose2& motion, const Eigen::Vector3d& sigma)
       : motion_(motion), inverse_sigma_(sigma.cwiseInverse()) {}
 
   template <typename T>
   bool operator()(const T* a, const T* b, T* r) const {
-    const T c = ceres::cos(a[2]), s = ceres::sin(a[2]);
-    const T dx = b[0] - a[0], dy = b[1] - a[1];
-    r[0] = (c * dx + s * dy - T(motion_.x())) * T(inverse_sigma_[0]);
-    r[1] = (-s * dx + c * dy - T(motion_.y())) * T(inverse_sigma_[1]);
-    r[2] = WrapAngleT(b[2] - a[2] - T(motion_.theta())) * T(inverse_sigma_[2]);
-    return true;
+    return Evaluate(a, b, T(1.0), r);
+  }
+  template <typename T>
+  bool operator()(const T* a, const T* b, const T* scale, T* r) const {
+    return Evaluate(a, b, scale[0], r);
   }
 
   static ceres::CostFunction* Create(const Pose2& motion, const Eigen::Vector3d& sigma) {
     return new ceres::AutoDiffCostFunction<OdometryResidual, 3, 3, 3>(new OdometryResidual(motion, sigma));
   }
+  static ceres::CostFunction* CreateScaled(const Pose2& motion, const Eigen::Vector3d& sigma) {
+    return new ceres::AutoDiffCostFunction<OdometryResidual, 3, 3, 3, 1>(new OdometryResidual(motion, sigma));
+  }
 
  private:
+  template <typename T>
+  bool Evaluate(const T* a, const T* b, const T& scale, T* r) const {
+    const T c = ceres::cos(a[2]), s = ceres::sin(a[2]);
+    const T dx = b[0] - a[0], dy = b[1] - a[1];
+    r[0] = (c * dx + s * dy - scale * T(motion_.x())) * T(inverse_sigma_[0]);
+    r[1] = (-s * dx + c * dy - scale * T(motion_.y())) * T(inverse_sigma_[1]);
+    r[2] = WrapAngleT(b[2] - a[2] - T(motion_.theta())) * T(inverse_sigma_[2]);
+    return true;
+  }
+
   Pose2 motion_;
   Eigen::Vector3d inverse_sigma_;
+};
+
+// A prior on one number: (value - mean) / sigma.
+struct ScalarPriorResidual {
+  ScalarPriorResidual(double mean, double sigma) : mean_(mean), sigma_(sigma) {}
+
+  template <typename T>
+  bool operator()(const T* value, T* r) const {
+    r[0] = (value[0] - T(mean_)) / T(sigma_);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(double mean, double sigma) {
+    return new ceres::AutoDiffCostFunction<ScalarPriorResidual, 1, 1>(new ScalarPriorResidual(mean, sigma));
+  }
+
+ private:
+  double mean_, sigma_;
 };
 
 // A prior on one pose (a room's first pose of a visit, held where the previous room left it).

@@ -110,9 +110,12 @@ struct RoomSlam::Impl {
   std::optional<LandmarkCovariances> CurrentRoomMarginals();
   // The baseline: every graph pose, real wall and object in one graph, the first pose fixed.
   GraphSelection GlobalSelection() const;
+  // At the end of the run: the whole map in one graph, virtual walls carried with their rooms.
+  void OptimiseWholeMap();
   // Whether an object is measured from enough graph poses to be in the graphs and the map.
   bool Confirmed(int object) const { return map.Confirmed(map.objects[object]); }
-  int AddKeyframe(int frame, double timestamp, const Pose2& odometry, bool entry);
+  // `odometry`: the frame's reading as calibrated (CalibratedOdometry).
+  int AddKeyframe(const SequenceFrame& frame, const Pose2& odometry, bool entry);
   bool NeedsKeyframe(const Pose2& odometry) const;
   // The first room: made from the nearest measured wall along the frame's dominant direction,
   // or of four virtual walls.

@@ -142,6 +142,27 @@ TEST(OdometryResidual, ZeroAtTheMeasuredMotionAndJacobiansMatch) {
   ExpectJacobiansMatchNumerical(*prior, {{1.2, 1.8, 0.4}}, 3);
 }
 
+// The whole-map graph's odometry: the measured translation taken times a scale, which is a block.
+TEST(OdometryResidual, ScaledItIsZeroAtTheMotionTimesTheScaleAndJacobiansMatch) {
+  const Pose2 a(1.0, 2.0, 0.5), b(1.3, 2.4, 0.9);
+  const Pose2 truth = a.inverse() * b;
+  const double scale = 0.97;
+  const Pose2 measured(truth.translation() / scale, truth.theta());  // the wheels said 3 % more
+  std::unique_ptr<ceres::CostFunction> cost(OdometryResidual::CreateScaled(measured, {0.01, 0.01, 0.02}));
+  const double pa[3] = {a.x(), a.y(), a.theta()}, pb[3] = {b.x(), b.y(), b.theta()};
+  double s[1] = {scale};
+  const double* params[3] = {pa, pb, s};
+  double r[3];
+  cost->Evaluate(params, r, nullptr);
+  EXPECT_NEAR(Eigen::Vector3d(r[0], r[1], r[2]).norm(), 0.0, 1e-9);
+  s[0] = 1.0;  // unscaled, the translation is off by 3 % of 0.5 m: 1.5 sigma
+  cost->Evaluate(params, r, nullptr);
+  EXPECT_NEAR(Eigen::Vector2d(r[0], r[1]).norm(), 0.03 / 0.97 * truth.translation().norm() / 0.01, 1e-6);
+  ExpectJacobiansMatchNumerical(*cost, {{1.0, 2.0, 0.5}, {1.5, 2.2, 1.4}, {1.02}}, 3);
+  std::unique_ptr<ceres::CostFunction> prior(backend::ScalarPriorResidual::Create(1.0, 0.05));
+  ExpectJacobiansMatchNumerical(*prior, {{0.98}}, 1);
+}
+
 TEST(SquareWallResidual, ZeroWhereTheWallIsSquareToTheDirectionAcrossAFullTurn) {
   // A wall at theta = pi - 0.01 (canonically near -pi) a quarter turn off a direction of -pi/2:
   // offset 3 pi / 2 as built, wrapped, the residual is the 0.01 rad it lies off square.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -59,6 +60,91 @@ TEST(RoomGraph, WallsCorrectDriftingOdometry) {
   const GraphSummary measured = MeasureGraph(map, selection, options.graph());
   EXPECT_EQ(measured.nodes, summary.nodes);
   EXPECT_EQ(measured.edges, summary.edges);
+}
+
+// Driving 3.8 m at a wall x = 5, beside a wall y = 1, on odometry that says 3 % more than the
+// robot went: with odometry_scale_sigma, the graph finds the scale from how near the wall came,
+// and the last pose where the walls put it; the odometry taken as it is, the walls have to
+// fight each of its steps.
+TEST(RoomGraph, OneScaleOnTheOdometryIsEstimatedFromTheWallsItDroveTowards) {
+  SlamMap map;
+  const int east = map.AddWall({5.0, 0.0}, true), north = map.AddWall({1.0, M_PI / 2}, true);
+  for (int k = 0; k < 20; ++k) {
+    const Pose2 truth(0.2 * k, 0.0, 0.0);
+    Keyframe kf;
+    kf.id = k;
+    kf.raw_odometry = kf.odometry = kf.pose = Pose2(1.03 * truth.x(), 0.0, 0.0);
+    kf.entry = k == 0;
+    for (const int w : {east, north}) {
+      const WallLine seen = WallInRobotFrame(map.walls[w].line, truth);
+      kf.walls.push_back({w, seen.Canonical(), seen.rho >= 0 ? 1 : -1});
+      map.walls[w].observers.push_back(k);
+    }
+    map.keyframes.push_back(kf);
+  }
+  SlamOptions options;
+  options.walls.sigma_rho_m = 0.02;
+  options.walls.sigma_theta_deg = 0.5;
+  GraphSelection selection;
+  for (const Keyframe& kf : map.keyframes) selection.keyframes.push_back(kf.id);
+  selection.walls = {east, north};
+  selection.fixed_keyframes = {0};
+  SlamMap unscaled = map;
+  const GraphSummary plain = OptimiseGraph(&unscaled, selection, options.graph());
+  EXPECT_EQ(plain.odometry_scale, 1.0);
+  selection.odometry_scale_sigma = 0.05;
+  const GraphSummary scaled = OptimiseGraph(&map, selection, options.graph());
+  EXPECT_NEAR(scaled.odometry_scale, 1.0 / 1.03, 0.005);
+  EXPECT_NEAR(map.keyframes.back().pose.x(), 3.8, 0.02);
+  EXPECT_NEAR(map.walls[east].line.rho, 5.0, 0.02);
+  // As it is, the odometry (0.114 m long at the end) keeps part of its error.
+  EXPECT_GT(std::fabs(unscaled.keyframes.back().pose.x() - 3.8), 2.0 * std::fabs(map.keyframes.back().pose.x() - 3.8));
+}
+
+// Nine rooms in a 3 x 3 grid share eight walls (x and y = 0, 4, 8, 12), one graph pose in each
+// room's middle measuring its four sides: the whole map's graph holds each room's walls square to
+// a direction of the room's own, nine directions for eight walls (the parameter blocks had been
+// reserved by wall, and a generated floor of 5 rooms ran out of them).
+TEST(RoomGraph, TheWholeMapsGraphHoldsEveryRoomSquareWhereRoomsOutnumberWalls) {
+  SlamMap map;
+  std::array<int, 4> along_x{}, along_y{};  // the lines x = 4 i and y = 4 j
+  for (int i = 0; i < 4; ++i) {
+    along_x[i] = map.AddWall({4.0 * i, 0.0}, true);
+    along_y[i] = map.AddWall({4.0 * i, M_PI / 2}, true);
+  }
+  for (int j = 0; j < 3; ++j) {
+    for (int i = 0; i < 3; ++i) {
+      const int room = map.AddRoom({along_y[j], along_x[i + 1], along_y[j + 1], along_x[i]});
+      const Pose2 truth(4.0 * i + 2.0, 4.0 * j + 2.0, 0.0);
+      Keyframe kf;
+      kf.id = static_cast<int>(map.keyframes.size());
+      kf.room = room;
+      kf.raw_odometry = kf.odometry = kf.pose = truth;
+      kf.entry = true;
+      kf.entry_prior = truth;
+      for (const int w : map.rooms[room].walls) {
+        const WallLine seen = WallInRobotFrame(map.walls[w].line, truth);
+        kf.walls.push_back({w, seen.Canonical(), seen.rho >= 0 ? 1 : -1});
+        map.walls[w].observers.push_back(kf.id);
+        map.walls[w].ExtendSeen(truth.translation() + Eigen::Vector2d(-1.0, -1.0),
+                                truth.translation() + Eigen::Vector2d(1.0, 1.0));
+      }
+      map.rooms[room].keyframes.push_back(kf.id);
+      map.keyframes.push_back(kf);
+    }
+  }
+  GraphSelection selection;
+  for (const Keyframe& kf : map.keyframes) selection.keyframes.push_back(kf.id);
+  for (const Wall& wall : map.walls) selection.walls.push_back(wall.id);
+  selection.fixed_keyframes = {0};
+  selection.odometry_scale_sigma = 0.05;
+  const SlamOptions options;
+  ASSERT_GT(options.backend.square_sigma_deg, 0.0);
+  const GraphSummary summary = OptimiseGraph(&map, selection, options.graph());
+  // Prior on the scale, 8 steps, 36 wall measurements, 4 square walls in each of the 9 rooms.
+  EXPECT_EQ(summary.edges, 1 + 8 + 36 + 36);
+  EXPECT_NEAR(summary.odometry_scale, 1.0, 1e-6);
+  EXPECT_NEAR(map.keyframes.back().pose.x(), 10.0, 1e-6);
 }
 
 // A room seen on a first visit (keyframes 0 to 2 facing the walls x = 3 and y = 2), left for 4 m
