@@ -64,26 +64,7 @@ void RoomSlam::Impl::OptimiseWholeMap() {
   GraphSelection selection = GlobalSelection();
   selection.odometry_scale_sigma = options.backend.final_scale_sigma;
   OptimiseGraph(&map, selection, options.graph());
-  std::vector<bool> carried(map.walls.size(), false);
-  for (const Room& room : map.rooms) {
-    if (room.merged_into >= 0 || room.keyframes.empty()) continue;
-    Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();
-    double sine = 0.0, cosine = 0.0;
-    for (const int k : room.keyframes) {
-      from += before[k].translation();
-      to += map.keyframes[k].pose.translation();
-      const double turn = map.keyframes[k].pose.theta() - before[k].theta();
-      sine += std::sin(turn), cosine += std::cos(turn);
-    }
-    const double n = static_cast<double>(room.keyframes.size());
-    const Pose2 turned(Eigen::Vector2d::Zero(), std::atan2(sine, cosine));
-    const Pose2 motion(to / n - turned * (from / n), turned.theta());
-    for (const int w : room.walls) {
-      if (map.walls[w].real || carried[w]) continue;
-      map.walls[w].line = WallInWorldFrame(map.walls[w].line, motion);
-      carried[w] = true;
-    }
-  }
+  map.CarryVirtualWalls(before);
 }
 
 int RoomSlam::Impl::AddKeyframe(const SequenceFrame& frame, const Pose2& odometry, bool entry) {

@@ -238,6 +238,12 @@ class SlamMap {
   // After an optimisation that moved landmarks outside a room graph (a loop closure), the priors
   // are re-centred on the new estimates.
   void RecentrePriors();
+  // After an optimisation that moved graph poses across rooms (the whole map's graph at the end
+  // of a run), each room's virtual walls follow the rigid motion that best carries the room's
+  // graph poses from `poses_before` (by keyframe id) to where they are now: the mean turn, and
+  // the move of their centroid. Real walls were optimised; a virtual wall of two rooms moves
+  // once, with the first. Not in the paper.
+  void CarryVirtualWalls(const std::vector<Pose2>& poses_before);
 };
 
 }  // namespace roomslam

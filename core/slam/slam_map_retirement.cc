@@ -64,4 +64,27 @@ void SlamMap::RecentrePriors() {
   for (Object& object : objects) object.prior = object.position;
 }
 
+void SlamMap::CarryVirtualWalls(const std::vector<Pose2>& poses_before) {
+  std::vector<bool> carried(walls.size(), false);
+  for (const Room& room : rooms) {
+    if (room.merged_into >= 0 || room.keyframes.empty()) continue;
+    Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();
+    double sine = 0.0, cosine = 0.0;
+    for (const int k : room.keyframes) {
+      from += poses_before[k].translation();
+      to += keyframes[k].pose.translation();
+      const double turn = keyframes[k].pose.theta() - poses_before[k].theta();
+      sine += std::sin(turn), cosine += std::cos(turn);
+    }
+    const double n = static_cast<double>(room.keyframes.size());
+    const Pose2 turned(Eigen::Vector2d::Zero(), std::atan2(sine, cosine));
+    const Pose2 motion(to / n - turned * (from / n), turned.theta());
+    for (const int w : room.walls) {
+      if (walls[w].real || carried[w]) continue;
+      walls[w].line = WallInWorldFrame(walls[w].line, motion);
+      carried[w] = true;
+    }
+  }
+}
+
 }  // namespace roomslam

@@ -133,6 +133,45 @@ TEST(Corridor, TwoRealParallelWallsCloseTogether) {
   EXPECT_FALSE(CorridorWalls(map, map.rooms[corridor], LoopClosureOptions{}));
 }
 
+// Two rooms side by side, x 0-4 and 4-8, y 0-3: the first's south, west and shared east walls
+// real, its north side virtual; the second's east and north sides virtual. The first room's
+// graph poses moved 0.3 m along x and turned 0.05 rad about their centroid, the second's only
+// moved by 0.2 m along y: each room's virtual walls move with its poses, the real ones stay.
+TEST(CarryVirtualWalls, EachRoomsVirtualWallsFollowItsPoses) {
+  SlamMap map;
+  const int south = map.AddWall({0.0, -M_PI / 2}, true), west = map.AddWall({0.0, M_PI}, true);
+  const int shared = map.AddWall({4.0, 0.0}, true), north = map.AddWall({3.0, M_PI / 2}, false);
+  const int east = map.AddWall({8.0, 0.0}, false), north2 = map.AddWall({3.0, M_PI / 2}, false);
+  const int first = map.AddRoom({south, shared, north, west});
+  const int second = map.AddRoom({south, east, north2, shared});
+  const Pose2 turn_about_centroid = Pose2(2.3, 1.5, 0.05) * Pose2(-2.0, -1.5, 0.0);
+  std::vector<Pose2> before;
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(1.0, 1.0, 0.0), Eigen::Vector3d(3.0, 2.0, 0.5),
+                                   Eigen::Vector3d(5.0, 1.0, 0.0), Eigen::Vector3d(7.0, 2.0, -0.5)}) {
+    Keyframe kf;
+    kf.id = static_cast<int>(map.keyframes.size());
+    kf.room = kf.id < 2 ? first : second;
+    before.emplace_back(p.x(), p.y(), p.z());
+    kf.pose = kf.room == first ? turn_about_centroid * before.back()
+                               : Pose2(0.0, 0.2, 0.0) * before.back();
+    map.rooms[kf.room].keyframes.push_back(kf.id);
+    map.keyframes.push_back(kf);
+  }
+  const WallLine shared_before = map.walls[shared].line;
+  map.CarryVirtualWalls(before);
+  // The first room's north side: the line y = 3 carried by the rigid motion of its poses.
+  const WallLine expected = WallInWorldFrame(WallLine{3.0, M_PI / 2}, turn_about_centroid);
+  EXPECT_NEAR(map.walls[north].line.rho, expected.rho, 1e-9);
+  EXPECT_NEAR(map.walls[north].line.theta, expected.theta, 1e-9);
+  EXPECT_NEAR(map.walls[north].line.theta, M_PI / 2 + 0.05, 1e-9);
+  // The second room's sides moved 0.2 m north: its north side, not its east one.
+  EXPECT_NEAR(map.walls[north2].line.rho, 3.2, 1e-9);
+  EXPECT_NEAR(map.walls[east].line.rho, 8.0, 1e-9);
+  EXPECT_NEAR(map.walls[east].line.theta, 0.0, 1e-9);
+  EXPECT_EQ(map.walls[shared].line.rho, shared_before.rho);
+  EXPECT_EQ(map.walls[south].line.theta, -M_PI / 2);
+}
+
 TEST(Wall, SeenPartGrowsAlongTheLine) {
   Wall wall;
   wall.line = {2.0, 0.0};  // x = 2
