@@ -357,6 +357,18 @@ void Object::Absorb(const Object& other) {
   observations = static_cast<int>(std::unique(poses.begin(), poses.end()) - poses.begin());
 }
 
+namespace {
+
+// An object merged or dropped leaves the map: its room's list, and its count of graph poses.
+void Unlist(std::vector<Room>* rooms, Object* object) {
+  if (object->room >= 0) std::erase((*rooms)[object->room].objects, object->id);
+  object->room = -1;
+  object->observations = 0;
+  object->observers.clear();
+}
+
+}  // namespace
+
 void SlamMap::MergeObject(int from, int into) {
   Object& source = objects[from];
   objects[into].Absorb(source);
@@ -365,10 +377,7 @@ void SlamMap::MergeObject(int from, int into) {
       if (o.object == from) o.object = into;
     }
   }
-  if (source.room >= 0) std::erase(rooms[source.room].objects, from);
-  source.room = -1;
-  source.observations = 0;
-  source.observers.clear();
+  Unlist(&rooms, &source);
 }
 
 void SlamMap::DropObject(int id) {
@@ -376,10 +385,7 @@ void SlamMap::DropObject(int id) {
   for (const int k : object.observers) {
     std::erase_if(keyframes[k].objects, [&](const ObjectObservation& o) { return o.object == id; });
   }
-  if (object.room >= 0) std::erase(rooms[object.room].objects, id);
-  object.room = -1;
-  object.observations = 0;
-  object.observers.clear();
+  Unlist(&rooms, &object);
 }
 
 int Object::SimilarViews(int bin) const {

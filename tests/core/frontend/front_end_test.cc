@@ -133,6 +133,13 @@ TEST(WallDetector, TheStubsEitherSideOfADoorShorterThanALineAreTogetherAWall) {
   EXPECT_FALSE(end_wall(each_on_its_own));
 }
 
+// How many measured lines face straight ahead of a robot looking along +x, `rho` metres off.
+std::ptrdiff_t WallsAhead(const std::vector<WallMeasurement>& walls, double rho) {
+  return std::count_if(walls.begin(), walls.end(), [&](const WallMeasurement& m) {
+    return AngleDistance(m.line.theta, 0.0) < 0.05 && std::fabs(m.line.rho - rho) < 0.1;
+  });
+}
+
 TEST(WallDetector, AFaceTheCameraSeesOverIsNoWall) {
   // A 1.4 m high face (a cupboard's back, a counter) 3 m ahead of the robot, the room's east wall
   // 1.5 m behind it. The lowest two sampled rows meet the face; the rows above see the wall past it.
@@ -145,25 +152,20 @@ TEST(WallDetector, AFaceTheCameraSeesOverIsNoWall) {
   const SensorSetup sensor = Sensor();
   const Pose2 pose(1.5, 2.0, 0.0);
   const Rendered r = Render(world, sensor, pose);
-  const auto ahead = [](const std::vector<WallMeasurement>& walls, double rho) {
-    return std::count_if(walls.begin(), walls.end(), [&](const WallMeasurement& m) {
-      return AngleDistance(m.line.theta, 0.0) < 0.05 && std::fabs(m.line.rho - rho) < 0.1;
-    });
-  };
   const FrontEndOutput out = FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, {});
-  EXPECT_EQ(ahead(out.walls, 3.0), 0) << "the low face";
-  EXPECT_EQ(ahead(out.walls, 4.5), 1) << "the east wall behind it";
+  EXPECT_EQ(WallsAhead(out.walls, 3.0), 0) << "the low face";
+  EXPECT_EQ(WallsAhead(out.walls, 4.5), 1) << "the east wall behind it";
   // Without the test, the face is a wall too.
   FrontEndOptions paper;
   paper.walls.seen_over_share = 1.0;
   const FrontEndOutput all = FrontEnd(paper, sensor).Process(r.depth, r.color, {});
-  EXPECT_EQ(ahead(all.walls, 3.0), 1);
+  EXPECT_EQ(WallsAhead(all.walls, 3.0), 1);
   // A full-height wall in the same place hides the east wall and is measured.
   World tall = world;
   tall.walls.back().height = 2.5;
   const Rendered t = Render(tall, sensor, pose);
   const FrontEndOutput full = FrontEnd(FrontEndOptions{}, sensor).Process(t.depth, t.color, {});
-  EXPECT_EQ(ahead(full.walls, 3.0), 1);
+  EXPECT_EQ(WallsAhead(full.walls, 3.0), 1);
 }
 
 TEST(WallDetector, AFaceAtTheEdgeOfReachWithNothingWithinReachBehindItIsNoWall) {
@@ -178,11 +180,7 @@ TEST(WallDetector, AFaceAtTheEdgeOfReachWithNothingWithinReachBehindItIsNoWall) 
   const SensorSetup sensor = Sensor();
   const Pose2 pose(1.7, 2.0, 0.0);
   const Rendered r = Render(world, sensor, pose);
-  const auto ahead = [](const std::vector<WallMeasurement>& walls) {
-    return std::count_if(walls.begin(), walls.end(), [&](const WallMeasurement& m) {
-      return AngleDistance(m.line.theta, 0.0) < 0.05 && std::fabs(m.line.rho - 4.3) < 0.1;
-    });
-  };
+  const auto ahead = [](const std::vector<WallMeasurement>& walls) { return WallsAhead(walls, 4.3); };
   EXPECT_EQ(ahead(FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, {}).walls), 0);
   // Rays that read nothing counted for nothing: the face is a wall.
   FrontEndOptions readings_only;

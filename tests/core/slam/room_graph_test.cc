@@ -12,6 +12,13 @@
 namespace roomslam {
 namespace {
 
+// Keyframe `kf` measures wall `w` exactly as it is seen from `from`.
+void MeasureWall(SlamMap* map, Keyframe* kf, int w, const Pose2& from) {
+  const WallLine seen = WallInRobotFrame(map->walls[w].line, from);
+  kf->walls.push_back({w, seen.Canonical(), seen.rho >= 0 ? 1 : -1});
+  map->walls[w].observers.push_back(kf->id);
+}
+
 // A robot driving along a corridor between walls y = 1 and y = -1, seeing both, with biased
 // odometry: optimising the room's graph must pull the drifting poses back onto the walls.
 TEST(RoomGraph, WallsCorrectDriftingOdometry) {
@@ -34,9 +41,7 @@ TEST(RoomGraph, WallsCorrectDriftingOdometry) {
     kf.entry = k == 0;
     kf.entry_prior = Pose2();
     for (const int w : {north, south}) {
-      const WallLine seen = WallInRobotFrame(map.walls[w].line, truth);
-      kf.walls.push_back({w, seen.Canonical(), seen.rho >= 0 ? 1 : -1});
-      map.walls[w].observers.push_back(k);
+      MeasureWall(&map, &kf, w, truth);
     }
     map.keyframes.push_back(kf);
     map.rooms[room].keyframes.push_back(k);
@@ -76,9 +81,7 @@ TEST(RoomGraph, OneScaleOnTheOdometryIsEstimatedFromTheWallsItDroveTowards) {
     kf.raw_odometry = kf.odometry = kf.pose = Pose2(1.03 * truth.x(), 0.0, 0.0);
     kf.entry = k == 0;
     for (const int w : {east, north}) {
-      const WallLine seen = WallInRobotFrame(map.walls[w].line, truth);
-      kf.walls.push_back({w, seen.Canonical(), seen.rho >= 0 ? 1 : -1});
-      map.walls[w].observers.push_back(k);
+      MeasureWall(&map, &kf, w, truth);
     }
     map.keyframes.push_back(kf);
   }
@@ -123,9 +126,7 @@ TEST(RoomGraph, TheWholeMapsGraphHoldsEveryRoomSquareWhereRoomsOutnumberWalls) {
       kf.entry = true;
       kf.entry_prior = truth;
       for (const int w : map.rooms[room].walls) {
-        const WallLine seen = WallInRobotFrame(map.walls[w].line, truth);
-        kf.walls.push_back({w, seen.Canonical(), seen.rho >= 0 ? 1 : -1});
-        map.walls[w].observers.push_back(kf.id);
+        MeasureWall(&map, &kf, w, truth);
         map.walls[w].ExtendSeen(truth.translation() + Eigen::Vector2d(-1.0, -1.0),
                                 truth.translation() + Eigen::Vector2d(1.0, 1.0));
       }
@@ -166,9 +167,7 @@ SlamMap LoopMap(double offset, GraphSelection* selection) {
     if (k <= 2 || k >= 8) {
       const Pose2 seen_from = k >= 8 ? Pose2(truth[k].x() + offset, truth[k].y(), 0.0) : truth[k];
       for (const int w : {east, north}) {
-        const WallLine seen = WallInRobotFrame(map.walls[w].line, seen_from);
-        kf.walls.push_back({w, seen.Canonical(), seen.rho >= 0 ? 1 : -1});
-        map.walls[w].observers.push_back(kf.id);
+        MeasureWall(&map, &kf, w, seen_from);
       }
     }
     map.keyframes.push_back(kf);
