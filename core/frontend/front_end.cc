@@ -176,13 +176,18 @@ FrontEndOutput FrontEnd::Process(const DepthImage& depth, const ColorImage& colo
   // box covers it would be placed at the table's front edge, and so would a chair beside the
   // table's far end beyond the sensor's range, whose box reads only the table's corner. Its
   // front is not known: not measured. Not in the paper.
+  // So does the sliver of a class with a footprint (ObjectCandidate::Sliver) whose points are
+  // mostly another box's (in the other's box or its fringe, within its cuboid), their fronts
+  // agreeing: the sliver of a bed seen past a chair, its box drawn a few pixels into the chair
+  // where the chair's own box was drawn a few pixels short, showed the chair and made a bed
+  // where the chair stood. Not in the paper.
   for (auto& candidate : candidates) {
-    if (candidate.front_from_own) continue;
     for (const auto& other : candidates) {
-      if (&other != &candidate && other.front_from_own && std::fabs(other.front - candidate.front) < 0.15 &&
-          Overlap(candidate.box, other.box) > 0.0) {
+      if (&other == &candidate || std::fabs(other.front - candidate.front) >= 0.15) continue;
+      if (!candidate.front_from_own && other.front_from_own && Overlap(candidate.box, other.box) > 0.0) {
         candidate.measurable = false;
       }
+      if (candidate.Sliver() && candidate.ShareClaimedBy(other, width) > 0.5) candidate.measurable = false;
     }
   }
   // A person beside a box, or an object whose points could not be read, hides the part behind

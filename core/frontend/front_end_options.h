@@ -59,7 +59,7 @@ struct ObjectMeasurementOptions {       // paper, Section III-C
   // separated, any spelling; "" for none): an object showing one face is as deep as the side of
   // its footprint that its face is not. Not in the paper.
   std::string footprints = "bed:2.0x1.4,sofa:2.0x0.9,dining table:1.6x0.9,bench:1.2x0.45,tvmonitor:1.0x0.2";
-  double max_top_resolution_m = 0.15;   // a top is read where one sample row spans at most this
+  double max_top_resolution_m = 0.15;   // a top is read where one pixel row spans at most this
   // Angles at the camera, turned into pixels with the intrinsics, so that they mean the same at
   // any image size (a detector's boxes are only known to some fraction of the image).
   double border_margin_deg = 0.9;       // boxes this close to the left or right border: skipped

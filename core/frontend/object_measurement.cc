@@ -26,6 +26,15 @@ bool InBox(const Detection& box, int u, int v) {
   return u >= box.x_min && u <= box.x_max && v >= box.y_min && v <= box.y_max;
 }
 
+// Whether pixel (u, v) lies in `box` or its fringe: a detector's box sides are only known to a
+// few pixels (about the border margin, `border_px`), so the object's fringe outside its box is
+// still its own.
+bool InBoxOrFringe(const Detection& box, int u, int v, double border_px) {
+  const double grow_u = 0.5 * border_px + 0.1 * (box.x_max - box.x_min);
+  const double grow_v = 0.5 * border_px + 0.1 * (box.y_max - box.y_min);
+  return u >= box.x_min - grow_u && u <= box.x_max + grow_u && v >= box.y_min - grow_v && v <= box.y_max + grow_v;
+}
+
 // The median depth of the readings in columns [u_from, u_to] and rows [v_from, v_to] that lie
 // within `candidate`'s cuboid; 0 if there are none.
 double DepthInColumns(const Frame& frame, const ObjectCandidate& candidate, int u_from, int u_to, int v_from,
@@ -275,15 +284,23 @@ std::optional<ObjectCandidate> CollectObjectPoints(const Frame& frame, const Det
   return c;
 }
 
+bool ObjectCandidate::Sliver() const { return footprint && width_m < 0.5 * footprint->width_m; }
+
+double ObjectCandidate::ShareClaimedBy(const ObjectCandidate& other, int width) const {
+  int inside = 0, claimed = 0;
+  for (std::size_t k = 0; k < pixels.size(); ++k) {
+    if (depths[k] < front - 0.05 || depths[k] > front + depth_m) continue;
+    ++inside;
+    claimed += other.Claims(pixels[k], width, depths[k]);
+  }
+  return inside > 0 ? static_cast<double>(claimed) / inside : 0.0;
+}
+
 bool ObjectCandidate::Claims(std::size_t pixel, int width, float depth) const {
   const int u = static_cast<int>(pixel % static_cast<std::size_t>(width));
   const int v = static_cast<int>(pixel / static_cast<std::size_t>(width));
-  // A detector's box sides are only known to a few pixels (about the border margin): the
-  // object's fringe outside its box is still its own, not the farther object's behind it.
-  const double grow_u = 0.5 * border_px + 0.1 * (box.x_max - box.x_min);
-  const double grow_v = 0.5 * border_px + 0.1 * (box.y_max - box.y_min);
-  return u >= box.x_min - grow_u && u <= box.x_max + grow_u && v >= box.y_min - grow_v &&
-         v <= box.y_max + grow_v && depth >= front - 0.05 && depth <= front + depth_m;
+  // The object's fringe outside its box is its own, not the farther object's behind it.
+  return InBoxOrFringe(box, u, v, border_px) && depth >= front - 0.05 && depth <= front + depth_m;
 }
 
 namespace {
@@ -347,8 +364,9 @@ VisiblePoints CollectVisiblePoints(const Frame& frame, const ObjectCandidate& ca
 // bed reaches its length back), else a long side (a sofa's front: its width back). A face much
 // narrower than the short side is no whole side of such an object (a chair's box given the class
 // sofa): the footprint does not apply. Not in the paper.
+constexpr double kNarrowest = 0.8;  // of a footprint's short side: a whole side, however the box jitters
+
 double LoneFaceDepth(double face, const ObjectCandidate& candidate, const ObjectMeasurementOptions& options) {
-  constexpr double kNarrowest = 0.7;  // of the short side: a whole side, however the box jitters
   if (candidate.footprint) {
     const ClassFootprint& f = *candidate.footprint;
     // A face that may run on past the image's border or behind a box beside it is at least as
@@ -482,6 +500,56 @@ double WallBehind(const Eigen::Vector2d& middle, const Eigen::Vector2d& normal,
   return nearest;
 }
 
+// How far along `view` the object's top reaches, column by column: from the first pixel at
+// the top's height (`top`) found up a column of the box, on up the image, pixel by pixel and
+// past the box's top side, while each pixel is still on the top, a little farther than the one
+// below it. A detector draws a box's top side a few pixels off, and a few rows are trimmed from
+// it, which cuts a top seen at a shallow angle well short of its far end (a bed's head, 0.66 m
+// beyond the box's top row seen from 1 m up): only a pixel at another height, a jump farther
+// than the next row can reach, or `reach` along the view ends the top. The farthest top pixel
+// of each column that has one. Not in the paper.
+std::vector<double> TopFarEdges(const Frame& frame, const ObjectCandidate& candidate, double top, double reach,
+                                const Eigen::Vector2d& camera_xy, const Eigen::Vector2d& view,
+                                double camera_height, double fy, int step) {
+  constexpr double kBand = 0.04;  // m about the top's height
+  constexpr int kMostGap = 3;     // rows without a reading within a top
+  const double drop = camera_height - top;
+  std::vector<double> edges;
+  if (drop <= 0.0) return edges;
+  const int width = frame.width;
+  for (int u = candidate.u0; u <= candidate.u1; u += step) {
+    bool on_top = false;
+    double last = 0.0;
+    int gap = 0;
+    for (int v = candidate.v1; v >= 0; --v) {
+      const std::size_t i = static_cast<std::size_t>(v) * width + u;
+      if (!frame.Valid(i)) {
+        if (on_top && ++gap > kMostGap) break;
+        continue;
+      }
+      const Eigen::Vector3f p = frame.Point(i);
+      const double along = (p.head<2>().cast<double>() - camera_xy).dot(view);
+      const bool level = std::fabs(p.z() - top) <= kBand;
+      if (!on_top) {
+        if (v < candidate.v0) break;  // no top within the box in this column
+        if (level && along <= reach) {
+          on_top = true;
+          last = along;
+        }
+        continue;
+      }
+      // A row up, the top lies about along^2 / (fy drop) farther, give or take the depth noise.
+      const double noise = 0.01 + 0.003 * last * last;
+      const double next = last * last / (fy * drop) * static_cast<double>(gap + 1);
+      if (!level || along < last - noise || along > last + 3.0 * next + noise || along > reach) break;
+      last = std::max(last, along);
+      gap = 0;
+    }
+    if (on_top) edges.push_back(last);
+  }
+  return edges;
+}
+
 // Where the object's centre lies, and how deep the object is, along which direction.
 struct PlacedCentre {
   Eigen::Vector2d centre;
@@ -497,7 +565,7 @@ struct PlacedCentre {
 // half the depth LoneFaceDepth gives, square to the face, which may be seen at a slant (a sofa's
 // end seen from beside it), and no deeper than the wall behind it, if one was seen (furniture
 // stands in front of walls). Not in the paper, which takes the centroid.
-PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& candidate,
+PlacedCentre PlaceCentre(const Frame& frame, const VisiblePoints& visible, const ObjectCandidate& candidate,
                          const std::vector<WallMeasurement>& walls, const SensorSetup& sensor,
                          const ObjectMeasurementOptions& options) {
   const Eigen::Vector3d camera_position = sensor.camera_in_base.translation();
@@ -517,20 +585,36 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
   for (std::size_t k = 0; k < visible.xy.size(); ++k) {
     if (visible.heights[k] > top - 0.04) top_along.push_back(along[k]);
   }
-  // The top is read on sample rows a fixed angle apart: where the camera looks down on it from
-  // `drop` above, one row spans about along^2 angle / drop of it, and the far edge is known to
-  // about a row. At a shallow view (a low top seen from afar, a camera close to the top's height)
-  // a row spans so much that the top says little: it is read only where a row spans at most
-  // max_top_resolution_m, and the row's span adds to the uncertainty along the view. A top seen
-  // within a few degrees of edge-on (a bed's, level with the camera) is read only near its
-  // front, where a depth sensor still returns from so slanted a surface: where its readings
-  // stop is not its far edge. Not in the paper.
-  constexpr double kMostSlantedTop = 85.0 * kDegree;  // from the vertical, at its far edge
+  // The top's far end is read pixel row by pixel row (TopFarEdges): where the camera looks down
+  // on it from `drop` above, one row spans about along^2 angle / drop of it, and the far end is
+  // known to about a row. At a shallow view (a low top seen from afar, a camera close to the
+  // top's height) a row spans so much that the top says little: it is read only where a row
+  // spans at most max_top_resolution_m, and the row's span adds to the uncertainty along the
+  // view. A top seen within a few degrees of edge-on (a bed's, level with the camera) is read
+  // only near its front, where a depth sensor still returns from so slanted a surface: where its
+  // readings stop is not its far end. Not in the paper.
+  constexpr double kMostSlantedTop = 85.0 * kDegree;  // from the vertical, at its far end
+  constexpr int kLeastColumns = 3;
   const double drop = camera_position.z() - top;
   double top_depth = 0.0;
-  if (!candidate.top_cut && drop > 0.0 && top_along.size() >= 15) {
-    const double far_top = Percentile(top_along, 0.97);
-    const double row_angle = SampleStep(sensor.camera, options) / sensor.camera.fy;
+  // A class with a footprint cut at the image's border (its box within the border margin of it,
+  // or its surface running on to it) or with a box beside it that may hide part of it shows only
+  // part of its top, and the box's middle is not the object's: it is placed from its faces and
+  // the footprint below. A box merely near the border (within the slack of a box's sides) most
+  // often shows the whole top.
+  const bool part_of_top =
+      candidate.footprint && (candidate.near_border >= 1.0 || candidate.hidden_beside.total_m() > 0.0);
+  if (!candidate.top_cut && !part_of_top && drop > 0.0 && top_along.size() >= 15) {
+    // No farther than the cuboid reaches, or a footprint's diagonal seen end-on.
+    double deepest = candidate.depth_m;
+    if (const auto& f = candidate.footprint) deepest = std::max(deepest, std::hypot(f->length_m, f->width_m));
+    const std::vector<double> edges =
+        TopFarEdges(frame, candidate, top, near + deepest, camera_xy, view, camera_position.z(), sensor.camera.fy,
+                    SampleStep(sensor.camera, options));
+    const bool walked = static_cast<int>(edges.size()) >= kLeastColumns;
+    const double far_top = walked ? std::max(Percentile(edges, 0.9), Percentile(top_along, 0.97))
+                                  : Percentile(top_along, 0.97);
+    const double row_angle = (walked ? 1.0 : SampleStep(sensor.camera, options)) / sensor.camera.fy;
     const double resolution = far_top * far_top * row_angle / drop;
     if (resolution <= options.max_top_resolution_m && far_top <= drop * std::tan(kMostSlantedTop)) {
       top_depth = far_top - Percentile(top_along, 0.03);
@@ -594,27 +678,66 @@ PlacedCentre PlaceCentre(const VisiblePoints& visible, const ObjectCandidate& ca
     // slanted a face. Of a class with a footprint, a side whose far corner is known tells which
     // side the other is: an end (shorter than the footprint's mean side) leaves the other a long
     // side. The centre then lies half of each side from the front corner along it (the other at
-    // least as long as seen, where it was seen at a fair angle but may run on). Not in the paper.
-    constexpr double kLeastMeeting = 20.0 * kDegree;
-    const auto fair = [&](const Eigen::Vector2d& ray, const Face& face) {
+    // least as long as seen, where it was seen at a fair angle but may run on). A known side
+    // much shorter than the footprint's short side is no side of such an object (a chair's, its
+    // box given the class sofa, was placed 1 m behind the chair): the footprint does not apply.
+    // Not in the paper.
+    constexpr double kLeastMeeting = 20.0 * kDegree, kLeastLoose = 10.0 * kDegree;
+    const auto meets_at = [&](const Eigen::Vector2d& ray, const Face& face, double least) {
       const Eigen::Vector2d normal(-face.direction.y(), face.direction.x());
-      return std::fabs(normal.dot(ray.normalized())) >= std::sin(kLeastMeeting);
+      return std::fabs(normal.dot(ray.normalized())) >= std::sin(least);
     };
-    const bool right_fair = fair(right_ray, faces.first), left_fair = fair(left_ray, faces.second);
+    const bool right_fair = meets_at(right_ray, faces.first, kLeastMeeting);
+    const bool left_fair = meets_at(left_ray, faces.second, kLeastMeeting);
     const bool right_known = plausible(right_end) && right_fair && !MayRunOn(candidate, 1);
     const bool left_known = plausible(left_end) && left_fair && !MayRunOn(candidate, -1);
     const std::optional<Eigen::Vector2d> front_corner = Intersect(faces.first, faces.second);
-    if (candidate.footprint && right_known != left_known && front_corner) {
-      const Eigen::Vector2d whole = (right_known ? a : b) - *front_corner;
-      const Face& other_face = right_known ? faces.second : faces.first;
-      // Along the other side, away from the front corner, towards the strips seen on it.
-      Eigen::Vector2d away = other_face.direction;
-      if (away.dot((right_known ? strips.back() : strips.front()) - *front_corner) < 0.0) away = -away;
-      const ClassFootprint& f = *candidate.footprint;
+    if (!candidate.footprint || !front_corner) return placed;
+    const ClassFootprint& f = *candidate.footprint;
+    // Along a side, away from the front corner, towards the strips seen on it.
+    const auto away_along = [&](const Face& face, const Eigen::Vector2d& strip) -> Eigen::Vector2d {
+      return face.direction.dot(strip - *front_corner) < 0.0 ? Eigen::Vector2d(-face.direction) : face.direction;
+    };
+    const Eigen::Vector2d away_right = away_along(faces.first, strips.front());
+    const Eigen::Vector2d away_left = away_along(faces.second, strips.back());
+    const Eigen::Vector2d whole = (right_known ? a : b) - *front_corner;
+    if (right_known != left_known && whole.norm() >= kNarrowest * f.width_m) {
+      const Eigen::Vector2d away = right_known ? away_left : away_right;
       double other = whole.norm() < f.MeanSide() ? f.length_m : f.width_m;
       const double seen = away.dot((right_known ? b : a) - *front_corner);
       if (right_known ? left_fair : right_fair) other = std::max(other, seen);
       placed.centre = *front_corner + 0.5 * whole + 0.5 * other * away;
+    } else if (!right_known && !left_known) {
+      // Neither far corner known: a side is about as long as seen where its end is only placed
+      // loosely (the box's side meets it at a slant of kLeastLoose to kLeastMeeting), and at
+      // least as long as seen where it may run on, or is seen more nearly edge-on, or its end
+      // fitted poorly. The footprint's long side goes where it fits what was seen clearly better
+      // than its short side does (a table's end seen at a slant beside a chair hiding its long
+      // side); else each side is taken as the mean side. At least as long as seen, each reaches
+      // half its length from the front corner. Not in the paper.
+      const double seen_right = away_right.dot(a - *front_corner), seen_left = away_left.dot(b - *front_corner);
+      const auto at_least_seen = [&](int at, const std::optional<Eigen::Vector2d>& end, const Eigen::Vector2d& ray,
+                                     const Face& face) {
+        return MayRunOn(candidate, at) || !plausible(end) || !meets_at(ray, face, kLeastLoose);
+      };
+      const bool right_open = at_least_seen(1, right_end, right_ray, faces.first);
+      const bool left_open = at_least_seen(-1, left_end, left_ray, faces.second);
+      const auto misfit = [](double length, double seen, bool at_least) {
+        return at_least ? std::max(0.0, seen - length) : std::fabs(length - seen);
+      };
+      const double long_right = misfit(f.length_m, seen_right, right_open) + misfit(f.width_m, seen_left, left_open);
+      const double long_left = misfit(f.width_m, seen_right, right_open) + misfit(f.length_m, seen_left, left_open);
+      const double clearly = 0.25 * (f.length_m - f.width_m);
+      double right = f.MeanSide(), left = f.MeanSide();
+      if (long_right < long_left - clearly) {
+        right = f.length_m;
+        left = f.width_m;
+      } else if (long_left < long_right - clearly) {
+        right = f.width_m;
+        left = f.length_m;
+      }
+      placed.centre = *front_corner + 0.5 * std::max(right, seen_right) * away_right +
+                      0.5 * std::max(left, seen_left) * away_left;
     }
     return placed;
   }
@@ -660,7 +783,7 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   const VisiblePoints visible = CollectVisiblePoints(frame, candidate, occluders);
   const int count = static_cast<int>(visible.xy.size());
   if (count < options.min_points) return std::nullopt;
-  const PlacedCentre placed = PlaceCentre(visible, candidate, walls, sensor, options);
+  const PlacedCentre placed = PlaceCentre(frame, visible, candidate, walls, sensor, options);
 
   Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
   for (const auto& p : visible.xy) spread += (p - visible.centroid) * (p - visible.centroid).transpose();
@@ -692,8 +815,7 @@ std::optional<ObjectMeasurement> MeasureObject(const Frame& frame, const ObjectC
   // footprint's length either way (its spread alone made one such view of a sofa outweigh the
   // close views of all of it, and the sofa was mapped 0.75 m off). It is associated as any
   // other. Not in the paper.
-  if (candidate.footprint && (MayRunOn(candidate, -1) || MayRunOn(candidate, 1)) &&
-      candidate.width_m < 0.5 * candidate.footprint->width_m) {
+  if (candidate.Sliver() && (MayRunOn(candidate, -1) || MayRunOn(candidate, 1))) {
     m.point_covariance += std::pow(0.5 * candidate.footprint->length_m, 2) / 3.0 * Eigen::Matrix2d::Identity();
   }
   // A box cut at the top or bottom shows the object only in part, and a near one at that: its

@@ -1,13 +1,9 @@
 // End-to-end on every bundled world at both simulator profiles, three seeds each, 320x240 and
-// 10 Hz: the default profile held to the realism issue's targets (but one) on the seven first
-// worlds, the worlds made to break rectangular rooms to what the method reaches today, and the
-// realistic profile (a Kinect v1 on a Pioneer, a YOLO-class detector, a differential drive,
-// clutter, people) to the targets for the trajectory and the rooms and to what the
-// method reaches today for objects, a guard against going back. scripts/seed_sweep.sh prints
-// the same runs against the targets, which are not met on every run yet (objects at
-// most 10 % unmatched, median object error under 0.25 m). Seed 1 of the default
-// profile on the seven first worlds is slam_accuracy_test's run, held to the same bounds there
-// (accuracy_bounds.h).
+// 10 Hz, held to the realism issue's targets (accuracy_bounds.h): the default profile, and the
+// realistic one (a Kinect v1 on a Pioneer, a YOLO-class detector, a differential drive, clutter,
+// people). scripts/seed_sweep.sh prints the same runs against the same targets. Seed 1 of the
+// default profile on the seven first worlds is slam_accuracy_test's run, held to the same
+// bounds there.
 
 #include <gtest/gtest.h>
 
@@ -56,7 +52,7 @@ int MappedRoomOf(const testing::Outcome& o, const World& world, const std::strin
 
 TEST_P(ProfileAccuracy, EverySeedStaysWithinTheBounds) {
   const Case& c = GetParam();
-  const Bounds& bounds = testing::BoundsFor(c.world, c.profile);
+  const Bounds& bounds = testing::BoundsFor(c.profile);
   const std::string asset = "worlds/" + c.world + ".json";
   const World world = ParseWorld(std::string(BundledAsset(asset)), asset);
   testing::TempDir dir;

@@ -143,7 +143,7 @@ TEST_P(SlamAccuracy, MeetsTheAccuracyTargetsAtBothImageSizes) {
   // A bundled world's 320x240 run is the default profile's seed 1 of profile_accuracy_test,
   // which leaves it to this test: held here to that test's bounds.
   if (testing::IsFirstBundledWorld(s.name)) {
-    testing::ExpectWithinBounds(small, testing::BoundsFor(s.name, "default"), s.name + " at 320x240, seed 1");
+    testing::ExpectWithinBounds(small, testing::BoundsFor("default"), s.name + " at 320x240, seed 1");
   }
 }
 

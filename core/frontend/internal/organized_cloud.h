@@ -96,8 +96,14 @@ struct ObjectCandidate {
   } hidden_beside;
   // The typical footprint of the box's class, where objects.footprints gives one.
   std::optional<ClassFootprint> footprint;
-  // Whether a pixel at `depth` lies in this candidate's box and cuboid.
+  // Whether a pixel at `depth` lies in this candidate's box (or its fringe: a detector's box
+  // sides are only known to a few pixels) and cuboid.
   bool Claims(std::size_t pixel, int width, float depth) const;
+  // Of a class with a footprint, whether the box is less than half the footprint's short side
+  // wide: it shows a sliver of its object.
+  bool Sliver() const;
+  // The share of this candidate's points within its cuboid that `other` claims.
+  double ShareClaimedBy(const ObjectCandidate& other, int width) const;
 };
 // `movers`: candidates of classes never mapped (people): the points they claim are theirs, not
 // the box's, wherever the box lies (a person in front of a bookcase beyond the sensor's range

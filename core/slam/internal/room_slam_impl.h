@@ -135,10 +135,11 @@ struct RoomSlam::Impl {
   void AddWallObservation(Keyframe* kf, int id, const WallMeasurement& m);
   void AssociateObjects(Keyframe* kf, const std::vector<ObjectMeasurement>& objects);
   // Two objects of the current room whose estimates lie within association.cross_class_m of
-  // each other are one (two objects cannot stand in one place): the one measured from fewer
-  // graph poses is merged into the other. They arise where a box given another class started
-  // an object before the first box of the object's own class, or where two views placed one
-  // object apart before the optimisation brought them together. Not in the paper.
+  // each other are one (two objects cannot stand in one place), unless most graph poses that
+  // measured the one measured from fewer measured both: that one is merged into the other. They
+  // arise where a box given another class started an object before the first box of the
+  // object's own class, or where two views placed one object apart before the optimisation
+  // brought them together. Not in the paper.
   void MergeCoincidentObjects();
   // After an optimisation moved keyframe `newest` from `before` to its new pose, keyframes made
   // since (while a worker was solving) follow it rigidly.

@@ -410,6 +410,19 @@ TEST(ObjectMeasurement, ACornersSideWhoseFarEndIsNotSeenIsGivenTheFootprintsOthe
   EXPECT_GT(cut.Error(none, "sofa"), 0.4);
 }
 
+TEST(ObjectMeasurement, ACornerOfAChairGivenTheClassSofaIsNotPlacedByTheSofasFootprint) {
+  // A 0.6 m chair turned 30 degrees, 1.6 m off: its two sides recede from the nearest corner,
+  // the left one seen at too slanted an angle to tell where it ends. Its box given the class
+  // sofa, the side whose end is known is shorter than 0.8 of a sofa's short side (0.9 m), which
+  // no side of a sofa is: the sofa's footprint does not place it (the long side it would give
+  // the other put it 0.7 m back).
+  const LoneFace chair("chair", 0.6, 0.6, 0.9, 30.0 * kDegree, {2.6, 2.3});
+  const double as_chair = chair.Error(FrontEndOptions{}, "chair");
+  EXPECT_GE(as_chair, 0.0);
+  EXPECT_LT(as_chair, 0.15);
+  EXPECT_NEAR(chair.Error(FrontEndOptions{}, "sofa"), as_chair, 1e-9);
+}
+
 TEST(ObjectMeasurement, AnObjectShowingOneFaceReachesNoFurtherBackThanTheWallBehindIt) {
   // A 1.2 m wide, 0.35 m deep bookcase against the east wall, seen square on: a lone face is
   // taken as deep as it is wide (0.8 m at most), which would put the centre 0.22 m into the
@@ -539,6 +552,102 @@ TEST(ObjectMeasurement, ASliverOfALongObjectAtTheBorderDoesNotTellWhereItsMiddle
   const double whole = least_variance(-36.0);
   EXPECT_GT(whole, 0.0);
   EXPECT_LT(whole, 0.2);
+}
+
+// A 9 m x 4 m room holding `objects` (world-format JSON items), seen by `sensor` from `pose`.
+Rendered RenderFurnished(const std::string& objects, const SensorSetup& sensor, const Pose2& pose) {
+  const World world = ParseWorld(R"({"format": "roomslam-world/1", "name": "furnished",
+      "walls": [{"from": [0, 0], "to": [9, 0]}, {"from": [9, 0], "to": [9, 4]},
+                {"from": [9, 4], "to": [0, 4]}, {"from": [0, 4], "to": [0, 0]}],
+      "objects": [)" + objects + R"(], "path": [[0.5, 2.0], [1.0, 2.0]]})",
+                                 "furnished.json");
+  return Render(world, sensor, pose);
+}
+
+// The one measurement of `class_name` among `boxes`, if there is one.
+std::optional<ObjectMeasurement> MeasurementOf(const Rendered& r, const SensorSetup& sensor,
+                                               const std::vector<Detection>& boxes, const std::string& class_name,
+                                               const FrontEndOptions& options = {}) {
+  std::optional<ObjectMeasurement> found;
+  for (const ObjectMeasurement& m : FrontEnd(options, sensor).Process(r.depth, r.color, boxes).objects) {
+    if (m.class_name != class_name) continue;
+    if (found) return std::nullopt;
+    found = m;
+  }
+  return found;
+}
+
+// A 2 x 1.6 m bed end-on, its foot 2.2 m off, seen from 1.2 m up: the camera looks down on its
+// top at a shallow angle, where a pixel row spans 0.1 m of the top at its head. Its box's top
+// side drawn 3 px low (as a detector draws a box a few pixels off), and a few rows trimmed from
+// it, end 0.6 m short of the head: the top is read on past them to the head, and the bed is
+// placed within 0.12 m of its centre, not 0.3 m short of it.
+TEST(ObjectMeasurement, ATopSeenFromAboveIsReadOnPastItsBoxsTopSide) {
+  SensorSetup sensor = Sensor();
+  sensor.camera_in_base = LevelForwardCamera(0.1, 1.2);
+  const Pose2 pose(0.7, 2.0, 0.0);
+  const Rendered r = RenderFurnished(R"({"class": "bed", "position": [4.0, 2.0], "size": [2.0, 1.6, 0.55]})",
+                                     sensor, pose);
+  Detection box = BoxOf(r, 0, "bed");
+  box.y_min += 3.0;
+  const auto bed = MeasurementOf(r, sensor, {box}, "bed");
+  ASSERT_TRUE(bed);
+  EXPECT_LT((bed->position - pose.inverse() * Eigen::Vector2d(4.0, 2.0)).norm(), 0.12) << bed->position.transpose();
+}
+
+// A chair 1.25 m off stands before a bed 3 m off, of which a sliver shows beside the chair. The
+// detector draws the chair's box 3 px inside the chair and the bed's box 5 px into it: the
+// bed's box holds a fringe of the chair outside the chair's box, nearer than the bed, and its
+// front is read on it. Its points within its cuboid are the chair's: it shows the chair, and the
+// bed is not placed where the chair stands (it was, 1.5 m before the bed). The chair is.
+TEST(ObjectMeasurement, TheFringeOfANearerObjectsBoxIsNotTheObjectBehindIt) {
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(0.9, 2.0, 0.0);
+  const Rendered r = RenderFurnished(R"({"class": "chair", "position": [2.5, 2.0], "size": [0.5, 0.5, 0.9]},
+      {"class": "bed", "position": [5.0, 2.15], "size": [2.0, 1.2, 0.55]})",
+                                     sensor, pose);
+  Detection chair = BoxOf(r, 0, "chair"), bed = BoxOf(r, 1, "bed");
+  ASSERT_LT(bed.x_max, chair.x_min + 2.0);  // the bed shows left of the chair only
+  ASSERT_GT(bed.x_max - bed.x_min, 10.0);
+  chair.x_min += 3.0;
+  bed.x_max += 5.0;
+  const FrontEndOutput out = FrontEnd(FrontEndOptions{}, sensor).Process(r.depth, r.color, {chair, bed});
+  int chairs = 0;
+  for (const ObjectMeasurement& m : out.objects) {
+    const Eigen::Vector2d at = pose * m.position;
+    if (m.class_name == "bed") {
+      EXPECT_GT(at.x(), 3.8) << "the bed placed at " << at.transpose() << ", before its foot";
+    } else {
+      chairs += (at - Eigen::Vector2d(2.5, 2.0)).norm() < 0.15;
+    }
+  }
+  EXPECT_EQ(chairs, 1);
+}
+
+// A 1.8 x 0.9 m dining table turned 63 degrees, a chair before its long side: from 1 m up the
+// camera sees the table's nearest corner, its end receding to the left at a slant of 14 degrees
+// to the box's side (too slanted to tell where the end stops) and its long side to the right as
+// far as the chair, whose box hides the rest. Neither far corner is known; the end was seen
+// about as long as a short side, far shorter than a long one, so the long side lies behind the
+// chair, and the table is placed within 0.25 m of its centre (taken halfway between the ends
+// seen, 0.5 m off; without footprints, as far).
+TEST(ObjectMeasurement, ACornerWithNeitherFarEndKnownTakesTheFootprintsSidesWhereTheyFit) {
+  const SensorSetup sensor = Sensor();
+  const Pose2 pose(1.0, 2.0, 0.0);
+  const Rendered r = RenderFurnished(
+      R"({"class": "dining table", "position": [3.46, 1.56], "size": [1.8, 0.9, 0.75], "yaw": -1.105},
+      {"class": "chair", "position": [2.74, 1.2], "size": [0.5, 0.5, 0.9], "yaw": -1.105})",
+      sensor, pose);
+  const std::vector<Detection> boxes{BoxOf(r, 0, "dining table"), BoxOf(r, 1, "chair")};
+  const Eigen::Vector2d truth = pose.inverse() * Eigen::Vector2d(3.46, 1.56);
+  const auto table = MeasurementOf(r, sensor, boxes, "dining table");
+  ASSERT_TRUE(table);
+  EXPECT_LT((table->position - truth).norm(), 0.25) << table->position.transpose();
+  FrontEndOptions none;
+  none.objects.footprints = "";
+  const auto unplaced = MeasurementOf(r, sensor, boxes, "dining table", none);
+  ASSERT_TRUE(unplaced);
+  EXPECT_GT((unplaced->position - truth).norm(), 0.35) << unplaced->position.transpose();
 }
 
 // A person passing just before the camera, nearer than the sensor reads, hides most of a 2 m
