@@ -1,9 +1,10 @@
 #pragma once
 
 // The bounds the end-to-end accuracy tests hold a mapped sequence to, by simulator profile (the
-// realism issue's targets), and which of their runs each test makes: the default profile's seed-1 run of the
-// first seven bundled worlds at 320x240 is slam_accuracy_test's (which maps it at 640x480 too),
-// held there to these bounds as well, so profile_accuracy_test runs seeds 2 and 3 of those.
+// realism issue's targets), and which of their runs each test makes: the default profile's
+// seed-1 run of the first seven bundled worlds at 320x240 is slam_accuracy_test's (which maps it
+// at 640x480 too), held there to these bounds as well, so profile_accuracy_test runs seeds 2 and
+// 3 of those.
 
 #include <gtest/gtest.h>
 
