@@ -197,11 +197,16 @@ bool ConfusedFor(const SlamMap& map, const Object& minor, const Object& major, d
     const std::vector<std::string>& detected = map.keyframes[k].detected;
     if (std::find(detected.begin(), detected.end(), major.class_key) != detected.end()) return false;
   }
-  // Observers are kept in increasing order (AssociateObjects, Object::Absorb).
+  return PosesMeasuringBoth(minor, major) == 0;
+}
+
+int PosesMeasuringBoth(const Object& a, const Object& b) {
+  // Observers are kept in increasing order (AssociateObjects, Object::Absorb), a pose repeated
+  // where it measured the object twice.
   std::vector<int> both;
-  std::set_intersection(minor.observers.begin(), minor.observers.end(), major.observers.begin(),
-                        major.observers.end(), std::back_inserter(both));
-  return both.empty();
+  std::set_intersection(a.observers.begin(), a.observers.end(), b.observers.begin(), b.observers.end(),
+                        std::back_inserter(both));
+  return static_cast<int>(std::unique(both.begin(), both.end()) - both.begin());
 }
 
 }  // namespace roomslam

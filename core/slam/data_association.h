@@ -93,6 +93,9 @@ std::vector<ObjectAssignment> AssignObjects(const SlamMap& map, const Room& room
 // not. Not in the paper.
 bool ConfusedFor(const SlamMap& map, const Object& minor, const Object& major, double share, int min_observations);
 
+// How many graph poses measured both objects.
+int PosesMeasuringBoth(const Object& a, const Object& b);
+
 // Eq. (4)-(5) for one pair, for tests and diagnostics.
 double SquaredMahalanobis(const Object& object, const Pose2& robot, const ObjectMeasurement& measurement);
 

@@ -262,21 +262,6 @@ void RoomSlam::Impl::AssociateObjects(Keyframe* kf, const std::vector<ObjectMeas
   }
 }
 
-namespace {
-
-// Whether most of the graph poses that measured `minor` measured `major` too: two boxes of one
-// frame are two objects (a television standing 0.4 m behind a table was merged into it once
-// both were placed well). Now and then is chance: a false box beside the true one.
-bool SeenTogether(const Object& minor, const Object& major) {
-  std::set<int> poses(minor.observers.begin(), minor.observers.end()), both;
-  for (const int kf : major.observers) {
-    if (poses.count(kf)) both.insert(kf);
-  }
-  return 2 * both.size() > poses.size();
-}
-
-}  // namespace
-
 void RoomSlam::Impl::MergeCoincidentObjects() {
   const double apart = options.association.cross_class_m;
   if (apart <= 0.0 || current_room < 0) return;
@@ -293,7 +278,11 @@ void RoomSlam::Impl::MergeCoincidentObjects() {
         // Ties keep the older object.
         const bool keep_a = a.observations >= b.observations;
         const int from = keep_a ? b.id : a.id, into = keep_a ? a.id : b.id;
-        if ((a.position - b.position).norm() < apart && !SeenTogether(map.objects[from], map.objects[into])) {
+        // Unless most graph poses that measured the smaller one measured both: two boxes of one
+        // frame are two objects (a television standing 0.4 m behind a table was merged into it
+        // once both were placed well). Now and then is chance: a false box beside the true one.
+        const bool together = 2 * PosesMeasuringBoth(a, b) > map.objects[from].observations;
+        if ((a.position - b.position).norm() < apart && !together) {
           map.MergeObject(from, into);
         } else if (ConfusedFor(map, map.objects[from], map.objects[into], share, confirmed)) {
           // Its measurements placed it by the other class's shape: they are dropped, not merged.
