@@ -10,6 +10,7 @@ add_executable(roomslam
   command_run.cc
   command_simulate.cc
   command_view.cc
+  flags.cc
   main.cc
   map_exports.cc
   run_job.cc)

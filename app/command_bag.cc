@@ -2,6 +2,8 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/flags.h"
+#include "core/common/file_roles.h"
 #include "core/io/bag.h"
 
 namespace roomslam::app {
@@ -30,10 +32,15 @@ Command AddImportCommand(CLI::App& parent) {
   auto s = std::make_shared<Settings>();
   command->add_option("BAG", s->bag, "ROS1 bag")->required();
   command->add_option("-o,--output", s->output, "sequence folder to write")->required();
-  command->add_option("--camera", s->sequence.camera_preset,
+  AddCameraPresetFlag(command, &s->sequence.camera_preset,
                       "camera preset for a bag without camera_info: fr1, fr2, fr3, ros");
   AddBagFlags(command, &s->sequence);
   return {command, [s] {
+    FileRoles roles;
+    roles.Input(s->bag, "BAG");
+    roles.Input(s->sequence.detections_file, "--detections");
+    roles.OutputFolder(s->output, SequenceFolderEntries(), "-o");
+    roles.Check();
     const Sequence sequence = Sequence::OpenBag(s->bag, s->sequence);
     WriteSequenceFolder(sequence, s->output);
     std::printf("imported %zu frames (%d colour images dropped: no depth image or odometry) -> %s\n",

@@ -19,6 +19,7 @@
 #include "core/common/assets.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/file_roles.h"
 #include "core/eval/trajectory_error.h"
 #include "core/frontend/object_detector.h"
 #include "core/io/world.h"
@@ -350,6 +351,11 @@ Command AddBenchCommand(CLI::App& parent) {
             if (s->rooms_per_corridor < 1 || s->rooms_per_corridor > 1000) {
               throw InputError("--rooms-per-corridor", 0, "must be between 1 and 1000");
             }
+            FileRoles roles;
+            roles.InputFolder(s->sequence, SequenceFolderEntries(), "SEQ");
+            if (s->sequence.empty() && fs::path(s->world).extension() == ".json") roles.Input(s->world, "--world");
+            if (!s->output.empty()) roles.Output(s->output, "-o");
+            roles.Check();
             // A given sequence is opened here first: a missing or malformed one is then an input
             // error of this process (exit 2), not a failure inside a measuring child.
             if (!s->sequence.empty()) Sequence::Open(s->sequence, {});

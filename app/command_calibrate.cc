@@ -2,6 +2,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "core/common/error.h"
 #include "core/common/pose2.h"
 #include "core/frontend/floor_calibration.h"
@@ -19,7 +20,7 @@ Command AddCalibrateCommand(CLI::App& parent) {
   };
   auto s = std::make_shared<Settings>();
   command->add_option("SEQ", s->sequence, "sequence folder (TUM RGB-D layout) or ROS1 bag")->required();
-  command->add_option("--camera", s->sequence_options.camera_preset,
+  AddCameraPresetFlag(command, &s->sequence_options.camera_preset,
                       "camera preset for a folder without sequence.json: fr1, fr2, fr3, ros");
   command->add_option("--frames", s->fit.frames, "frames to fit, spread evenly over the sequence")
       ->capture_default_str()

@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/file_roles.h"
 #include "core/eval/trajectory_error.h"
 #include "core/io/text_table.h"
 #include "core/io/tum_trajectory.h"
@@ -17,6 +18,8 @@ namespace {
 
 // A frame number, graph size or time in stats.csv beyond this is not one a run wrote.
 constexpr double kMaxStat = 1e12;
+// Poses further apart in time than this are not the same moment of a trajectory.
+constexpr double kMaxDifferenceS = 60.0;
 
 }  // namespace
 
@@ -36,7 +39,19 @@ Command AddEvalCommand(CLI::App& parent) {
                       "largest timestamp difference of an associated pair, s")->capture_default_str();
   command->add_option("--delta", s->delta, "RPE: distance travelled between compared poses, m")->capture_default_str();
   return {command, [s] {
-            if (!(s->delta > 0.0)) throw InputError("--delta", 0, "must be positive");
+            if (!(s->delta > 0.0 && s->delta <= kMaxPositionM)) {
+              throw InputError("--delta", 0, "must be a distance above 0 and at most 100 km");
+            }
+            if (!(s->max_difference > 0.0 && s->max_difference <= kMaxDifferenceS)) {
+              throw InputError("--max-difference", 0, "must be a time above 0 and at most 60 s");
+            }
+            FileRoles roles;
+            roles.Input(s->groundtruth, "--gt");
+            roles.Input(s->estimate, "--est");
+            roles.Input(s->odometry, "--odom");
+            if (!s->plot.empty()) roles.Output(s->plot, "--plot");
+            if (!s->json.empty()) roles.Output(s->json, "--json");
+            roles.Check();
             const auto gt = ReadGroundTruthFile(s->groundtruth);
             const auto est = ReadTumTrajectory(s->estimate);
             const AteResult ate = ComputeAte(gt, est, s->max_difference);
@@ -82,6 +97,10 @@ Command AddPlotStatsCommand(CLI::App& parent) {
   command->add_option("STATS", s->stats, "stats.csv of a run")->required();
   command->add_option("-o,--output", s->output, "PNG to write")->required();
   return {command, [s] {
+            FileRoles roles;
+            roles.Input(s->stats, "STATS");
+            roles.Output(s->output, "-o");
+            roles.Check();
             const std::vector<TextRow> rows = ReadTextTable(s->stats);
             if (rows.empty() || rows.front().fields.size() != 1 ||
                 rows.front().fields[0] != "frame,timestamp,room,nodes,edges,frontend_ms,backend_ms") {

@@ -3,7 +3,9 @@
 
 #include "app/commands.h"
 #include "app/map_exports.h"
+#include "app/run_job.h"
 #include "core/common/error.h"
+#include "core/common/file_roles.h"
 #include "core/io/map_json.h"
 #include "core/io/sequence.h"
 #include "core/pipeline/map_cloud.h"
@@ -33,12 +35,27 @@ Command AddExportCommand(CLI::App& parent) {
             exports.Check();
             if (exports.Files().empty()) throw InputError("export", 0, "nothing to write: give --cloud, --grid or --geojson");
             const fs::path out = s->output;
+            // The run's own files are its outputs, and this command's inputs.
+            FileRoles roles;
+            roles.InputFolder(out, RunOutputEntries(), "the run's output set OUT");
+            if (!exports.cloud.empty()) {
+              if (!s->sequence.empty()) roles.InputFolder(s->sequence, SequenceFolderEntries(), "--sequence");
+              roles.Input(s->sequence_options.odometry_file, "--odometry");
+            }
+            for (const auto& [file, flag] : exports.FilesWithFlags()) roles.Output(file, flag);
+            roles.Check();
             const MapSnapshot map = ReadMapJson(out / "map.json");
             const auto cloud = [&] {
               const std::string sequence_path = s->sequence.empty() ? map.source_sequence : s->sequence;
               if (sequence_path.empty()) {
                 throw InputError((out / "map.json").string(), 0,
                                  "names no sequence (a map of an older version): give --sequence");
+              }
+              if (s->sequence.empty()) {  // the one map.json names: checked as --sequence is
+                FileRoles named;
+                named.InputFolder(sequence_path, SequenceFolderEntries(), "the sequence map.json names");
+                for (const auto& [file, flag] : exports.FilesWithFlags()) named.Output(file, flag);
+                named.Check();
               }
               const Sequence sequence = Sequence::Open(sequence_path, s->sequence_options);
               const std::vector<Pose2> poses =

@@ -3,6 +3,7 @@
 
 #include "app/commands.h"
 #include "core/common/error.h"
+#include "core/common/file_roles.h"
 #include "core/io/map_json.h"
 #include "core/io/tum_trajectory.h"
 #include "render/floorplan.h"
@@ -23,6 +24,15 @@ Command AddFloorPlanCommand(CLI::App& parent) {
   command->add_option("--title", s->title, "title (default: the map's file name)");
   command->add_option("--scale", s->scale, "pixels per metre")->capture_default_str();
   return {command, [s] {
+            const std::filesystem::path svg = s->svg.empty()
+                                                  ? std::filesystem::path(s->output).replace_extension(".svg")
+                                                  : std::filesystem::path(s->svg);
+            FileRoles roles;
+            roles.Input(s->map, "MAP");
+            roles.Input(s->trajectory, "--trajectory");
+            roles.Output(s->output, "-o");
+            roles.Output(svg, s->svg.empty() ? "-o (its SVG)" : "--svg");
+            roles.Check();
             FloorPlanInput input;
             input.map = ReadMapJson(s->map);
             if (!s->trajectory.empty()) {
@@ -34,8 +44,6 @@ Command AddFloorPlanCommand(CLI::App& parent) {
             FloorPlanStyle style;
             if (!(s->scale > 1.0 && s->scale < 1000.0)) throw InputError("--scale", 0, "must be in (1, 1000)");
             style.pixels_per_metre = s->scale;
-            std::filesystem::path svg = s->svg.empty() ? std::filesystem::path(s->output).replace_extension(".svg")
-                                                       : std::filesystem::path(s->svg);
             WriteFloorPlan(s->output, svg, input, style);
             std::printf("floor plan: %s and %s\n", s->output.c_str(), svg.c_str());
           }};

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "app/map_exports.h"
 #include "app/run_job.h"
 #include "core/common/assets.h"
@@ -16,24 +17,6 @@
 
 namespace roomslam::app {
 namespace {
-
-// A flag whose value is one of an EnumTable's names; `what` names the kind in the error.
-template <typename Enum, std::size_t N>
-void AddEnumFlag(CLI::App* command, const std::string& flag, const EnumTable<Enum, N>& table, Enum* target,
-                 const std::string& what, const std::string& description) {
-  command
-      ->add_option_function<std::string>(
-          flag,
-          [flag, &table, target, what](const std::string& name) {
-            const auto value = table.Parse(name);
-            if (!value) {
-              throw CLI::ValidationError(flag, "unknown " + what + " '" + name + "' (known: " + table.List() + ")");
-            }
-            *target = *value;
-          },
-          description)
-      ->default_str(std::string(table.Name(*target)));
-}
 
 void AddSequenceOptions(CLI::App* command, RunJob* job) {
   AddInputFlags(command, &job->sequence_options, &job->config);
@@ -102,22 +85,10 @@ void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
   if (summary.interrupted_by) throw Interrupted{summary.interrupted_by};
 }
 
-// A flag parsed by a core function that throws InputError: CLI11 reports the error as its own.
-template <typename Assign>
-std::function<void(const std::string&)> Validated(const std::string& flag, Assign assign) {
-  return [flag, assign](const std::string& text) {
-    try {
-      assign(text);
-    } catch (const InputError& e) {
-      throw CLI::ValidationError(flag, e.what());
-    }
-  };
-}
-
 }  // namespace
 
 void AddInputFlags(CLI::App* command, SequenceOptions* sequence, std::filesystem::path* config) {
-  command->add_option("--camera", sequence->camera_preset,
+  AddCameraPresetFlag(command, &sequence->camera_preset,
                       "camera preset for a folder without sequence.json: fr1, fr2, fr3, ros");
   command->add_option("--odometry", sequence->odometry_file,
                       "odometry file (TUM format) to use instead of SEQ/odometry.txt");
@@ -165,7 +136,7 @@ Command AddDemoCommand(CLI::App& parent) {
   s->simulator.width = 320;
   s->simulator.height = 240;
   command->add_option("-o,--output", s->output, "output folder")->capture_default_str();
-  command->add_option("--seed", s->simulator.seed, "simulator seed")->capture_default_str();
+  AddSeedFlag(command, &s->simulator.seed, "simulator seed");
   command->add_option("--rate", s->simulator.rate_hz, "frame rate, Hz")->capture_default_str();
   command->add_option("--width", s->simulator.width, "image width")->capture_default_str();
   command->add_option("--height", s->simulator.height, "image height")->capture_default_str();
@@ -176,14 +147,14 @@ Command AddDemoCommand(CLI::App& parent) {
             RunJob job = s->job;
             job.sequence = std::filesystem::path(s->output) / "sequence";
             job.output = s->output;
-            job.keep = {"sequence"};
             job.title = "roomslam demo: world '" + world.name + "'";
-            std::vector<std::string> replaceable = RunOutputEntries();
-            replaceable.push_back("sequence");
-            StagingFolder::CheckReplaceable(job.output, replaceable);  // before simulating into it
-            const SimulationSummary simulated = Simulate(world, job.sequence, s->simulator);
-            std::printf("simulated %d frames of world '%s' -> %s\n", simulated.frames,
-                        world.name.c_str(), job.sequence.c_str());
+            // The sequence is simulated into the demo's output set, after every flag is checked.
+            CheckSimulation(world, s->simulator);
+            job.make_sequence = [&](const std::filesystem::path& folder) {
+              const SimulationSummary simulated = SimulateInto(world, folder, s->simulator);
+              std::printf("simulated %d frames of world '%s' -> %s\n", simulated.frames, world.name.c_str(),
+                          job.sequence.c_str());
+            };
             PrintSummary(job, ExecuteRunJob(job));
           }, true};
 }

@@ -4,12 +4,17 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/flags.h"
+#include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/file_roles.h"
 #include "core/io/bag.h"
 #include "core/io/world.h"
 #include "core/sim/simulator.h"
 
 namespace roomslam::app {
+
+namespace fs = std::filesystem;
 
 Command AddSimulateCommand(CLI::App& parent) {
   auto* command = parent.add_subcommand(
@@ -24,7 +29,7 @@ Command AddSimulateCommand(CLI::App& parent) {
   auto s = std::make_shared<Settings>();
   command->add_option("WORLD", s->world, "world file (roomslam-world/1 JSON)");
   command->add_option("-o,--output", s->output, "sequence folder to write");
-  command->add_option("--seed", s->options.seed, "random seed")->capture_default_str();
+  AddSeedFlag(command, &s->options.seed, "random seed");
   command->add_option("--rate", s->options.rate_hz, "frame rate, Hz")->capture_default_str();
   command->add_option("--speed", s->options.speed_m_per_s, "driving speed, m/s")->capture_default_str();
   command->add_option("--turn-rate", s->options.turn_rate_rad_per_s, "turning rate on the spot, rad/s")
@@ -70,17 +75,46 @@ Command AddSimulateCommand(CLI::App& parent) {
     if (s->camera_pitch) s->options.camera_pitch_deg = *s->camera_pitch;
     if (s->camera_roll) s->options.camera_roll_deg = *s->camera_roll;
     const World world = LoadWorld(s->world);
-    const SimulationSummary summary = Simulate(world, s->output, s->options);
+    CheckSimulation(world, s->options);
+    // The sequence, the bag and the bag's detections are one set: each is written in full before
+    // any of them replaces what was there.
+    const fs::path bag = s->bag, detections = bag.empty() ? fs::path() : fs::path(bag).replace_extension(".detections.txt");
+    FileRoles roles;
+    roles.Input(s->world, "WORLD");
+    roles.OutputFolder(s->output, SequenceFolderEntries(), "-o");
+    if (!bag.empty()) {
+      roles.Output(bag, "--bag");
+      roles.Output(detections, "--bag (its detections)");
+    }
+    roles.Check();
+    std::vector<std::string> own = SequenceFolderEntries();
+    for (const fs::path& file : {bag, detections}) {
+      if (const fs::path inside = InsideFolder(file, s->output); !inside.empty()) own.push_back(inside.begin()->string());
+    }
+    StagingFolder staging(s->output, own);
+    const SimulationSummary summary = SimulateInto(world, staging.path(), s->options);
     std::printf("simulated %d frames (%.1f m, %d detections%s) of world '%s' at profile %s in %.1f s -> %s\n",
                 summary.frames, summary.path_length_m, summary.detections,
                 summary.clutter > 0 ? (", " + std::to_string(summary.clutter) + " clutter boxes").c_str() : "",
                 world.name.c_str(), s->options.profile.name.c_str(), summary.seconds, s->output.c_str());
-    if (!s->bag.empty()) {
-      BagWriteOptions options;
-      options.detections_file = std::filesystem::path(s->bag).replace_extension(".detections.txt");
-      WriteSequenceBag(Sequence::Open(s->output, {}), s->bag, options);
-      std::printf("bag: %s, its detections: %s\n", s->bag.c_str(), options.detections_file.c_str());
+    if (bag.empty()) {
+      staging.Commit();
+      return;
     }
+    // A file inside the sequence folder is written into the staging folder with the rest.
+    const auto place = [&](const fs::path& file) {
+      const fs::path inside = InsideFolder(file, s->output);
+      return inside.empty() ? file : staging.path() / inside;
+    };
+    AtomicFile bag_file(place(bag)), detections_file(place(detections));
+    BagWriteOptions options;
+    options.detections_file = detections_file.temp_path();
+    WriteSequenceBag(Sequence::Open(staging.path(), {}), bag_file.temp_path(), options);
+    const bool inside = !InsideFolder(bag, s->output).empty();
+    if (inside) bag_file.Commit(), detections_file.Commit();  // into the staging folder, with the set
+    staging.Commit();
+    if (!inside) bag_file.Commit(), detections_file.Commit();
+    std::printf("bag: %s, its detections: %s\n", bag.c_str(), detections.c_str());
   }, true};
 }
 

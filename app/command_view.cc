@@ -2,9 +2,11 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/flags.h"
 #include "core/common/error.h"
 #include "core/common/interrupt.h"
 #include "core/io/map_json.h"
+#include "ui/key_script.h"
 #include "ui/viewer.h"
 
 namespace roomslam::app {
@@ -23,15 +25,20 @@ Command AddViewCommand(CLI::App& parent) {
   AddInputFlags(command, &options->sequence_options, &options->config);
   command->add_option("--screenshots", options->screenshots, "folder for the screenshot key's PNGs")
       ->capture_default_str();
-  command->add_option("--keys", options->keys,
-                      "keys to press, comma separated, one per tick (wait:S pauses; click:X/Y clicks at fractions of the window from its bottom left), e.g. "
-                      "\"space,wait:3,s,q\"");
+  command->add_option_function<std::string>(
+      "--keys", Validated("--keys", [options](const std::string& text) {
+        ParseKeyScript(text);  // every name known, every pause and click in range
+        options->keys = text;
+      }),
+      "keys to press, comma separated, one per tick (wait:S pauses; click:X/Y clicks at fractions of the window from "
+      "its bottom left), e.g. \"space,wait:3,s,q\"");
   command->add_flag("--calibrate-floor", options->calibrate_floor,
                    "find the camera's height, pitch and roll from the floor before mapping (see calibrate)");
   command->add_option("--start", options->start_frame, "open at this frame (the ones before it are processed first)")
-      ->capture_default_str();
-  command->add_option("--width", options->width, "window width, pixels")->capture_default_str();
-  command->add_option("--height", options->height, "window height, pixels")->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--width", options->width, "window width, pixels")->capture_default_str()->check(CLI::Range(160, 8192));
+  command->add_option("--height", options->height, "window height, pixels")->capture_default_str()->check(CLI::Range(120, 8192));
   return {command,
           [options, sequence] {
             // A run's output folder: map.json and no frame list.

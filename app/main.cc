@@ -7,12 +7,15 @@
 
 #include <cstdio>
 #include <exception>
+#include <filesystem>
+#include <new>
 #include <vector>
 #include <string>
 
 #include "app/commands.h"
 #include "core/common/error.h"
 #include "core/common/interrupt.h"
+#include "core/common/text.h"
 
 namespace {
 
@@ -38,6 +41,9 @@ void HandleInterrupts() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Past a file size limit (ulimit -f) a write then fails with EFBIG, reported as any write error,
+  // instead of the signal ending the process.
+  ::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"roomslam: RoomSLAM mapping of objects, walls and rooms from RGB-D and odometry"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "roomslam 0.1.0");
@@ -86,6 +92,16 @@ int main(int argc, char** argv) {
   } catch (const roomslam::InputError& error) {
     std::fprintf(stderr, "roomslam: %s\n", error.what());
     return 2;
+  } catch (const std::filesystem::filesystem_error& error) {
+    // A path the file system would not take (a name too long for it, say) is the user's; any other
+    // failure of the file system is not.
+    const bool bad_path = error.code() == std::errc::filename_too_long || error.code() == std::errc::invalid_argument;
+    std::fprintf(stderr, "roomslam: %s: %s\n", roomslam::ShortPath(error.path1().string()).c_str(),
+                 error.code().message().c_str());
+    return bad_path ? 2 : 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "roomslam: out of memory\n");
+    return 1;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "roomslam: error: %s\n", error.what());
     return 1;

@@ -9,11 +9,20 @@ namespace roomslam::app {
 
 namespace fs = std::filesystem;
 
+std::vector<std::pair<fs::path, std::string>> MapExports::FilesWithFlags() const {
+  std::vector<std::pair<fs::path, std::string>> files;
+  if (!cloud.empty()) files.emplace_back(cloud, "--cloud");
+  if (!grid.empty()) {
+    files.emplace_back(grid, "--grid");
+    files.emplace_back(fs::path(grid).replace_extension(".pgm"), "--grid (its PGM)");
+  }
+  if (!geojson.empty()) files.emplace_back(geojson, "--geojson");
+  return files;
+}
+
 std::vector<fs::path> MapExports::Files() const {
   std::vector<fs::path> files;
-  if (!cloud.empty()) files.push_back(cloud);
-  if (!grid.empty()) files.push_back(grid), files.push_back(fs::path(grid).replace_extension(".pgm"));
-  if (!geojson.empty()) files.push_back(geojson);
+  for (const auto& [file, flag] : FilesWithFlags()) files.push_back(file);
   return files;
 }
 

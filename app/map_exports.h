@@ -3,6 +3,8 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "core/pipeline/map_cloud.h"
@@ -19,7 +21,8 @@ struct MapExports {
   double grid_resolution = 0.05;  // metres a cell
   MapCloudOptions cloud_options;
 
-  // Every file they write (the grid's YAML and PGM both).
+  // Every file they write (the grid's YAML and PGM both), with the flag that asks for it.
+  std::vector<std::pair<std::filesystem::path, std::string>> FilesWithFlags() const;
   std::vector<std::filesystem::path> Files() const;
   // Throws InputError for a bad extension or resolution, before any work is done.
   void Check() const;

@@ -1,12 +1,14 @@
 #include "app/run_job.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/file_roles.h"
 #include "core/eval/map_evaluation.h"
 #include "core/eval/trajectory_error.h"
 #include "core/slam/g2o_export.h"
@@ -53,29 +55,62 @@ std::optional<Alignment> AlignToGroundTruth(const Sequence& sequence, const RunR
   return alignment;
 }
 
-// `path` relative to the output folder if it lies inside it (--g2o OUT/graph.g2o), else empty.
-fs::path InsideOutput(const fs::path& path, const fs::path& output) {
-  if (path.empty()) return {};
-  const fs::path relative = NormalOutputPath(path).lexically_relative(NormalOutputPath(output));
-  if (relative.empty() || *relative.begin() == ".." || relative == ".") return {};
-  return relative;
-}
-
-// The files besides the fixed outputs that the run writes: --g2o and the exports.
-std::vector<fs::path> ExtraFiles(const RunJob& job) {
-  std::vector<fs::path> files = job.exports.Files();
-  if (!job.g2o.empty()) files.push_back(job.g2o);
-  if (!job.video.empty()) files.push_back(job.video);
+// The files besides the fixed outputs that the run writes, with their flags: --g2o, --video and
+// the exports.
+std::vector<std::pair<fs::path, std::string>> ExtraFiles(const RunJob& job) {
+  std::vector<std::pair<fs::path, std::string>> files = job.exports.FilesWithFlags();
+  if (!job.g2o.empty()) files.emplace_back(job.g2o, "--g2o");
+  if (!job.video.empty()) files.emplace_back(job.video, "--video");
   return files;
 }
 
 std::vector<std::string> Replaceable(const RunJob& job) {
   std::vector<std::string> own = RunOutputEntries();
-  own.insert(own.end(), job.keep.begin(), job.keep.end());
-  for (const fs::path& file : ExtraFiles(job)) {
-    if (const fs::path inside = InsideOutput(file, job.output); !inside.empty()) own.push_back(inside.begin()->string());
+  if (job.make_sequence) own.push_back(job.sequence.filename().string());
+  for (const auto& [file, flag] : ExtraFiles(job)) {
+    if (const fs::path inside = InsideFolder(file, job.output); !inside.empty()) own.push_back(inside.begin()->string());
   }
   return own;
+}
+
+// What the run reads and writes. `image_folders`: the folders of the sequence that its index files
+// list images in (rgb/, depth/), once it is open.
+FileRoles RunJobRoles(const RunJob& job, const std::vector<std::string>& image_folders) {
+  FileRoles roles;
+  if (!job.make_sequence) {
+    if (fs::is_directory(job.sequence)) {
+      std::vector<std::string> entries = SequenceFolderEntries();
+      entries.insert(entries.end(), image_folders.begin(), image_folders.end());
+      roles.InputFolder(job.sequence, entries, "the sequence SEQ");
+    } else {
+      roles.Input(job.sequence, "the bag SEQ");
+    }
+  }
+  const SequenceOptions& in = job.sequence_options;
+  roles.Input(job.config, "--config");
+  roles.Input(in.odometry_file, "--odometry");
+  roles.Input(in.detections_file, "--detections");
+  roles.Input(in.groundtruth_file, "--groundtruth");
+  std::vector<std::string> own = RunOutputEntries();
+  if (job.make_sequence) own.push_back(job.sequence.filename().string());
+  roles.OutputFolder(job.output, own, "-o");
+  for (const auto& [file, flag] : ExtraFiles(job)) roles.Output(file, flag);
+  return roles;
+}
+
+// The first folder of every image path the sequence's frames list, relative to the sequence.
+std::vector<std::string> ImageFolders(const Sequence& sequence) {
+  std::vector<std::string> folders;
+  if (sequence.is_bag()) return folders;
+  for (const SequenceFrame& frame : sequence.frames()) {
+    for (const fs::path& image : {frame.rgb_path, frame.depth_path}) {
+      const fs::path relative = image.lexically_relative(sequence.folder());
+      if (relative.empty()) continue;
+      const std::string first = relative.begin()->string();
+      if (std::find(folders.begin(), folders.end(), first) == folders.end()) folders.push_back(first);
+    }
+  }
+  return folders;
 }
 
 }  // namespace
@@ -87,7 +122,7 @@ const std::vector<std::string>& RunOutputEntries() {
   return entries;
 }
 
-RunJobSummary ExecuteRunJob(const RunJob& job) {
+SlamOptions CheckRunJob(const RunJob& job) {
   if (job.snapshot_every < 0) throw InputError("--snapshot-every", 0, "must be >= 0");
   if (job.video_every < 1) throw InputError("--video-every", 0, "must be >= 1");
   if (job.video_fps < 1 || job.video_fps > 120) throw InputError("--video-fps", 0, "must be between 1 and 120");
@@ -95,22 +130,40 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   if (job.run.read_threads < 1 || job.run.read_threads > 16) throw InputError("--read-threads", 0, "must be between 1 and 16");
   if (!job.video.empty()) CheckVideoPath(job.video);
   job.exports.Check();
-  StagingFolder::CheckReplaceable(job.output, Replaceable(job));  // before any work
-  Sequence sequence = Sequence::Open(job.sequence, job.sequence_options);
-  std::optional<FloorCalibration> calibration;
-  if (job.calibrate_floor) calibration = ApplyFloorCalibration(&sequence);
-  const SlamOptions options = SlamOptions::Load(job.config);
-  std::unique_ptr<Estimator> estimator = MakeEstimator(job, sequence, options);
   if (!job.g2o.empty() && job.estimator != EstimatorKind::kRoomSlam) {
     throw InputError("--g2o", 0, "only the roomslam estimator has a graph to export");
   }
-  StagingFolder staging(job.output, Replaceable(job));
-  for (const std::string& name : job.keep) staging.Keep(name);
-  const fs::path out = staging.path();
+  RunJobRoles(job, {}).Check();
+  StagingFolder::CheckReplaceable(job.output, Replaceable(job));
+  return SlamOptions::Load(job.config);
+}
+
+RunJobSummary ExecuteRunJob(const RunJob& job) {
+  const SlamOptions options = CheckRunJob(job);
+  std::unique_ptr<StagingFolder> staging;
+  fs::path sequence_folder = job.sequence;
+  if (job.make_sequence) {
+    staging = std::make_unique<StagingFolder>(job.output, Replaceable(job));
+    sequence_folder = staging->path() / job.sequence.filename();
+    job.make_sequence(sequence_folder);
+  }
+  Sequence sequence = Sequence::Open(sequence_folder, job.sequence_options);
+  RunJobRoles(job, ImageFolders(sequence)).Check();  // images listed outside rgb/ and depth/ too
+  if (sequence.dropped_boxes() > 0) {
+    std::fprintf(stderr,
+                 "roomslam: warning: %d frames held more than %zu detector boxes; their %ld lowest scored boxes "
+                 "are dropped (a detector keeps at most %zu)\n",
+                 sequence.frames_with_dropped_boxes(), kMaxBoxesPerFrame, sequence.dropped_boxes(), kMaxBoxesPerFrame);
+  }
+  std::optional<FloorCalibration> calibration;
+  if (job.calibrate_floor) calibration = ApplyFloorCalibration(&sequence);
+  std::unique_ptr<Estimator> estimator = MakeEstimator(job, sequence, options);
+  if (!staging) staging = std::make_unique<StagingFolder>(job.output, Replaceable(job));
+  const fs::path out = staging->path();
 
   // A file inside the output folder is part of the set, so it goes into the staging folder.
   const auto place = [&](const fs::path& path) {
-    const fs::path inside = InsideOutput(path, job.output);
+    const fs::path inside = InsideFolder(path, job.output);
     return inside.empty() ? path : out / inside;
   };
 
@@ -204,14 +257,14 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
     if (odometry_ate.matched >= 3) summary.odometry_ate_rmse_m = odometry_ate.rmse;
   }
   // A simulated sequence keeps its world: the map can be checked against it.
-  if (alignment && fs::exists(job.sequence / "world.json")) {
-    World world = LoadWorld(job.sequence / "world.json");
+  if (alignment && fs::exists(sequence_folder / "world.json")) {
+    World world = LoadWorld(sequence_folder / "world.json");
     // Interrupted, the rooms to cover are those the robot entered by then: the processed frames'
     // ground truth stands in for the world's path.
     if (result.interrupted_by) world.path = alignment->truth;
     summary.map_evaluation = EvaluateMap(result.map, world, alignment->map_to_world);
   }
-  staging.Commit();
+  staging->Commit();
   if (job.profile_stages) {
     summary.stage_profile = FormatStageProfile(
         result, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - outputs_start).count());

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "core/io/sequence.h"
 #include "core/pipeline/run.h"
 #include "core/slam/estimator.h"
+#include "core/slam/slam_options.h"
 
 namespace roomslam::app {
 
@@ -32,9 +34,10 @@ struct RunJob {
   RunOptions run;                // frames decoded ahead (--read-ahead)
   bool profile_stages = false;   // print where each frame's time went
   std::string title;
-  // Entries of the output folder that are not this run's but are carried into the new set
-  // (the demo's sequence, which it simulates inside its output).
-  std::vector<std::string> keep;
+  // The demo's: the sequence is made inside the output set, at `sequence` (an entry of `output`),
+  // by this function given the folder to write it into, so that the sequence and the outputs of
+  // its run are one set, replaced as a whole.
+  std::function<void(const std::filesystem::path& folder)> make_sequence;
 };
 
 // The entries a run writes into its output folder: an existing folder holding anything else
@@ -53,6 +56,11 @@ struct RunJobSummary {
   std::optional<MapEvaluation> map_evaluation;  // when the sequence has its world.json
   std::string stage_profile;  // with profile_stages: FormatStageProfile's table
 };
+
+// Checks every flag of the job, the roles of its files (no output may be an input, or another
+// output; core/common/file_roles.h) and that `output` may be replaced, and loads the
+// configuration: everything a run can refuse before it does any work. Throws InputError.
+SlamOptions CheckRunJob(const RunJob& job);
 
 // Writes the outputs into a staging folder and swaps it in at the end (StagingFolder), so that
 // `output` holds one whole run; interrupted, the outputs of the frames processed so far.

@@ -47,7 +47,7 @@ function(roomslam_layer name)
 endfunction()
 
 roomslam_layer(common
-  SOURCES common/assets.cc common/atomic_file.cc common/error.cc common/interrupt.cc common/object_class.cc
+  SOURCES common/assets.cc common/atomic_file.cc common/error.cc common/file_roles.cc common/input_file.cc common/interrupt.cc common/object_class.cc
           common/output_lock.cc common/polygon.cc common/pose2.cc
           common/progress.cc common/random.cc ${bundled_assets_cc})
 roomslam_layer(types

@@ -130,10 +130,12 @@ void AddTrajectory(const std::vector<Eigen::Vector2d>& points, const FloorPlanFr
 
 void AddLegendAndScale(const Layout& layout, bool legend, Drawing* d) {
   const double y = layout.height - kFooterPx / 2.0;
-  // Scale bar: the round length nearest to 120 px.
+  // Scale bar: the longest round length that fits in 200 px, 0.5 m at least.
   double length = 0.5;
-  for (const double candidate : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0}) {
-    if (candidate * layout.frame.scale <= 200.0) length = candidate;
+  for (double decade = 1.0; decade * layout.frame.scale <= 200.0; decade *= 10.0) {
+    for (const double step : {1.0, 2.0, 5.0}) {
+      if (step * decade * layout.frame.scale <= 200.0) length = step * decade;
+    }
   }
   const double bar = length * layout.frame.scale;
   const Eigen::Vector2d start(20.0, y + 6.0);
@@ -169,16 +171,23 @@ void AddLegendAndScale(const Layout& layout, bool legend, Drawing* d) {
   }
 }
 
-// A 1 m grid over the map area, square to the page.
+// A 1 m grid over the map area, square to the page; coarser (2, 5, 10, 20 m ...) where lines a
+// metre apart would lie closer than 8 px, so that a map of any extent has a few hundred lines.
 void AddGrid(const FloorPlanFrame& f, Drawing* d) {
   const Eigen::Vector2d top_left = f.origin;
   const Eigen::Vector2d bottom_right = f.origin + Eigen::Vector2d(d->width, -d->height) / f.scale;
   const double map_top = kHeaderPx, map_bottom = d->height - kFooterPx;
-  for (double gx = std::ceil(top_left.x()); gx <= bottom_right.x(); gx += 1.0) {
+  double spacing = 1.0;
+  for (double decade = 1.0; spacing * f.scale < 8.0; decade *= 10.0) {
+    for (const double step : {1.0, 2.0, 5.0}) {
+      if (spacing * f.scale < 8.0) spacing = step * decade;
+    }
+  }
+  for (double gx = spacing * std::ceil(top_left.x() / spacing); gx <= bottom_right.x(); gx += spacing) {
     const double px = f.PageToPixel({gx, 0}).x();
     d->elements.push_back(Line({{px, map_top}, {px, map_bottom}}, kGrid, 1.0));
   }
-  for (double gy = std::ceil(bottom_right.y()); gy <= top_left.y(); gy += 1.0) {
+  for (double gy = spacing * std::ceil(bottom_right.y() / spacing); gy <= top_left.y(); gy += spacing) {
     const double py = f.PageToPixel({0, gy}).y();
     if (py < map_top || py > map_bottom) continue;
     d->elements.push_back(Line({{0, py}, {static_cast<double>(d->width), py}}, kGrid, 1.0));

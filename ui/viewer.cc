@@ -16,19 +16,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <deque>
 #include <functional>
 #include <optional>
-#include <sstream>
-#include <stdexcept>
 
 #include "core/common/atomic_file.h"
 #include "core/common/interrupt.h"
+#include "ui/key_script.h"
 #include "ui/viewer_controller.h"
 #include "ui/viewer_inspector.h"
 #include "ui/viewer_panes.h"
 #include "ui/viewer_session.h"
+#include "ui/x_display.h"
 
 namespace roomslam {
 namespace {
@@ -76,10 +75,7 @@ class Viewer {
  public:
   explicit Viewer(const ViewerOptions& options)
       : options_(options), session_(options), controller_(&session_) {
-    std::stringstream keys(options.keys);
-    for (std::string key; std::getline(keys, key, ',');) {
-      if (!key.empty()) script_.push_back(key);
-    }
+    for (KeyStep& step : ParseKeyScript(options.keys)) script_.push_back(std::move(step));
   }
 
   void Run() {
@@ -224,20 +220,18 @@ class Viewer {
     const double elapsed = std::chrono::duration<double>(now - last_tick_).count();
     last_tick_ = now;
     if (!script_.empty() && now >= script_resume_) {
-      const std::string key = script_.front();
+      const KeyStep step = script_.front();
       script_.pop_front();
-      if (key.rfind("wait:", 0) == 0) {
-        script_resume_ = now + std::chrono::milliseconds(static_cast<int>(1000 * std::atof(key.c_str() + 5)));
-      } else if (key.rfind("click:", 0) == 0) {  // click:X/Y, the window position as fractions
-        double fx = 0.0, fy = 0.0;
-        if (std::sscanf(key.c_str() + 6, "%lf/%lf", &fx, &fy) == 2) {
-          const int* size = window_->GetSize();
-          const int x = static_cast<int>(fx * size[0]), y = static_cast<int>(fy * size[1]);
-          if (!Click(x, y)) PickInScene(x, y);  // as a click in the 3D view that does not drag
-        }
+      if (step.kind == KeyStep::Kind::kWait) {
+        script_resume_ = now + std::chrono::milliseconds(static_cast<int>(1000 * step.seconds));
+      } else if (step.kind == KeyStep::Kind::kClick) {
+        const int* size = window_->GetSize();
+        const int x = static_cast<int>(step.x * size[0]), y = static_cast<int>(step.y * size[1]);
+        if (!Click(x, y)) PickInScene(x, y);  // as a click in the 3D view that does not drag
       } else {
-        Apply(controller_.HandleKey(key));
-        if (key == "q") return;
+        const ViewerController::Effect effect = controller_.HandleKey(step.key);
+        Apply(effect);
+        if (effect.quit) return;
       }
     }
     Apply(controller_.Tick(elapsed));
@@ -312,7 +306,7 @@ class Viewer {
   vtkSmartPointer<vtkRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkSliderRepresentation2D> slider_rep_;
   vtkSmartPointer<vtkSliderWidget> slider_;
-  std::deque<std::string> script_;
+  std::deque<KeyStep> script_;
   Clock::time_point script_resume_ = Clock::now(), last_tick_, last_render_ = Clock::now();
   double fps_ = 0.0;
   int rendered_frames_ = 0;
@@ -326,13 +320,8 @@ class Viewer {
 }  // namespace
 
 void RunViewer(const ViewerOptions& options) {
-  const char* display = std::getenv("DISPLAY");
-  Viewer viewer(options);  // opens the sequence first: bad input is reported as such (exit 2)
-  if (!display || !*display) {
-    throw std::runtime_error(
-        "roomslam view needs an X display; on a headless machine use `xvfb-run -a roomslam view "
-        "...`, or `roomslam run SEQ -o OUT --snapshot-every N` for pictures");
-  }
+  Viewer viewer(options);  // opens the sequence first: bad input is reported as such
+  CheckXDisplay();
   viewer.Run();
 }
 

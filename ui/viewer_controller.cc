@@ -7,6 +7,14 @@
 
 namespace roomslam {
 
+const std::vector<std::string>& ViewerController::KeyNames() {
+  static const std::vector<std::string> names = {
+      "space", "Right", "n", "Left", "b", "Home", "End", "g", "plus", "equal", "KP_Add", "minus", "KP_Subtract",
+      "1", "2", "3", "4", "5", "6", "7", "8", "9", "0", "F11", "F12", "t", "p", "r", "s", "h", "question", "q",
+      "Escape"};
+  return names;
+}
+
 ViewerController::Effect ViewerController::HandleKey(const std::string& key) {
   Effect effect;
   effect.redraw = true;

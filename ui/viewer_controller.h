@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "render/scene.h"
 #include "ui/viewer_session.h"
@@ -31,8 +32,9 @@ class ViewerController {
          layout_changed = false;
   };
   // VTK key symbols: space, Right, Left, Home, End, plus, minus, 1..9, 0, t, r, s, h, g, p, q,
-  // Escape.
+  // Escape; KeyNames() lists every one it answers.
   Effect HandleKey(const std::string& key);
+  static const std::vector<std::string>& KeyNames();
   // Time passing: while playing, frames at the playback speed, at most 10 a tick; while fast
   // forwarding, as many frames as fit in about 80 ms, so the window stays responsive.
   Effect Tick(double elapsed_seconds);

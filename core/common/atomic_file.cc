@@ -101,14 +101,9 @@ StagingFolder::~StagingFolder() {
   if (!committed_) std::filesystem::remove_all(path_, ignored);
 }
 
-void StagingFolder::Keep(const std::string& name) { keep_.push_back(name); }
-
 void StagingFolder::Commit() {
   CheckReplaceable(output_, own_);
   std::error_code error;
-  for (const std::string& name : keep_) {
-    if (fs::exists(output_ / name) && !fs::exists(path_ / name)) fs::rename(output_ / name, path_ / name);
-  }
   if (!fs::exists(fs::symlink_status(output_, error))) {
     fs::rename(path_, output_);
   } else if (::renameat2(AT_FDCWD, path_.c_str(), AT_FDCWD, output_.c_str(), RENAME_EXCHANGE) == 0) {

@@ -52,14 +52,12 @@ class StagingFolder {
   static void CheckReplaceable(const std::filesystem::path& output, const std::vector<std::string>& own);
 
   const std::filesystem::path& path() const { return path_; }
-  // Carries the entry `name` of the current output (the demo's sequence) over into the new set.
-  void Keep(const std::string& name);
   void Commit();
 
  private:
   std::unique_ptr<OutputLock> lock_;
   std::filesystem::path output_, path_;
-  std::vector<std::string> own_, keep_;
+  std::vector<std::string> own_;
   bool committed_ = false;
 };
 

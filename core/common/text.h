@@ -19,4 +19,13 @@ inline std::vector<std::string> SplitAtCommas(std::string_view text) {
   return fields;
 }
 
+// A path short enough to quote in a message: a path of thousands of characters (a mistake, or a
+// crafted index file) is cut in its middle.
+inline std::string ShortPath(std::string_view path) {
+  constexpr std::size_t kHead = 60, kTail = 40;
+  if (path.size() <= kHead + kTail + 3) return std::string(path);
+  return std::string(path.substr(0, kHead)) + "..." + std::string(path.substr(path.size() - kTail)) + " (" +
+         std::to_string(path.size()) + " characters)";
+}
+
 }  // namespace roomslam

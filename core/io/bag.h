@@ -52,6 +52,8 @@ struct BagWriteOptions {
   // no detections: `run BAG --detections FILE` reads them).
   std::filesystem::path detections_file;
 };
+// Writes straight to `bag`: a caller that replaces a file writes to a temporary one (AtomicFile).
+// Stops with Interrupted at the first SIGINT or SIGTERM.
 void WriteSequenceBag(const Sequence& sequence, const std::filesystem::path& bag, const BagWriteOptions& options);
 
 }  // namespace roomslam

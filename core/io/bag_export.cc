@@ -120,9 +120,8 @@ void WriteSequenceBag(const Sequence& sequence, const fs::path& bag, const BagWr
   const std::string tf_type = options.old_tf_type ? rosbag_io::kTfOldType : rosbag_io::kTfType;
   const Eigen::Isometry3d mounting = options.placeholder_tf ? Eigen::Isometry3d::Identity() : sensor.camera_in_base;
 
-  AtomicFile file(bag);
   try {
-    rosbag_io::BagWriter writer(file.temp_path().string(), compression);
+    rosbag_io::BagWriter writer(bag.string(), compression);
     rosbag_io::CameraInfo info;
     info.frame_id = camera_frame;
     info.width = static_cast<std::uint32_t>(sensor.camera.width);
@@ -153,6 +152,7 @@ void WriteSequenceBag(const Sequence& sequence, const fs::path& bag, const BagWr
       writer.WriteImage("/camera/rgb/image_color", ColorMessage(sequence.ReadColor(frame), stamp, camera_frame));
       writer.WriteImage("/camera/depth/image", DepthMessage(sequence.ReadDepth(frame), sensor.camera.depth_factor,
                                                            options.depth, depth_stamp, camera_frame));
+      if (InterruptRequested()) throw Interrupted{InterruptSignal()};
     }
     writer.Close();
   } catch (const rosbag_io::BagError& e) {
@@ -165,7 +165,6 @@ void WriteSequenceBag(const Sequence& sequence, const fs::path& bag, const BagWr
     }
     WriteFileAtomically(options.detections_file, text);
   }
-  file.Commit();
 }
 
 }  // namespace roomslam

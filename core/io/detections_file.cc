@@ -17,7 +17,7 @@ constexpr double kMaxPixel = 1e5;
 std::vector<StampedDetection> ReadDetectionsFile(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::vector<StampedDetection> result;
-  for (const TextRow& row : ReadTextTable(path)) {
+  ForEachTextRow(path, [&](const TextRow& row) {
     ExpectFieldCount(file, row, 7, "timestamp class score x_min y_min x_max y_max");
     StampedDetection d;
     d.timestamp = ParseTimestamp(file, row, 0);
@@ -32,7 +32,7 @@ std::vector<StampedDetection> ReadDetectionsFile(const std::filesystem::path& pa
       throw InputError(file, row.line, "the box has x_max < x_min or y_max < y_min");
     }
     result.push_back(std::move(d));
-  }
+  });
   return result;
 }
 

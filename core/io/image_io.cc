@@ -96,18 +96,27 @@ ImageFile ReadImageFile(const std::filesystem::path& path) {
   return {bytes, static_cast<int>(width), static_cast<int>(height)};
 }
 
-// Decodes into `*decoded`, whose buffer is reused when it already has the image's size and type
-// (a Mat over the caller's pixels, say).
-void Decode(const std::filesystem::path& path, const ImageFile& file, cv::Mat* decoded) {
+// Decodes into a fresh image, never into a reused one: cv::imdecode leaves its destination as it
+// was when the decoder rejects the file's header (libpng's IHDR checks, say), so a buffer kept from
+// the frame before would come back holding that frame's pixels as if they were this file's.
+cv::Mat Decode(const std::filesystem::path& path, const ImageFile& file) {
+  cv::Mat decoded;
   try {
     const cv::Mat encoded(1, static_cast<int>(file.bytes.size()), CV_8U, const_cast<unsigned char*>(file.bytes.data()));
-    cv::imdecode(encoded, cv::IMREAD_UNCHANGED, decoded);
+    decoded = cv::imdecode(encoded, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& error) {
     throw InputError(path.string(), 0, std::string("cannot decode image: ") + error.what());
   }
-  if (decoded->empty()) {
+  if (decoded.empty()) {
     throw InputError(path.string(), 0, "cannot decode image (truncated, corrupt or not an image)");
   }
+  if (decoded.cols != file.width || decoded.rows != file.height) {
+    throw InputError(path.string(), 0,
+                     "decodes to " + std::to_string(decoded.cols) + "x" + std::to_string(decoded.rows) +
+                         " pixels, but its header declares " + std::to_string(file.width) + "x" +
+                         std::to_string(file.height));
+  }
+  return decoded;
 }
 
 // `strategy`: zlib's, with OpenCV's fast defaults otherwise (the SUB filter, level 1). Measured
@@ -126,26 +135,16 @@ void WritePng(const std::filesystem::path& path, const cv::Mat& image, int strat
 }  // namespace
 
 void ReadDepthPng(const std::filesystem::path& path, DepthImage* depth) {
-  const ImageFile file = ReadImageFile(path);
-  // Over the caller's pixels, sized as the header says: a 16-bit image of that size decodes
-  // straight into them.
-  depth->pixels.resize(static_cast<std::size_t>(file.width) * file.height);
-  const std::uint16_t* const wrapped = depth->pixels.data();
-  cv::Mat image = file.width > 0 && file.height > 0 ? cv::Mat(file.height, file.width, CV_16UC1, depth->pixels.data())
-                                                    : cv::Mat();
-  Decode(path, file, &image);
+  const cv::Mat image = Decode(path, ReadImageFile(path));
   if (image.depth() != CV_16U || image.channels() != 1) {
     throw InputError(path.string(), 0,
                      "a depth image must be 16-bit single-channel, this one is " + Describe(image));
   }
   depth->width = image.cols;
   depth->height = image.rows;
-  if (image.ptr<std::uint16_t>() == wrapped) return;  // decoded in place
   depth->pixels.resize(static_cast<std::size_t>(image.total()));
-  for (int v = 0; v < image.rows; ++v) {
-    const auto* row = image.ptr<std::uint16_t>(v);
-    std::copy(row, row + image.cols, depth->pixels.begin() + static_cast<std::ptrdiff_t>(v) * image.cols);
-  }
+  cv::Mat pixels(image.rows, image.cols, CV_16UC1, depth->pixels.data());
+  image.copyTo(pixels);  // same size and type: into the caller's buffer
 }
 
 DepthImage ReadDepthPng(const std::filesystem::path& path) {
@@ -155,8 +154,7 @@ DepthImage ReadDepthPng(const std::filesystem::path& path) {
 }
 
 void ReadColorImage(const std::filesystem::path& path, ColorImage* color) {
-  thread_local cv::Mat image;  // as decoded, BGR: its buffer is reused frame after frame
-  Decode(path, ReadImageFile(path), &image);
+  const cv::Mat image = Decode(path, ReadImageFile(path));  // BGR
   if (image.depth() != CV_8U) {
     throw InputError(path.string(), 0,
                      "a colour image must be 8-bit, this one is " + Describe(image));

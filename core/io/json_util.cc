@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/common/error.h"
+#include "core/common/input_file.h"
 #include "core/io/text_table.h"
 
 namespace roomslam::json_util {
@@ -53,15 +52,8 @@ JsonNode JsonNode::Parse(const std::string& text, const std::string& file) {
   return JsonNode(std::move(root), value, std::make_shared<const std::string>(file), "");
 }
 
-JsonNode JsonNode::ParseFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path.string(), 0,
-                     std::filesystem::exists(path) ? "cannot be read" : "no such file");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), path.string());
+JsonNode JsonNode::ParseFile(const std::filesystem::path& path, std::uint64_t max_bytes) {
+  return Parse(ReadInputFile(path, max_bytes), path.string());
 }
 
 std::string JsonNode::ChildPath(std::string_view key) const {

@@ -3,6 +3,7 @@
 // Private to the core's .cc files: reading JSON with messages that name the file and the key.
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <memory>
@@ -21,7 +22,8 @@ class JsonNode {
  public:
   // Parses `text`; `file` labels messages. A syntax error names the line and column.
   static JsonNode Parse(const std::string& text, const std::string& file);
-  static JsonNode ParseFile(const std::filesystem::path& path);
+  // The file must be a regular file of at most `max_bytes` (core/common/input_file.h).
+  static JsonNode ParseFile(const std::filesystem::path& path, std::uint64_t max_bytes);
 
   const std::string& path() const { return path_; }
   const std::string& file() const { return *file_; }

@@ -1,6 +1,7 @@
 #include "core/io/map_json.h"
 
 #include "core/common/atomic_file.h"
+#include "core/common/input_file.h"
 #include "core/io/internal/map_json_value.h"
 #include "core/io/json_util.h"
 #include "core/io/text_table.h"
@@ -19,6 +20,11 @@ Json PiecesJson(const std::vector<WallPiece>& pieces) {
   for (const WallPiece& p : pieces) list.push_back({p[0].x(), p[0].y(), p[1].x(), p[1].y()});
   return list;
 }
+
+// A wall's line, x cos(theta) + y sin(theta) = rho: rho a distance within the bound of every
+// position, theta an angle within the bound of every angle read (docs/formats.md).
+double Rho(const JsonNode& wall) { return wall["rho"].NumberIn(-kMaxPositionM, kMaxPositionM); }
+double Theta(const JsonNode& wall) { return wall["theta"].NumberIn(-kMaxAngleRad, kMaxAngleRad); }
 
 std::vector<WallPiece> ReadPieces(const JsonNode& wall) {
   std::vector<WallPiece> pieces;
@@ -88,7 +94,7 @@ void WriteMapJson(const std::filesystem::path& path, const MapSnapshot& map) {
   WriteFileAtomically(path, MapToJson(map));
 }
 
-MapSnapshot ReadMapJson(const std::filesystem::path& path) { return MapFromJsonNode(JsonNode::ParseFile(path)); }
+MapSnapshot ReadMapJson(const std::filesystem::path& path) { return MapFromJsonNode(JsonNode::ParseFile(path, kMaxMapFileBytes)); }
 
 MapSnapshot MapFromJsonNode(const JsonNode& root) {
   if (!root.IsObject()) root.Fail("expected a JSON object");
@@ -115,7 +121,7 @@ MapSnapshot MapFromJsonNode(const JsonNode& root) {
     if (polygon.size() != 4) polygon.Fail("a room has exactly 4 corners");
     for (std::size_t k = 0; k < 4; ++k) {
       const JsonNode w = walls.at(k);
-      room.walls[k] = {w["id"].Integer(), w["rho"].Number(), w["theta"].Number(), w["real"].Bool(), ReadPieces(w)};
+      room.walls[k] = {w["id"].Integer(), Rho(w), Theta(w), w["real"].Bool(), ReadPieces(w)};
       room.polygon[k] = polygon.at(k).Vector2();
     }
     map.rooms.push_back(room);
@@ -123,9 +129,8 @@ MapSnapshot MapFromJsonNode(const JsonNode& root) {
   if (const auto free_walls = root.Find("free_walls")) {
     for (std::size_t i = 0; i < free_walls->size(); ++i) {
       const JsonNode node = free_walls->at(i);
-      map.free_walls.push_back({node["id"].Integer(), node["room"].Integer(), node["rho"].Number(),
-                                node["theta"].Number(), node["from"].Vector2(), node["to"].Vector2(),
-                                ReadPieces(node)});
+      map.free_walls.push_back({node["id"].Integer(), node["room"].Integer(), Rho(node), Theta(node),
+                                node["from"].Vector2(), node["to"].Vector2(), ReadPieces(node)});
     }
   }
   const JsonNode objects = root["objects"];

@@ -117,7 +117,7 @@ std::vector<HistoryFrame> ReadRunHistory(const std::filesystem::path& path) {
     const JsonNode pose = line["pose"];
     if (pose.size() != 3) pose.Fail("a pose is [x, y, theta]");
     r.pose = Pose2(pose.at(0).NumberIn(-kMaxPositionM, kMaxPositionM), pose.at(1).NumberIn(-kMaxPositionM, kMaxPositionM),
-                   pose.at(2).NumberIn(-1000.0, 1000.0));
+                   pose.at(2).NumberIn(-kMaxAngleRad, kMaxAngleRad));
     r.room = line["room"].Integer();
     r.nodes = line["nodes"].Integer();
     r.edges = line["edges"].Integer();

@@ -6,9 +6,11 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_file.h"
 #include "core/common/pose2.h"
 #include "core/io/image.h"
 #include "core/io/json_util.h"
+#include "core/io/text_table.h"
 
 namespace roomslam {
 
@@ -62,6 +64,17 @@ Eigen::Isometry3d ParseExtrinsics(const std::string& text) {
   }
   std::string rest;
   if (in >> rest) throw InputError("--extrinsics", 0, "'" + text + "' has more than six numbers");
+  // The bounds of sequence.json's mounting: within a kilometre of the base, angles within a turn.
+  static constexpr const char* kNames[6] = {"x", "y", "z", "roll", "pitch", "yaw"};
+  for (int i = 0; i < 6; ++i) {
+    const double bound = i < 3 ? kMaxMountingM : 360.0;
+    if (std::fabs(v[i]) > bound) {
+      std::ostringstream message;
+      message << "'" << text << "': the " << kNames[i] << " " << v[i] << " is outside [-" << bound << ", " << bound
+              << "] " << (i < 3 ? "m" : "degrees");
+      throw InputError("--extrinsics", 0, message.str());
+    }
+  }
   return CameraFromBodyPose(v[0], v[1], v[2], v[3], v[4], v[5]);
 }
 
@@ -90,14 +103,17 @@ std::optional<SensorSetup> CameraPreset(const std::string& name) {
 std::vector<std::string> CameraPresetNames() { return {"fr1", "fr2", "fr3", "ros"}; }
 
 SensorSetup ReadSensorSetup(const std::filesystem::path& path) {
-  const JsonNode root = JsonNode::ParseFile(path);
+  const JsonNode root = JsonNode::ParseFile(path, kMaxSettingsFileBytes);
   if (!root.IsObject()) root.Fail("expected a JSON object");
+  if (const auto format = root.Find("format"); format && format->String() != "roomslam-sequence/1") {
+    format->Fail("expected \"roomslam-sequence/1\" (this roomslam reads version 1), got \"" + format->String() + "\"");
+  }
   SensorSetup setup;
   setup.description = path.string();
   const JsonNode camera = root["camera"];
   CameraIntrinsics& c = setup.camera;
   // Bounds that no real camera comes near, so that every later product stays finite.
-  constexpr double kMaxFocalPx = 1e6, kMaxCentrePx = 1e5, kMaxMountingM = 1e3, kMaxAngleRad = 1e3;
+  constexpr double kMaxFocalPx = 1e6, kMaxCentrePx = 1e5;
   c.fx = camera["fx"].NumberIn(1e-3, kMaxFocalPx);
   c.fy = camera["fy"].NumberIn(1e-3, kMaxFocalPx);
   c.cx = camera["cx"].NumberIn(-kMaxCentrePx, kMaxCentrePx);
@@ -151,7 +167,7 @@ void WriteCameraPose(const std::filesystem::path& path, const SensorSetup& setup
     return;
   }
   ReadSensorSetup(path);  // the file is checked as a run would read it
-  Json root = JsonNode::ParseFile(path).raw();
+  Json root = JsonNode::ParseFile(path, kMaxSettingsFileBytes).raw();
   root["camera_pose"] = CameraPoseJson(camera_in_base);
   WriteFileAtomically(path, root.dump(2) + "\n");
 }

@@ -52,6 +52,9 @@ Eigen::Isometry3d ParseExtrinsics(const std::string& text);
 std::optional<SensorSetup> CameraPreset(const std::string& name);
 std::vector<std::string> CameraPresetNames();
 inline constexpr double kPresetCameraHeight = 1.0;
+// The farthest a camera may be mounted from the robot's base (sequence.json, --extrinsics, a bag's
+// tf), m: no robot is larger, and every product of it stays finite.
+inline constexpr double kMaxMountingM = 1e3;
 
 // sequence.json (`roomslam-sequence/1`). Extra keys (the simulator's settings) are kept as JSON
 // text in `extra_json` and written back verbatim.

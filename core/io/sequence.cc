@@ -1,5 +1,7 @@
 #include "core/io/sequence.h"
 
+#include <climits>
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,6 +34,14 @@ bool StaysInside(const std::string& relative) {
   return normal.empty() || *normal.begin() != "..";
 }
 
+// Whether every name along a path fits the file system's limit (a longer one can name no file).
+bool FitsFileSystem(const std::string& relative) {
+  for (const fs::path& name : fs::path(relative)) {
+    if (name.native().size() > NAME_MAX) return false;
+  }
+  return true;
+}
+
 SensorSetup LoadSensor(const fs::path& folder, const SequenceOptions& options) {
   const fs::path json = folder / "sequence.json";
   if (fs::exists(json)) return ReadSensorSetup(json);
@@ -57,7 +67,7 @@ const std::vector<std::string>& SequenceFolderEntries() {
 std::vector<ImageIndexEntry> ReadImageIndex(const fs::path& path) {
   const std::string file = path.string();
   std::vector<ImageIndexEntry> entries;
-  for (const TextRow& row : ReadTextTable(path)) {
+  ForEachTextRow(path, [&](const TextRow& row) {
     ExpectFieldCount(file, row, 2, "timestamp path");
     ImageIndexEntry entry{ParseTimestamp(file, row, 0), row.fields[1], row.line};
     if (!StaysInside(entry.path)) {
@@ -65,13 +75,18 @@ std::vector<ImageIndexEntry> ReadImageIndex(const fs::path& path) {
                        "the image path '" + QuoteStart(entry.path) +
                            "' leaves the sequence folder (paths are relative to it, without '..' above it)");
     }
+    if (!FitsFileSystem(entry.path)) {
+      throw InputError(file, row.line,
+                       "the image path '" + QuoteStart(entry.path) + "' is too long for a file name (at most " +
+                           std::to_string(NAME_MAX) + " characters a name)");
+    }
     if (!entries.empty() && entry.timestamp <= entries.back().timestamp) {
       throw InputError(file, row.line,
                        "timestamps must increase: " + row.fields[0] + " is not after line " +
                            std::to_string(entries.back().line));
     }
     entries.push_back(std::move(entry));
-  }
+  });
   return entries;
 }
 
@@ -149,6 +164,15 @@ void Sequence::AttachDetections(const fs::path& path, double tolerance_s) {
     }
     if (best < frame_times.size()) frames_[best].detections.push_back(std::move(d.detection));
   }
+  // The boxes of a frame beyond the cap are its lowest scored: a detector keeps its best.
+  for (SequenceFrame& frame : frames_) {
+    if (frame.detections.size() <= kMaxBoxesPerFrame) continue;
+    std::stable_sort(frame.detections.begin(), frame.detections.end(),
+                     [](const Detection& a, const Detection& b) { return a.score > b.score; });
+    dropped_boxes_ += static_cast<long>(frame.detections.size() - kMaxBoxesPerFrame);
+    ++frames_with_dropped_boxes_;
+    frame.detections.resize(kMaxBoxesPerFrame);
+  }
 }
 
 std::vector<std::pair<std::size_t, std::size_t>> Sequence::AddFrames(const std::vector<double>& rgb_times,
@@ -208,6 +232,9 @@ Sequence Sequence::Open(const fs::path& folder, const SequenceOptions& options) 
                      "for a sequence that keeps it elsewhere)");
   }
   const std::vector<StampedPose> odometry = ReadTumTrajectory(odometry_path);
+  if (rgb.empty()) throw InputError(rgb_txt.string(), 0, "lists no images: an empty sequence");
+  if (depth.empty()) throw InputError(depth_txt.string(), 0, "lists no images: no frame has a depth image");
+  if (odometry.empty()) throw InputError(odometry_path.string(), 0, "holds no poses: no frame has odometry");
   if (!options.groundtruth_file.empty()) {
     sequence.LoadGroundTruthFile(options);
   } else if (fs::exists(folder / "groundtruth.txt")) {
@@ -233,10 +260,8 @@ Sequence Sequence::Open(const fs::path& folder, const SequenceOptions& options) 
   sequence.dropped_frames_ = static_cast<int>(rgb.size() - sequence.frames_.size());
   if (sequence.frames_.empty()) {
     throw InputError(folder.string(), 0,
-                     rgb.empty() ? "empty sequence: rgb.txt lists no images"
-                                 : "no usable frame: no colour image has a depth image and an "
-                                   "odometry reading within " +
-                                       std::to_string(options.association_tolerance_s) + " s");
+                     "no usable frame: no colour image has a depth image and an odometry reading within " +
+                         std::to_string(options.association_tolerance_s) + " s");
   }
 
   if (!options.detections_file.empty()) {
@@ -252,21 +277,27 @@ void Sequence::SetMounting(const Eigen::Isometry3d& camera_in_base, const std::s
   sensor_.description += "; mounting " + source;
 }
 
+// Both images of a frame have the camera's size: the depth is registered to the colour image,
+// pixel for pixel, and the intrinsics are the camera's.
+void Sequence::CheckImageSize(const SequenceFrame& frame, bool depth, int width, int height) const {
+  if (width == sensor_.camera.width && height == sensor_.camera.height) return;
+  const char* what = depth ? "depth" : "colour";
+  throw InputError(bag_ ? folder_.string() + ": the " + what + " image at " +
+                              std::to_string(depth ? frame.depth_timestamp : frame.timestamp)
+                        : (depth ? frame.depth_path : frame.rgb_path).string(),
+                   0,
+                   "is " + std::to_string(width) + "x" + std::to_string(height) + " but the camera (" +
+                       sensor_.description + ") is " + std::to_string(sensor_.camera.width) + "x" +
+                       std::to_string(sensor_.camera.height));
+}
+
 void Sequence::ReadDepth(const SequenceFrame& frame, DepthImage* depth) const {
   if (bag_) {
     *depth = bag_->ReadDepth(frame.index);
   } else {
     ReadDepthPng(frame.depth_path, depth);
   }
-  if (depth->width != sensor_.camera.width || depth->height != sensor_.camera.height) {
-    throw InputError(bag_ ? folder_.string() + ": the depth image at " + std::to_string(frame.depth_timestamp)
-                          : frame.depth_path.string(),
-                     0,
-                     "is " + std::to_string(depth->width) + "x" + std::to_string(depth->height) +
-                         " but the camera (" + sensor_.description + ") is " +
-                         std::to_string(sensor_.camera.width) + "x" +
-                         std::to_string(sensor_.camera.height));
-  }
+  CheckImageSize(frame, true, depth->width, depth->height);
 }
 
 void Sequence::ReadColor(const SequenceFrame& frame, ColorImage* color) const {
@@ -275,6 +306,7 @@ void Sequence::ReadColor(const SequenceFrame& frame, ColorImage* color) const {
   } else {
     ReadColorImage(frame.rgb_path, color);
   }
+  CheckImageSize(frame, false, color->width, color->height);
 }
 
 DepthImage Sequence::ReadDepth(const SequenceFrame& frame) const {

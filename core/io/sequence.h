@@ -43,6 +43,10 @@ struct SequenceFrame {
 
 class BagFrames;
 
+// The most detector boxes a frame keeps (a detector's own limit: YOLO keeps at most 300 after its
+// non-maximum suppression), so that a detections file cannot make one frame's work unbounded.
+inline constexpr std::size_t kMaxBoxesPerFrame = 300;
+
 // A sequence: a folder in the TUM RGB-D layout (docs: formats.md), or a ROS1 bag. Open() reads
 // and checks every index file (a bag's every message header) up front, so that bad input fails
 // before any output is written; images are read one frame at a time by the caller.
@@ -64,6 +68,10 @@ class Sequence {
   int dropped_frames() const { return dropped_frames_; }
   // Of those, the ones with a depth partner but no odometry reading near their time.
   int dropped_without_odometry() const { return dropped_without_odometry_; }
+  // Detector boxes dropped beyond kMaxBoxesPerFrame, the lowest scored of their frames, and the
+  // number of frames that had too many.
+  long dropped_boxes() const { return dropped_boxes_; }
+  int frames_with_dropped_boxes() const { return frames_with_dropped_boxes_; }
 
   // Replaces the camera's mounting on the base (calibrated from the floor, say); `source` says
   // where it came from, for messages and file headers.
@@ -81,6 +89,8 @@ class Sequence {
   void LoadGroundTruthFile(const SequenceOptions& options);
   // Gives each detection in the file to the frame nearest in time, within the tolerance.
   void AttachDetections(const std::filesystem::path& path, double tolerance_s);
+  // Throws InputError naming the image when it is not of the camera's size.
+  void CheckImageSize(const SequenceFrame& frame, bool depth, int width, int height) const;
   std::vector<std::pair<std::size_t, std::size_t>> AddFrames(const std::vector<double>& rgb_times,
                                                              const std::vector<double>& depth_times,
                                                              const std::vector<StampedPose>& odometry,
@@ -94,6 +104,8 @@ class Sequence {
   bool has_detections_ = false;
   int dropped_frames_ = 0;
   int dropped_without_odometry_ = 0;
+  long dropped_boxes_ = 0;
+  int frames_with_dropped_boxes_ = 0;
 };
 
 // One `timestamp path` line of rgb.txt or depth.txt.

@@ -3,10 +3,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/common/input_file.h"
 
 namespace roomslam {
 namespace {
@@ -17,22 +17,42 @@ std::string FormatBound(double value) {
   return text;
 }
 
-// Reads one line of at most kMaxLineLength characters into `line` (without the newline);
-// false at the end of the input. A longer line throws, quoting its start, before it is all read.
-bool ReadBoundedLine(std::streambuf* in, const std::string& file, int number, std::string* line) {
-  line->clear();
-  for (int c = in->sbumpc(); c != std::char_traits<char>::eof(); c = in->sbumpc()) {
-    if (c == '\n') return true;
-    if (c == '\0') throw InputError(file, number, "holds a NUL byte: not a text file");
-    if (line->size() == kMaxLineLength) {
-      throw InputError(file, number,
-                       "line longer than " + std::to_string(kMaxLineLength) + " characters: '" +
-                           QuoteStart(*line) + "'");
+// Lines of an input file, read through a buffer.
+class LineReader {
+ public:
+  explicit LineReader(InputFile* file) : file_(file) {}
+
+  // Reads one line of at most kMaxLineLength characters into `line` (without the newline); false
+  // at the end of the input. A longer line throws, quoting its start, before it is all read.
+  bool Next(int number, std::string* line) {
+    line->clear();
+    for (int c; (c = Get()) >= 0;) {
+      if (c == '\n') return true;
+      if (c == '\0') throw InputError(file_->path().string(), number, "holds a NUL byte: not a text file");
+      if (line->size() == kMaxLineLength) {
+        throw InputError(file_->path().string(), number,
+                         "line longer than " + std::to_string(kMaxLineLength) + " characters: '" +
+                             QuoteStart(*line) + "'");
+      }
+      line->push_back(static_cast<char>(c));
     }
-    line->push_back(static_cast<char>(c));
+    return !line->empty();
   }
-  return !line->empty();
-}
+
+ private:
+  int Get() {
+    if (at_ == end_) {
+      end_ = file_->Read(buffer_, sizeof(buffer_));
+      at_ = 0;
+      if (end_ == 0) return -1;
+    }
+    return static_cast<unsigned char>(buffer_[at_++]);
+  }
+
+  InputFile* file_;
+  char buffer_[65536];
+  std::size_t at_ = 0, end_ = 0;
+};
 
 }  // namespace
 
@@ -42,28 +62,28 @@ std::string QuoteStart(std::string_view text) {
   return std::string(text.substr(0, kQuoted)) + "...";
 }
 
-std::vector<TextRow> ReadTextTable(const std::filesystem::path& path) {
-  const std::string file = path.string();
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw InputError(file, 0, "is a folder, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(file, 0, std::filesystem::exists(path) ? "cannot be read" : "no such file");
-  }
-  std::vector<TextRow> rows;
+void ForEachTextRow(const std::filesystem::path& path, const std::function<void(const TextRow&)>& visit) {
+  InputFile file(path, kMaxTextFileBytes);
+  LineReader lines(&file);
+  TextRow row;
   int number = 0;
-  for (std::string line; ReadBoundedLine(in.rdbuf(), file, number + 1, &line);) {
+  for (std::string line; lines.Next(number + 1, &line);) {
     ++number;
     if (number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // a byte order mark
     if (!line.empty() && line.back() == '\r') line.pop_back();
     const auto first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') continue;
-    TextRow row{number, {}};
+    row.line = number;
+    row.fields.clear();
     std::istringstream fields(line);
     for (std::string field; fields >> field;) row.fields.push_back(std::move(field));
-    rows.push_back(std::move(row));
+    visit(row);
   }
-  if (in.bad()) throw InputError(file, number, "read error");
+}
+
+std::vector<TextRow> ReadTextTable(const std::filesystem::path& path) {
+  std::vector<TextRow> rows;
+  ForEachTextRow(path, [&](const TextRow& row) { rows.push_back(row); });
   return rows;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,6 +12,8 @@ namespace roomslam {
 // no indoor map; a timestamp beyond kMaxTimestampS is no clock (Unix time in seconds is 1.7e9).
 inline constexpr double kMaxPositionM = 1e5;
 inline constexpr double kMaxTimestampS = 1e11;
+// An angle in radians (a heading, a wall's direction, a mounting) beyond this was never measured.
+inline constexpr double kMaxAngleRad = 1e3;
 // The longest line a text input may have (TUM's lines are well under 200 characters).
 inline constexpr std::size_t kMaxLineLength = 4096;
 
@@ -21,8 +24,10 @@ struct TextRow {
   std::vector<std::string> fields;
 };
 
-// Reads every data row of `path`; a missing file, a line longer than kMaxLineLength or a NUL
-// byte throws InputError. A UTF-8 byte order mark at the start is skipped.
+// Reads every data row of `path`, in order; a missing file, one that is not a regular file or
+// holds more than kMaxTextFileBytes, a line longer than kMaxLineLength or a NUL byte throws
+// InputError. A UTF-8 byte order mark at the start is skipped.
+void ForEachTextRow(const std::filesystem::path& path, const std::function<void(const TextRow&)>& visit);
 std::vector<TextRow> ReadTextTable(const std::filesystem::path& path);
 
 // At most the first 80 characters of `text`, for messages that quote the input.

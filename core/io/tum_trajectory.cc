@@ -1,5 +1,6 @@
 #include "core/io/tum_trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -12,16 +13,15 @@ namespace roomslam {
 namespace {
 
 // A quaternion's components are normalised on reading, but only a roughly unit one is a
-// rotation someone wrote down; an angle in radians beyond this is no heading.
+// rotation someone wrote down.
 constexpr double kMaxQuaternion = 1e3;
-constexpr double kMaxAngleRad = 1e3;
 
 }  // namespace
 
 std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::vector<StampedPose> poses;
-  for (const TextRow& row : ReadTextTable(path)) {
+  ForEachTextRow(path, [&](const TextRow& row) {
     ExpectFieldCount(file, row, 8, "timestamp tx ty tz qx qy qz qw");
     double v[8];
     static constexpr const char* kNames[8] = {"timestamp", "tx", "ty", "tz",
@@ -39,22 +39,21 @@ std::vector<StampedPose> ReadTumTrajectory(const std::filesystem::path& path) {
     pose.pose.linear() = q.normalized().toRotationMatrix();
     pose.pose.translation() = Eigen::Vector3d(v[1], v[2], v[3]);
     poses.push_back(pose);
-  }
+  });
   return poses;
 }
 
 std::vector<StampedPose> ReadStataPoses(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::vector<StampedPose> poses;
-  const std::vector<TextRow> rows = ReadTextTable(path);
-  for (const TextRow& row : rows) {
+  bool first = true;
+  ForEachTextRow(path, [&](const TextRow& row) {
     std::string line;
     for (const std::string& field : row.fields) line += field;
     const TextRow values{row.line, SplitAtCommas(line)};
-    const bool first = &row == &rows.front();
-    if (first && values.fields[0].find_first_of("0123456789") == std::string::npos) {
-      continue;  // a header line
-    }
+    const bool header = first && values.fields[0].find_first_of("0123456789") == std::string::npos;
+    first = false;
+    if (header) return;
     ExpectFieldCount(file, values, 4, "t_us,x,y,theta");
     double v[4];
     static constexpr const char* kNames[4] = {"t_us", "x", "y", "theta"};
@@ -68,17 +67,19 @@ std::vector<StampedPose> ReadStataPoses(const std::filesystem::path& path) {
     }
     pose.pose = ToIsometry(Pose2(v[1], v[2], v[3]));
     poses.push_back(pose);
-  }
+  });
   return poses;
 }
 
 std::vector<StampedPose> ReadGroundTruthFile(const std::filesystem::path& path, bool* describes_base) {
-  const std::vector<TextRow> rows = ReadTextTable(path);
-  bool stata = false;
-  for (const TextRow& row : rows) {
-    for (const std::string& field : row.fields) stata = stata || field.find(',') != std::string::npos;
-    break;
-  }
+  // MIT Stata's files separate their fields with commas; TUM's with spaces.
+  bool first = true, stata = false;
+  ForEachTextRow(path, [&](const TextRow& row) {
+    if (first) stata = std::any_of(row.fields.begin(), row.fields.end(), [](const std::string& field) {
+      return field.find(',') != std::string::npos;
+    });
+    first = false;
+  });
   if (describes_base) *describes_base = stata;
   return stata ? ReadStataPoses(path) : ReadTumTrajectory(path);
 }

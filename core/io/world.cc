@@ -3,8 +3,10 @@
 #include <algorithm>
 
 #include "core/common/error.h"
+#include "core/common/input_file.h"
 #include "core/common/object_class.h"
 #include "core/io/json_util.h"
+#include "core/io/text_table.h"
 
 namespace roomslam {
 
@@ -15,7 +17,6 @@ namespace {
 
 constexpr char kFormat[] = "roomslam-world/1";
 constexpr double kMaxSizeM = 1000.0;     // a wall's height, an object's extent
-constexpr double kMaxAngleRad = 1000.0;  // an object's yaw
 
 double PositiveAtMost(const JsonNode& node, double max) {
   const double value = node.PositiveNumber();
@@ -101,11 +102,15 @@ static World ParseWorldNode(const JsonNode& root) {
 }
 
 World ParseWorld(const std::string& json_text, const std::string& file_label) {
-  return ParseWorldNode(JsonNode::Parse(json_text, file_label));
+  World world = ParseWorldNode(JsonNode::Parse(json_text, file_label));
+  world.source = file_label;
+  return world;
 }
 
 World LoadWorld(const std::filesystem::path& path) {
-  return ParseWorldNode(JsonNode::ParseFile(path));
+  World world = ParseWorldNode(JsonNode::ParseFile(path, kMaxWorldFileBytes));
+  world.source = path.string();
+  return world;
 }
 
 std::string WorldToJson(const World& world) {

@@ -32,6 +32,7 @@ struct WorldRoom {
 
 struct World {
   std::string name;
+  std::string source;  // the file it was read from (or the label it was parsed under), for messages
   std::vector<WorldWall> walls;
   std::vector<WorldObject> objects;
   std::vector<WorldRoom> rooms;  // ground truth for evaluation only

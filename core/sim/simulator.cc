@@ -130,11 +130,31 @@ std::uint16_t QuantizeDepth(double z, double depth_factor) {
   return static_cast<std::uint16_t>(std::lround(std::min(z * depth_factor, 65535.0)));
 }
 
-SimulationSummary Simulate(const World& world, const fs::path& output,
-                           const SimulatorOptions& options) {
+void CheckSimulation(const World& world, const SimulatorOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError("simulate", 0, error);
-  StagingFolder::CheckReplaceable(output, SequenceFolderEntries());
+  const RobotMotion motion{options.speed_m_per_s, options.turn_rate_rad_per_s, options.rate_hz};
+  const double frames = std::floor(RobotPath(world.path, motion).Duration() * options.rate_hz) + 2.0;
+  if (frames > kMaxSimulatedFrames) {
+    const std::string file = world.source.empty() ? "world '" + world.name + "'" : world.source;
+    throw InputError::AtKey(file, "path",
+                            "the path takes " + std::to_string(static_cast<long long>(frames / options.rate_hz)) +
+                                " s to drive, more than the " + std::to_string(kMaxSimulatedFrames) +
+                                " frames a simulated sequence may have at the frame rate chosen (shorten the "
+                                "path, or lower --rate)");
+  }
+}
+
+SimulationSummary Simulate(const World& world, const fs::path& output, const SimulatorOptions& options) {
+  CheckSimulation(world, options);
+  StagingFolder staging(output, SequenceFolderEntries());
+  SimulationSummary summary = SimulateInto(world, staging.path(), options);
+  staging.Commit();
+  return summary;
+}
+
+SimulationSummary SimulateInto(const World& world, const fs::path& folder, const SimulatorOptions& options) {
+  CheckSimulation(world, options);
   const auto start = std::chrono::steady_clock::now();
 
   const SensorSetup sensor = SimulatedSensor(options);
@@ -145,14 +165,6 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   const Raycaster raycaster(scene, sensor);
   const RobotMotion motion{options.speed_m_per_s, options.turn_rate_rad_per_s, options.rate_hz};
   const RobotPath robot(world.path, motion);
-  const double frames = std::floor(robot.Duration() * options.rate_hz) + 2.0;
-  if (frames > kMaxSimulatedFrames) {
-    throw InputError("world '" + world.name + "'", 0,
-                     "its path takes " + std::to_string(static_cast<long long>(robot.Duration())) +
-                         " s to drive, more than the " + std::to_string(kMaxSimulatedFrames) +
-                         " frames a simulated sequence may have at the frame rate chosen (shorten the "
-                         "path, or lower --rate)");
-  }
   const std::vector<Pose2> truth = SampleRobotPath(world.path, motion);
   std::vector<double> times;
   for (std::size_t i = 0; i < truth.size(); ++i) times.push_back(static_cast<double>(i) / options.rate_hz);
@@ -161,9 +173,8 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   const Crowd crowd(profile.scene, world.path, options.seed);
   DetectionSimulator detector(profile.detections, options.detection_noise, sensor.camera.fx, options.seed);
 
-  StagingFolder staging(output, SequenceFolderEntries());
-  fs::create_directories(staging.path() / "rgb");
-  fs::create_directories(staging.path() / "depth");
+  fs::create_directories(folder / "rgb");
+  fs::create_directories(folder / "depth");
   Random depth_random(options.seed ^ kDepthStream);
   DepthScratch depth_scratch;
 
@@ -189,8 +200,8 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
     color.width = image.width;
     color.height = image.height;
     color.rgb = image.rgb;
-    WriteColorPng(staging.path() / "rgb" / (stamp + ".png"), color);
-    WriteDepthPng(staging.path() / "depth" / (stamp + ".png"), depth);
+    WriteColorPng(folder / "rgb" / (stamp + ".png"), color);
+    WriteDepthPng(folder / "depth" / (stamp + ".png"), depth);
     rgb_txt += stamp + " rgb/" + stamp + ".png\n";
     depth_txt += stamp + " depth/" + stamp + ".png\n";
     groundtruth.push_back({t, ToIsometry(truth[i])});
@@ -206,18 +217,17 @@ SimulationSummary Simulate(const World& world, const fs::path& output,
   }
   summary.frames = static_cast<int>(truth.size());
 
-  WriteFileAtomically(staging.path() / "rgb.txt", rgb_txt);
-  WriteFileAtomically(staging.path() / "depth.txt", depth_txt);
-  WriteFileAtomically(staging.path() / "detections.txt", detections_txt);
-  WriteTumTrajectory(staging.path() / "groundtruth.txt", groundtruth,
+  WriteFileAtomically(folder / "rgb.txt", rgb_txt);
+  WriteFileAtomically(folder / "depth.txt", depth_txt);
+  WriteFileAtomically(folder / "detections.txt", detections_txt);
+  WriteTumTrajectory(folder / "groundtruth.txt", groundtruth,
                      {"ground truth of the robot base (planar), simulated", "timestamp tx ty tz qx qy qz qw"});
-  WriteTumTrajectory(staging.path() / "odometry.txt", odometry.poses,
+  WriteTumTrajectory(folder / "odometry.txt", odometry.poses,
                      {"wheel odometry of the robot base (planar), simulated", "timestamp tx ty tz qx qy qz qw"});
-  WriteFileAtomically(staging.path() / "world.json", WorldToJson(scene));
-  WriteSensorSetup(staging.path() / "sequence.json", sensor,
+  WriteFileAtomically(folder / "world.json", WorldToJson(scene));
+  WriteSensorSetup(folder / "sequence.json", sensor,
                    SimulatorSettingsJson(world, options, odometry, summary.clutter));
 
-  staging.Commit();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
 }

@@ -53,10 +53,18 @@ struct SimulationSummary {
   double seconds = 0.0;
 };
 
+// Throws InputError for options that are not valid or a path too long to simulate, before any
+// work.
+void CheckSimulation(const World& world, const SimulatorOptions& options);
+
 // Writes a sequence folder for `world` (docs: formats.md). The folder is assembled under a
 // temporary name and renamed into place, so an interrupted run leaves no half-written sequence;
 // an existing sequence folder at `output` is replaced, any other existing folder is an error.
 SimulationSummary Simulate(const World& world, const std::filesystem::path& output,
                            const SimulatorOptions& options);
+// The same into `folder` as it is, new or empty: the caller's staging folder of a larger set (the
+// demo's, simulate's with its bag).
+SimulationSummary SimulateInto(const World& world, const std::filesystem::path& folder,
+                               const SimulatorOptions& options);
 
 }  // namespace roomslam

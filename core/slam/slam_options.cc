@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/common/input_file.h"
 #include "core/common/object_class.h"
 #include "core/io/json_util.h"
 
@@ -252,7 +253,7 @@ SlamOptions SlamOptions::FromJson(const std::string& text, const std::string& fi
 }
 
 SlamOptions SlamOptions::FromFile(const std::filesystem::path& path) {
-  return FromNode(JsonNode::ParseFile(path));
+  return FromNode(JsonNode::ParseFile(path, kMaxSettingsFileBytes));
 }
 
 SlamOptions SlamOptions::Load(const std::filesystem::path& path_or_empty) {

@@ -1,105 +1,16 @@
-// The list of bad inputs and faults: each case breaks one thing a user can get wrong (a flag, a
-// file of the sequence, the configuration, a world, a map), runs the program as a user would,
-// and checks the exit status, that the message names the file and the line or key, and what is
-// left in the output folder: a run that fails leaves the previous run's outputs exactly as they
-// were, and nothing half-written beside them.
-
-#include <gtest/gtest.h>
+// The cases of files of the sequence, the configuration, worlds, maps and evaluation; the fixture
+// and the check every case of bad_input_cases.h makes.
 
 #include <cstring>
-#include <functional>
-#include <map>
-#include <string>
-#include <vector>
 
-#include "tests/integration/cli_util.h"
-#include "tests/test_util.h"
+#include "tests/integration/bad_input_cases.h"
 
-namespace roomslam {
+namespace roomslam::bad_input {
 namespace {
 
-namespace fs = std::filesystem;
 using testing::Outcome;
-using testing::ReadText;
 using testing::RunRoomslam;
 using testing::TempDir;
-using testing::WriteText;
-
-// What a case leaves in OUT, which holds a previous run's outputs before it.
-enum class Left {
-  kPrevious,  // the previous run's files, byte for byte
-  kNewRun,    // a complete new run (the input was accepted)
-  kNoOutput,  // commands that write no folder (eval, config, ...): OUT untouched as well
-};
-
-struct Case {
-  const char* name;
-  std::function<void(const fs::path& seq, const fs::path& dir)> setup;
-  std::string command;  // {seq}, {out} and {dir} are replaced
-  int status;
-  std::vector<std::string> messages;  // each must appear in the output; {seq} and {dir} replaced
-  Left left = Left::kPrevious;
-};
-
-// gtest prints a case by its name.
-void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
-
-std::string Substitute(std::string text, const std::map<std::string, std::string>& values) {
-  for (const auto& [key, value] : values) {
-    for (std::size_t at; (at = text.find(key)) != std::string::npos;) text.replace(at, key.size(), value);
-  }
-  return text;
-}
-
-// Edits of the sequence's files.
-void ReplaceLine(const fs::path& file, int line, const std::string& text) {
-  std::vector<std::string> lines;
-  std::string content = ReadText(file), result;
-  std::size_t start = 0;
-  for (std::size_t end; (end = content.find('\n', start)) != std::string::npos; start = end + 1) {
-    lines.push_back(content.substr(start, end - start));
-  }
-  ASSERT_LE(line, static_cast<int>(lines.size())) << file;
-  lines[static_cast<std::size_t>(line - 1)] = text;
-  for (const std::string& l : lines) result += l + "\n";
-  WriteText(file, result);
-}
-void Replace(const fs::path& file, const std::string& from, const std::string& to) {
-  std::string content = ReadText(file);
-  const auto at = content.find(from);
-  ASSERT_NE(at, std::string::npos) << from << " in " << file;
-  WriteText(file, content.replace(at, from.size(), to));
-}
-void Append(const fs::path& file, const std::string& text) { WriteText(file, ReadText(file) + text); }
-// The n-th image listed in rgb.txt or depth.txt (1-based among the data lines).
-fs::path ListedImage(const fs::path& seq, const std::string& index, int n) {
-  const std::string content = ReadText(seq / index);
-  std::size_t at = 0;
-  int data = 0;
-  while (at < content.size()) {
-    const std::size_t end = content.find('\n', at);
-    const std::string line = content.substr(at, end - at);
-    at = end + 1;
-    if (line.empty() || line[0] == '#') continue;
-    if (++data == n) return seq / line.substr(line.find(' ') + 1);
-  }
-  return {};
-}
-// A PNG header that declares `width` x `height` pixels, with no image data behind it.
-std::string PngHeader(std::uint32_t width, std::uint32_t height) {
-  std::string png("\x89PNG\r\n\x1a\n\0\0\0\x0dIHDR", 16);
-  for (const std::uint32_t v : {width, height}) {
-    for (int shift = 24; shift >= 0; shift -= 8) png.push_back(static_cast<char>((v >> shift) & 0xff));
-  }
-  return png + std::string("\x10\0\0\0\0\0\0\0\0", 9);
-}
-const char* kWorldStart = R"({"format": "roomslam-world/1", "name": "w", )";
-void World(const fs::path& dir, const std::string& rest) { WriteText(dir / "w.json", kWorldStart + rest); }
-const char* kWalls = R"("walls": [{"from": [0, 0], "to": [4, 0]}, {"from": [4, 0], "to": [4, 3]}], )";
-const char* kMapStart = R"({"format": "roomslam-map/1", )";
-
-const char* kRun = "run {seq} -o {out}";
-const char* kSim = "simulate {dir}/w.json -o {dir}/sim --width 64 --height 48 --rate 2";
 
 std::vector<Case> Cases() {
   const auto none = [](const fs::path&, const fs::path&) {};
@@ -139,10 +50,10 @@ std::vector<Case> Cases() {
        {"{dir}/none.txt: no such file"}},
       {"UnknownCameraPreset", [](auto& s, auto&) { fs::remove(s / "sequence.json"); },
        "run {seq} -o {out} --camera kinect9", 2, {"unknown camera preset 'kinect9'"}},
-      {"OutputIsAFile", none, "run {seq} -o {seq}/rgb.txt", 2, {"rgb.txt: exists and is not a folder"}},
+      {"OutputIsAFile", none, "run {seq} -o {seq}/rgb.txt", 2, {"-o: '{seq}/rgb.txt' lies among the files of the sequence SEQ"}},
       {"OutputHoldsOtherFiles", [](auto&, auto& d) { WriteText(d / "mine" / "thesis.tex", "precious"); },
        "run {seq} -o {dir}/mine", 2, {"mine: exists and holds 'thesis.tex'"}},
-      {"OutputIsTheSequence", none, "run {seq} -o {seq}", 2, {"seq: exists and holds"}},
+      {"OutputIsTheSequence", none, "run {seq} -o {seq}", 2, {"-o: '{seq}' is the sequence SEQ", "which this command reads"}},
       {"SimulateRateNotANumber", none, "simulate {dir}/w.json -o {out} --rate banana", 2, {"--rate"}},
       {"SimulateNegativeRate", [](auto&, auto& d) { World(d, std::string(kWalls) + R"("path": [[1, 1], [3, 1]]})"); },
        "simulate {dir}/w.json -o {out} --rate -3", 2, {"--rate"}},
@@ -164,7 +75,7 @@ std::vector<Case> Cases() {
       {"RgbTxtIsAFolder", [](auto& s, auto&) { fs::remove(s / "rgb.txt"); fs::create_directory(s / "rgb.txt"); },
        kRun, 2, {"rgb.txt: is a folder"}},
       {"EmptyRgbTxt", [](auto& s, auto&) { WriteText(s / "rgb.txt", "# color images\n"); }, kRun, 2,
-       {"empty sequence: rgb.txt lists no images"}},
+       {"rgb.txt: lists no images: an empty sequence"}},
       {"RgbTxtThreeFields", [](auto& s, auto&) { ReplaceLine(s / "rgb.txt", 5, "0.5 rgb/0.500000.png extra"); },
        kRun, 2, {"rgb.txt:5: expected 2 fields"}},
       {"RgbTxtOneField", [](auto& s, auto&) { ReplaceLine(s / "rgb.txt", 6, "1.0"); }, kRun, 2,
@@ -260,7 +171,7 @@ std::vector<Case> Cases() {
       {"OdometryTimestampsDecrease", [](auto& s, auto&) { ReplaceLine(s / "odometry.txt", 5, "0.1 1 1 0 0 0 0 1"); },
        kRun, 2, {"odometry.txt:5: timestamps must increase"}},
       {"OdometryEmpty", [](auto& s, auto&) { WriteText(s / "odometry.txt", "# nothing\n"); }, kRun, 2,
-       {"no usable frame"}},
+       {"odometry.txt: holds no poses"}},
       {"OdometryOnAnotherClock",
        [](auto& s, auto&) { WriteText(s / "odometry.txt", "5000 0 0 0 0 0 0 1\n5001 0 0 0 0 0 0 1\n"); }, kRun, 2,
        {"no usable frame"}},
@@ -366,7 +277,7 @@ std::vector<Case> Cases() {
        kSim, 2, {"w.json: key 'path[1][0]'"}, Left::kNoOutput},
       {"WorldPathTooLongToSimulate", [](auto&, auto& d) { World(d, std::string(kWalls) + R"("path": [[1, 1], [90000, 1], [1, 1]]})"); },
        "simulate {dir}/w.json -o {dir}/sim --width 64 --height 48 --rate 30", 2,
-       {"world 'w': its path takes", "more than the 2000000 frames"}, Left::kNoOutput},
+       {"w.json: key 'path': the path takes", "more than the 2000000 frames"}, Left::kNoOutput},
       {"WorldPathRepeatsAWaypoint", [](auto&, auto& d) { World(d, std::string(kWalls) + R"("path": [[1, 1], [1, 1]]})"); },
        kSim, 2, {"w.json: key 'path[1]': repeats the waypoint before it"}, Left::kNoOutput},
       {"WorldObjectOfNoClass", [](auto&, auto& d) { World(d, std::string(kWalls) + R"("objects": [{"class": "spaceship", "position": [1, 2], "size": [1, 1, 1]}], "path": [[1, 1], [2, 1]]})"); },
@@ -384,7 +295,7 @@ std::vector<Case> Cases() {
        "simulate {dir}/w.json -o {dir}/mine --width 64 --height 48 --rate 2", 2, {"mine: exists and holds 'notes.txt'"},
        Left::kNoOutput},
       {"SimulateIntoAFile", [](auto&, auto& d) { World(d, std::string(kWalls) + R"("path": [[1, 1], [2, 1]]})"); },
-       "simulate {dir}/w.json -o {dir}/w.json --width 64 --height 48 --rate 2", 2, {"w.json: exists and is not a folder"},
+       "simulate {dir}/w.json -o {dir}/w.json --width 64 --height 48 --rate 2", 2, {"-o: the output set in '{dir}/w.json' would replace", "(WORLD), which this command reads"},
        Left::kNoOutput},
 
       // map.json (floorplan).
@@ -419,56 +330,24 @@ std::vector<Case> Cases() {
       {"PlotStatsNegativeTime",
        [](auto&, auto& d) { WriteText(d / "stats.csv", "frame,timestamp,room,nodes,edges,frontend_ms,backend_ms\n0,0,1,3,2,1,-5\n"); },
        "plot-stats {dir}/stats.csv -o {dir}/p.png", 2, {"stats.csv:2: the backend_ms -5 is outside"}, Left::kNoOutput},
-
-      // Bags.
-      {"BagThatIsNotABag", [](auto&, auto& d) { WriteText(d / "x.bag", "#ROSBAG V2.0\nthis is no bag"); },
-       "run {dir}/x.bag -o {out}", 2, {"x.bag"}},
-      {"BagEmptyFile", [](auto&, auto& d) { WriteText(d / "x.bag", ""); }, "run {dir}/x.bag -o {out}", 2, {"x.bag"}},
-      {"BagInfoOfAMissingBag", none, "info {dir}/none.bag", 2, {"none.bag"}, Left::kNoOutput},
-      {"BagImportIntoAFolderOfOtherFiles", [](auto&, auto& d) { WriteText(d / "mine" / "notes.txt", "x"); },
-       "import {dir}/seq.bag -o {dir}/mine", 2, {"mine: exists and holds 'notes.txt'"}, Left::kNoOutput},
-      {"BagCutShort", [](auto&, auto& d) { WriteText(d / "seq.bag", ReadText(d / "seq.bag").substr(0, 20000)); },
-       "run {dir}/seq.bag -o {out}", 2, {"seq.bag: not a readable ROS1 bag (truncated or damaged?)"}},
-      {"BagInfoOfABagCutShort", [](auto&, auto& d) { WriteText(d / "seq.bag", ReadText(d / "seq.bag").substr(0, 20000)); },
-       "info {dir}/seq.bag", 2, {"seq.bag: not a readable ROS1 bag"}, Left::kNoOutput},
-      {"BagRecordStatesGigabytes",
-       [](auto&, auto& d) { std::string bag = ReadText(d / "seq.bag"); bag.replace(13, 4, "\xff\xff\xff\x7f"); WriteText(d / "seq.bag", bag); },
-       "run {dir}/seq.bag -o {out}", 2, {"seq.bag: not a readable ROS1 bag", "states a header of 2147483647 bytes"}},
-      // A connection's field stating more bytes than the connection holds: rosbag read past its
-      // buffer (found by fuzzing). Chunks are compressed, so the text is a top-level connection's.
-      {"BagConnectionFieldLongerThanItsData",
-       [](auto&, auto& d) {
-         std::string bag = ReadText(d / "seq.bag");
-         const std::size_t field = bag.find("message_definition=");
-         ASSERT_NE(field, std::string::npos);
-         bag.replace(field - 4, 4, std::string("\xff\xff\x00\x00", 4));
-         WriteText(d / "seq.bag", bag);
-       },
-       "run {dir}/seq.bag -o {out}", 2, {"seq.bag: not a readable ROS1 bag", "has a connection field longer than its data"}},
-      {"BagTopicThatIsNotThere", none, "run {dir}/seq.bag -o {out} --topics rgb=/nothing", 2,
-       {"seq.bag: no topic /nothing (--topics rgb=/nothing)"}},
-      {"BagCalibrateWrite", none, "calibrate {dir}/seq.bag --write", 2, {"seq.bag: --write stores the mounting"},
-       Left::kNoOutput},
-      {"BagDetectionsMalformed", [](auto&, auto& d) { WriteText(d / "d.txt", "1.0 chair 0.9 1 2 3\n"); },
-       "run {dir}/seq.bag -o {out} --detections {dir}/d.txt", 2, {"d.txt:1: expected 7 fields"}},
   };
 }
 
-class BadInput : public ::testing::TestWithParam<Case> {
- protected:
-  // The sequence, its bag and a run of it that every case copies: made once for all of them.
-  static void SetUpTestSuite() {
-    fixture_ = testing::SharedFixture("bad_input", [](const fs::path& dir) {
-      WriteText(dir / "box.json", testing::kBoxWorldJson);
-      const Outcome sim = RunRoomslam("simulate " + (dir / "box.json").string() + " -o " + (dir / "seq").string() +
-                                      " --width 64 --height 48 --rate 2 --bag " + (dir / "seq.bag").string());
-      ASSERT_EQ(sim.status, 0) << sim.output;
-      const Outcome run = RunRoomslam("run " + (dir / "seq").string() + " -o " + (dir / "previous").string());
-      ASSERT_EQ(run.status, 0) << run.output;
-    });
-  }
-  static inline fs::path fixture_;
-};
+}  // namespace
+
+// The sequence, its bag and a run of it that every case copies: made once for all of them.
+void BadInput::SetUpTestSuite() {
+  fixture_ = testing::SharedFixture("bad_input", [](const fs::path& dir) {
+    WriteText(dir / "box.json", testing::kBoxWorldJson);
+    const Outcome sim = RunRoomslam("simulate " + (dir / "box.json").string() + " -o " + (dir / "seq").string() +
+                                    " --width 64 --height 48 --rate 2 --bag " + (dir / "seq.bag").string());
+    ASSERT_EQ(sim.status, 0) << sim.output;
+    const Outcome run = RunRoomslam("run " + (dir / "seq").string() + " -o " + (dir / "previous").string());
+    ASSERT_EQ(run.status, 0) << run.output;
+  });
+}
+
+namespace {
 
 // Every file below `folder` with its content.
 std::map<std::string, std::string> Contents(const fs::path& folder) {
@@ -515,8 +394,8 @@ TEST_P(BadInput, ExitsWithItsStatusNamesTheProblemAndLeavesOutAsItWas) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, BadInput, ::testing::ValuesIn(Cases()),
-                         [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
-
 }  // namespace
-}  // namespace roomslam
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadInput, ::testing::ValuesIn(Cases()), CaseName);
+
+}  // namespace roomslam::bad_input

@@ -22,8 +22,11 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
+// A command that has not ended after 10 minutes is stopped: a hang fails the test (status 124)
+// instead of holding CTest until its own timeout.
 inline Outcome RunRoomslam(const std::string& arguments) {
-  const std::string command = "env -u DISPLAY " + std::string(ROOMSLAM_BINARY) + " " + arguments + " 2>&1";
+  const std::string command =
+      "timeout -k 10 600 env -u DISPLAY " + std::string(ROOMSLAM_BINARY) + " " + arguments + " 2>&1";
   Outcome outcome;
   FILE* pipe = ::popen(command.c_str(), "r");
   char buffer[4096];

@@ -78,17 +78,17 @@ TEST(StagingFolder, ReplacesTheWholeSetOnlyOnCommit) {
   EXPECT_EQ(Entries(dir.path()), (std::vector<std::string>{".out.lock", "out"}));
 }
 
-TEST(StagingFolder, KeepsNamedEntriesAndCleansWhatKilledWritersLeft) {
+TEST(StagingFolder, CleansWhatKilledWritersLeftAndReplacesTheWholeSet) {
   TempDir dir;
-  testing::WriteText(dir / "out" / "sequence" / "rgb.txt", "input");
+  testing::WriteText(dir / "out" / "sequence" / "rgb.txt", "an older set's");
   testing::WriteText(dir / ".out.tmp-999999" / "map.json", "a killed run's");
   StagingFolder staging(dir / "out", {"map.json", "sequence"});
   EXPECT_FALSE(fs::exists(dir / ".out.tmp-999999"));
-  staging.Keep("sequence");
+  testing::WriteText(staging.path() / "sequence" / "rgb.txt", "new");
   testing::WriteText(staging.path() / "map.json", "new");
   staging.Commit();
   EXPECT_EQ(Entries(dir / "out"), (std::vector<std::string>{"map.json", "sequence"}));
-  EXPECT_EQ(ReadText(dir / "out" / "sequence" / "rgb.txt"), "input");
+  EXPECT_EQ(ReadText(dir / "out" / "sequence" / "rgb.txt"), "new");
 }
 
 TEST(StagingFolder, RefusesFilesAndFoldersItDidNotWrite) {
