@@ -89,7 +89,7 @@ add_subdirectory(app)
 # with roomslam::core (every core layer) and, as component `render`, roomslam::render and
 # roomslam::ui, which alone need VTK; the bundled assets under P/share/roomslam/, the README and
 # docs under P/share/doc/roomslam/. The libraries are static: a consumer links their private
-# dependencies too (Ceres, PCL, OpenCV, the ROS1 bag libraries), which the package finds for it.
+# dependencies too (Ceres, PCL, OpenCV, bzip2 and lz4), which the package finds for it.
 set(ROOMSLAM_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/roomslam)
 get_property(roomslam_core_targets GLOBAL PROPERTY ROOMSLAM_CORE_TARGETS)
 install(TARGETS ${roomslam_core_targets} EXPORT roomslamCoreTargets
@@ -118,6 +118,7 @@ find_dependency(nlohmann_json 3)
 find_dependency(OpenCV 4 COMPONENTS core imgcodecs imgproc dnn)
 find_dependency(Ceres 2.1)
 find_dependency(PCL 1.13 COMPONENTS common sample_consensus)
+find_dependency(BZip2)
 include(${CMAKE_CURRENT_LIST_DIR}/roomslamCoreTargets.cmake)
 set(roomslam_core_FOUND TRUE)
 foreach(component IN LISTS roomslam_FIND_COMPONENTS)
@@ -159,7 +160,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libegl-mesa0, libgl1-mesa-dri")
-set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libceres-dev, libpcl-dev, libopencv-dev, libvtk9-dev, nlohmann-json3-dev, librosbag-storage-dev")
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "libeigen3-dev, libceres-dev, libpcl-dev, libopencv-dev, libvtk9-dev, nlohmann-json3-dev, libbz2-dev, liblz4-dev")
 include(CPack)
 
 if(ROOMSLAM_BUILD_TESTS)

@@ -13,6 +13,7 @@ add_executable(roomslam
   flags.cc
   main.cc
   map_exports.cc
+  out_of_memory.cc
   run_job.cc)
 target_link_libraries(roomslam PRIVATE roomslam::core roomslam::render roomslam::ui nlohmann_json::nlohmann_json
                       CLI11::CLI11 roomslam_warnings roomslam_malloc)

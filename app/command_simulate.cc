@@ -109,6 +109,7 @@ Command AddSimulateCommand(CLI::App& parent) {
     AtomicFile bag_file(place(bag)), detections_file(place(detections));
     BagWriteOptions options;
     options.detections_file = detections_file.temp_path();
+    options.named_as = bag;
     WriteSequenceBag(Sequence::Open(staging.path(), {}), bag_file.temp_path(), options);
     const bool inside = !InsideFolder(bag, s->output).empty();
     if (inside) bag_file.Commit(), detections_file.Commit();  // into the staging folder, with the set

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/out_of_memory.h"
 #include "core/common/error.h"
 #include "core/common/interrupt.h"
 #include "core/common/text.h"
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   // Past a file size limit (ulimit -f) a write then fails with EFBIG, reported as any write error,
   // instead of the signal ending the process.
   ::signal(SIGXFSZ, SIG_IGN);
+  roomslam::app::ReportCrashesOutOfMemory();
   CLI::App app{"roomslam: RoomSLAM mapping of objects, walls and rooms from RGB-D and odometry"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "roomslam 0.1.0");

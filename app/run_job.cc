@@ -12,6 +12,7 @@
 #include "core/eval/map_evaluation.h"
 #include "core/eval/trajectory_error.h"
 #include "core/slam/g2o_export.h"
+#include "core/io/detections_file.h"
 #include "core/io/run_history.h"
 #include "core/io/world.h"
 #include "core/frontend/object_detector.h"

@@ -53,44 +53,38 @@ roomslam_layer(common
 roomslam_layer(types
   SOURCES types/wall_line.cc
   LAYERS roomslam::common)
-# ROS1 bags through Debian's rosbag_storage, without ROS. ROS1's message headers do not compile as
-# C++20 (they use std::allocator<void>::rebind), so the one file that includes them is a C++17
-# library of its own behind a header of standard types (core/io/rosbag/ros_bag.h). Its CMake
-# package needs ROS 2's ament Python modules, so the parts are found directly.
-# rosbag/bag.h includes Debian's ROS 2 pluginlib, whose headers sit one folder deeper each.
-set(rosbag_include_dirs "")
-foreach(dir pluginlib class_loader rcutils rcpputils ament_index_cpp)
-  list(APPEND rosbag_include_dirs /usr/include/${dir})
-endforeach()
-find_path(ROSBAG_INCLUDE_DIR rosbag/bag.h)
+# ROS1 bags are read and written by core/io/rosbag (from the format's specification); only the
+# md5 sums and definitions of the message types come from Debian's ROS1 message headers, which do
+# not compile as C++20 (std::allocator<void>::rebind): the one file that includes them is a C++17
+# library of its own behind a header of standard types (core/io/rosbag/ros_schemas.h).
 find_path(TF2_MSGS_INCLUDE_DIR tf2_msgs/TFMessage.h)
 find_path(NAV_MSGS_INCLUDE_DIR nav_msgs/Odometry.h)
-set(rosbag_libraries "")
-foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
-  find_library(ROSBAG_${lib}_LIBRARY ${lib})
-  if(NOT ROSBAG_${lib}_LIBRARY)
-    message(FATAL_ERROR "lib${lib} not found: install librosbag-storage-dev (scripts/setup.sh does)")
-  endif()
-  list(APPEND rosbag_libraries ${ROSBAG_${lib}_LIBRARY})
-endforeach()
-if(NOT ROSBAG_INCLUDE_DIR OR NOT TF2_MSGS_INCLUDE_DIR OR NOT NAV_MSGS_INCLUDE_DIR)
-  message(FATAL_ERROR "ROS1 bag headers not found: install librosbag-storage-dev libsensor-msgs-dev "
-                      "libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev (scripts/setup.sh does)")
+if(NOT TF2_MSGS_INCLUDE_DIR OR NOT NAV_MSGS_INCLUDE_DIR)
+  message(FATAL_ERROR "ROS1 message headers not found: install libsensor-msgs-dev libnav-msgs-dev "
+                      "libgeometry-msgs-dev libtf2-msgs-dev (scripts/setup.sh does)")
 endif()
-add_library(roomslam_rosbag STATIC io/rosbag/ros_bag.cc)
-set_target_properties(roomslam_rosbag PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON EXPORT_NAME rosbag)
-target_include_directories(roomslam_rosbag PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_include_directories(roomslam_rosbag SYSTEM PRIVATE ${rosbag_include_dirs})
-target_link_libraries(roomslam_rosbag PRIVATE ${rosbag_libraries} $<BUILD_INTERFACE:roomslam_warnings>)
-set_property(GLOBAL APPEND PROPERTY ROOMSLAM_CORE_TARGETS roomslam_rosbag)
+add_library(roomslam_rosbag_schemas STATIC io/rosbag/ros_schemas.cc)
+set_target_properties(roomslam_rosbag_schemas PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+                      EXPORT_NAME rosbag_schemas)
+target_include_directories(roomslam_rosbag_schemas PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(roomslam_rosbag_schemas PRIVATE $<BUILD_INTERFACE:roomslam_warnings>)
+set_property(GLOBAL APPEND PROPERTY ROOMSLAM_CORE_TARGETS roomslam_rosbag_schemas)
+find_package(BZip2 REQUIRED)
+find_library(LZ4_LIBRARY lz4)
+find_path(LZ4_INCLUDE_DIR lz4frame.h)
+if(NOT LZ4_LIBRARY OR NOT LZ4_INCLUDE_DIR)
+  message(FATAL_ERROR "liblz4 not found: install liblz4-dev (scripts/setup.sh does)")
+endif()
 
 roomslam_layer(io
-  SOURCES io/bag.cc io/bag_export.cc io/bag_frames.cc io/detections_file.cc io/image_io.cc io/json_util.cc
+  SOURCES io/bag.cc io/bag_export.cc io/bag_frames.cc io/bag_values.cc io/detections_file.cc io/image_io.cc
+          io/json_util.cc io/rosbag/bag_format.cc io/rosbag/bag_reader.cc io/rosbag/bag_writer.cc
+          io/rosbag/ros_messages.cc
           io/map_export.cc io/run_history.cc
           io/map_json.cc io/sensor.cc io/sequence.cc io/text_table.cc io/tum_trajectory.cc io/world.cc
   LAYERS roomslam::types roomslam::common nlohmann_json::nlohmann_json
-  PRIVATE ${OpenCV_LIBS} roomslam_rosbag Threads::Threads)
-target_include_directories(roomslam_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  PRIVATE ${OpenCV_LIBS} roomslam_rosbag_schemas BZip2::BZip2 ${LZ4_LIBRARY} Threads::Threads)
+target_include_directories(roomslam_io SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${LZ4_INCLUDE_DIR})
 roomslam_layer(sim
   SOURCES sim/profile.cc sim/raycaster.cc sim/robot_path.cc sim/sensor_models.cc sim/simulator.cc
           sim/world_generator.cc

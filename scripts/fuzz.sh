@@ -3,14 +3,14 @@
 # build-sanitize/ and runs each for SECONDS (default 60) on its seed corpus in
 # tests/fuzz/corpus/, in parallel on every core. New inputs go to build-sanitize/fuzz/corpus/;
 # a crash leaves its input in build-sanitize/fuzz/ and fails the script.
-# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (TARGET: frame_list trajectory ... bag)
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (TARGET: frame_list trajectory ... bag_messages)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-60}"
 shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(frame_list trajectory detections sequence_json world config map_json image bag)
+  targets=(frame_list trajectory detections sequence_json world config map_json map_outputs image bag bag_messages)
 fi
 "$root/scripts/setup.sh"
 "$root/scripts/sanitize_build.sh" "${targets[@]/#/fuzz_}"
@@ -25,9 +25,6 @@ for target in "${targets[@]}"; do
   mkdir -p "$work/corpus/$target"
   (
     cd "$work"
-    # The bag reader opens every input through rosbag, which loads its plugins each time:
-    # leak checking there costs more than the run (and rosbag is not ours to fix).
-    if [ "$target" = bag ]; then export ASAN_OPTIONS="detect_leaks=0:allocator_may_return_null=1"; fi
     # -rss_limit_mb: a parser that allocates without bound fails; -max_len covers the seeds.
     "$root/build-sanitize/bin/fuzz_$target" "$work/corpus/$target" "$root/tests/fuzz/corpus/$target" \
       -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=65536 -timeout=10 \

@@ -9,6 +9,7 @@ packages=(
   libopencv-dev libopencv-dnn-dev
   libglew-dev libegl-dev libegl-mesa0 libgl1-mesa-dri
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libgoogle-perftools-dev
+  libbz2-dev liblz4-dev libx11-dev
   librosbag-storage-dev libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libtf2-msgs-dev
   xvfb xauth python3
   dpkg-dev file

@@ -26,11 +26,38 @@ roomslam_add_test(core_common_test LABEL core
 roomslam_add_test(core_types_test LABEL core
   SOURCES core/types/wall_line_test.cc
   LIBS roomslam::types)
+# ROS's own bag library, the tests' reference for roomslam's reader and writer (a C++17 library
+# of its own: ROS1's headers do not compile as C++20). Its CMake package needs ROS 2's ament
+# Python modules, so the parts are found directly; rosbag/bag.h includes Debian's ROS 2
+# pluginlib, whose headers sit one folder deeper each.
+set(rosbag_include_dirs "")
+foreach(dir pluginlib class_loader rcutils rcpputils ament_index_cpp)
+  list(APPEND rosbag_include_dirs /usr/include/${dir})
+endforeach()
+find_path(ROSBAG_INCLUDE_DIR rosbag/bag.h)
+set(rosbag_libraries "")
+foreach(lib rosbag_storage roscpp_serialization rostime cpp_common console_bridge)
+  find_library(ROSBAG_${lib}_LIBRARY ${lib})
+  if(NOT ROSBAG_${lib}_LIBRARY)
+    message(FATAL_ERROR "lib${lib} not found: install librosbag-storage-dev (scripts/setup.sh does)")
+  endif()
+  list(APPEND rosbag_libraries ${ROSBAG_${lib}_LIBRARY})
+endforeach()
+if(NOT ROSBAG_INCLUDE_DIR)
+  message(FATAL_ERROR "rosbag/bag.h not found: install librosbag-storage-dev (scripts/setup.sh does)")
+endif()
+add_library(roomslam_reference_bag STATIC tools/reference_bag.cc)
+set_target_properties(roomslam_reference_bag PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON)
+target_include_directories(roomslam_reference_bag PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(roomslam_reference_bag SYSTEM PRIVATE ${rosbag_include_dirs})
+target_link_libraries(roomslam_reference_bag PRIVATE ${rosbag_libraries} roomslam_warnings)
+
 # The sequence tests write their sequences with the simulator; the bag tests map them too.
 roomslam_add_test(core_io_test LABEL core
   SOURCES core/io/world_test.cc core/io/text_io_test.cc core/io/sequence_test.cc core/io/map_json_test.cc
           core/io/map_export_test.cc core/io/run_history_test.cc core/io/bag_test.cc
-  LIBS roomslam::core roomslam_rosbag ${OpenCV_LIBS})
+          core/io/rosbag/ros_messages_test.cc core/io/rosbag/bag_reader_test.cc
+  LIBS roomslam::core roomslam_reference_bag ${OpenCV_LIBS})
 find_package(Ceres 2.1 REQUIRED)
 find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus)
 roomslam_add_test(core_slam_test LABEL core
@@ -68,7 +95,9 @@ roomslam_add_test(cli_test LABEL integration
 add_dependencies(cli_test roomslam)
 # The list of bad inputs and faults, one test each.
 roomslam_add_test(bad_input_test LABEL integration
-  SOURCES integration/bad_input_test.cc)
+  SOURCES integration/bad_input_test.cc integration/bag_input_cases.cc integration/input_limit_cases.cc
+          integration/output_path_cases.cc
+  LIBS ${OpenCV_LIBS})
 add_dependencies(bad_input_test roomslam)
 # The exports, read back with PCL's io (which links VTK, so only this test uses it).
 find_package(PCL 1.13 REQUIRED COMPONENTS common io)
@@ -82,6 +111,10 @@ roomslam_add_test(fault_test LABEL integration
   SOURCES integration/fault_test.cc
   LIBS roomslam::core)
 add_dependencies(fault_test roomslam)
+# simulate --bag and demo interrupted while they write their sets; the display; the address space.
+roomslam_add_test(set_fault_test LABEL integration
+  SOURCES integration/set_fault_test.cc)
+add_dependencies(set_fault_test roomslam)
 
 # The layering check on the tree, and on a fixture with an upward include and a use of another
 # layer's internals, which it must report.

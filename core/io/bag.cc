@@ -13,6 +13,8 @@
 #include "core/common/error.h"
 #include "core/io/detections_file.h"
 #include "core/io/internal/bag_frames.h"
+#include "core/io/internal/bag_values.h"
+#include "core/io/rosbag/bag_reader.h"
 #include "core/io/tum_trajectory.h"
 
 namespace roomslam {
@@ -31,11 +33,6 @@ const std::vector<std::string> kDepthTopics = {"/camera/depth/image", "/camera/d
                                                "/camera/aligned_depth_to_color/image_raw"};
 const std::vector<std::string> kOdomTopics = {"/pose", "/odom", "/base_odometry/odom",
                                               "/robot_pose_ekf/odom_combined"};
-
-bool IsPoseType(const std::string& type) {
-  return type == rosbag_io::kOdometryType || type == rosbag_io::kPoseCovarianceType ||
-         type == rosbag_io::kPoseStampedType;
-}
 
 bool IsTfType(const std::string& type) { return type == rosbag_io::kTfType || type == rosbag_io::kTfOldType; }
 
@@ -65,7 +62,7 @@ BagTopics ChooseTopics(const std::map<std::string, std::string>& types, const Ba
   used.rgb = FindTopic(types, kRgbTopics, is_image, "rgb");
   if (used.rgb.empty()) used.rgb = FindTopic(types, {}, is_image, "color");
   used.depth = FindTopic(types, kDepthTopics, is_image, "depth");
-  used.odom = FindTopic(types, kOdomTopics, IsPoseType, "odom");
+  used.odom = FindTopic(types, kOdomTopics, rosbag_io::IsPoseType, "odom");
   used.tf = FindTopic(types, {"/tf"}, IsTfType, "");
   for (const auto& [role, chosen, wanted] :
        {std::tuple{"rgb", &used.rgb, overrides.rgb}, std::tuple{"depth", &used.depth, overrides.depth},
@@ -76,6 +73,17 @@ BagTopics ChooseTopics(const std::map<std::string, std::string>& types, const Ba
       throw InputError(bag, 0, std::string("no topic ") + wanted + " (--topics " + role + "=" + wanted + ")");
     }
     *chosen = wanted;
+  }
+  // One topic for two roles (--topics rgb=/camera/depth/image) would give one of them nothing.
+  const std::pair<const char*, const std::string*> roles[] = {
+      {"rgb", &used.rgb}, {"depth", &used.depth}, {"odom", &used.odom}, {"info", &used.info}, {"tf", &used.tf}};
+  for (std::size_t i = 0; i < std::size(roles); ++i) {
+    for (std::size_t j = i + 1; j < std::size(roles); ++j) {
+      if (!roles[i].second->empty() && *roles[i].second == *roles[j].second) {
+        throw InputError("--topics", 0, std::string(roles[i].first) + " and " + roles[j].first + " both read " +
+                                            *roles[i].second + " of " + bag + "; each role needs a topic of its own");
+      }
+    }
   }
   if (used.info.empty() && !used.rgb.empty()) {
     // The colour camera's calibration: beside the image topic, as image_pipeline names it.
@@ -99,24 +107,18 @@ std::map<std::string, std::string> TopicTypes(const std::vector<rosbag_io::Topic
   return types;
 }
 
-Eigen::Isometry3d ToIsometry(const std::array<double, 3>& t, const std::array<double, 4>& q) {
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
-  pose.translation() = Eigen::Vector3d(t[0], t[1], t[2]);
-  return pose;
-}
-
 // The camera's frame in the base frame, from the first transform of every tf edge (the
 // mounting does not move), chained through whatever frames lie between: nullopt without a chain.
-std::optional<Eigen::Isometry3d> MountingFromTf(const BagReader& reader, const std::string& topic,
+std::optional<Eigen::Isometry3d> MountingFromTf(const BagReader& reader, const std::string& bag, const std::string& topic,
                                                 const std::string& base, const std::string& camera) {
   if (topic.empty()) return std::nullopt;
   std::map<std::string, std::vector<std::pair<std::string, Eigen::Isometry3d>>> edges;  // child in parent
   std::set<std::pair<std::string, std::string>> seen;
-  reader.ForEachTransform(topic, [&](const rosbag_io::Transform& t) {
+  reader.ForEachTransform(topic, [&](const rosbag_io::Transform& t, const rosbag_io::MessageRef& message) {
     const std::string parent = StripSlash(t.parent), child = StripSlash(t.child);
     if (!seen.insert({parent, child}).second) return;
-    const Eigen::Isometry3d child_in_parent = ToIsometry(t.translation, t.rotation);
+    const Eigen::Isometry3d child_in_parent =
+        CheckedPose(t.translation, t.rotation, bag, reader.Describe(message) + ", " + parent + " to " + child);
     edges[parent].emplace_back(child, child_in_parent);
     edges[child].emplace_back(parent, child_in_parent.inverse());
   });
@@ -136,21 +138,45 @@ std::optional<Eigen::Isometry3d> MountingFromTf(const BagReader& reader, const s
   return std::nullopt;
 }
 
-std::vector<StampedPose> ReadOdometry(const BagReader& reader, const std::string& topic, std::string* base_frame) {
-  std::vector<StampedPose> odometry;
-  for (const rosbag_io::Pose& p : reader.Poses(topic)) {
-    odometry.push_back({p.stamp.Seconds(), ToIsometry(p.position, p.orientation)});
+// The odometry in the order of its stamps, which must increase (as odometry.txt's must).
+std::vector<StampedPose> ReadOdometry(const BagReader& reader, const std::string& bag, const std::string& topic,
+                                      std::string* base_frame) {
+  struct Reading {
+    StampedPose pose;
+    const rosbag_io::MessageRef* message;
+  };
+  std::vector<Reading> readings;
+  for (const rosbag_io::MessageRef* m : reader.Messages(topic)) {
+    const rosbag_io::Pose p = reader.ReadPose(*m);
+    readings.push_back({{p.stamp.Seconds(), CheckedPose(p.position, p.orientation, bag, reader.Describe(*m))}, m});
     if (base_frame->empty() && !p.child_frame_id.empty()) *base_frame = StripSlash(p.child_frame_id);
   }
-  std::stable_sort(odometry.begin(), odometry.end(),
-                   [](const StampedPose& a, const StampedPose& b) { return a.timestamp < b.timestamp; });
+  std::stable_sort(readings.begin(), readings.end(),
+                   [](const Reading& a, const Reading& b) { return a.pose.timestamp < b.pose.timestamp; });
+  std::vector<StampedPose> odometry;
+  for (std::size_t i = 0; i < readings.size(); ++i) {
+    if (i > 0 && readings[i].pose.timestamp == readings[i - 1].pose.timestamp) {
+      throw InputError(bag, 0, reader.Describe(*readings[i].message) + ": its stamp " +
+                                   std::to_string(readings[i].pose.timestamp) + " is that of message " +
+                                   std::to_string(readings[i - 1].message->number) +
+                                   " too; odometry stamps must increase");
+    }
+    odometry.push_back(readings[i].pose);
+  }
   return odometry;
 }
 
-void SortByStamp(std::vector<rosbag_io::ImageRef>* refs) {
-  std::stable_sort(refs->begin(), refs->end(), [](const auto& a, const auto& b) {
-    return a.stamp.Seconds() < b.stamp.Seconds();
-  });
+// The images in the order of their stamps, which must increase (as rgb.txt's must).
+void SortByStamp(const BagReader& reader, const std::string& bag, std::vector<rosbag_io::ImageRef>* refs) {
+  std::stable_sort(refs->begin(), refs->end(), [](const auto& a, const auto& b) { return a.stamp < b.stamp; });
+  for (std::size_t i = 1; i < refs->size(); ++i) {
+    if ((*refs)[i].stamp == (*refs)[i - 1].stamp) {
+      throw InputError(bag, 0, reader.Describe(*(*refs)[i].message) + ": its header stamp " +
+                                   std::to_string((*refs)[i].stamp.Seconds()) + " is that of message " +
+                                   std::to_string((*refs)[i - 1].message->number) +
+                                   " too; a sequence's images need increasing stamps");
+    }
+  }
 }
 
 }  // namespace
@@ -190,27 +216,39 @@ double BagTopicInfo::RateHz() const {
   return messages > 1 && last_s > first_s ? static_cast<double>(messages - 1) / (last_s - first_s) : 0.0;
 }
 
-BagDescription DescribeBag(const fs::path& path, const BagTopics& overrides) {
+namespace {
+
+// The bag opened as a reader; every failure an InputError naming it.
+std::shared_ptr<const BagReader> OpenBagReader(const fs::path& path) {
   if (!fs::is_regular_file(path)) throw InputError(path.string(), 0, "no such bag file");
   if (!IsBagFile(path)) throw InputError(path.string(), 0, "is not a ROS1 bag (no #ROSBAG V2.0 header)");
-  BagDescription d;
   try {
-    const BagReader reader(path.string());
-    const std::vector<rosbag_io::TopicSummary> topics = reader.Topics();
-    double start = 0.0, end = 0.0;
-    for (const auto& t : topics) {
-      d.topics.push_back({t.topic, t.type, t.messages, t.first_s, t.last_s});
-      if (t.messages == 0) continue;
-      start = start == 0.0 ? t.first_s : std::min(start, t.first_s);
-      end = std::max(end, t.last_s);
-    }
-    d.start_s = start;
-    d.duration_s = end - start;
-    d.used = ChooseTopics(TopicTypes(topics), overrides, path.string(), &d.layout);
+    return std::make_shared<const BagReader>(path.string());
   } catch (const BagError& e) {
     throw InputError(path.string(), 0, e.what());
   }
+}
+
+BagDescription Describe(const BagReader& reader, const fs::path& path, const BagTopics& overrides) {
+  BagDescription d;
+  const std::vector<rosbag_io::TopicSummary> topics = reader.Topics();
+  double start = 0.0, end = 0.0;
+  for (const auto& t : topics) {
+    d.topics.push_back({t.topic, t.type, t.messages, t.first_s, t.last_s});
+    if (t.messages == 0) continue;
+    start = start == 0.0 ? t.first_s : std::min(start, t.first_s);
+    end = std::max(end, t.last_s);
+  }
+  d.start_s = start;
+  d.duration_s = end - start;
+  d.used = ChooseTopics(TopicTypes(topics), overrides, path.string(), &d.layout);
   return d;
+}
+
+}  // namespace
+
+BagDescription DescribeBag(const fs::path& path, const BagTopics& overrides) {
+  return Describe(*OpenBagReader(path), path, overrides);
 }
 
 std::string FormatBagDescription(const fs::path& path, const BagDescription& d) {
@@ -237,7 +275,9 @@ std::string FormatBagDescription(const fs::path& path, const BagDescription& d) 
 
 Sequence Sequence::OpenBag(const fs::path& path, const SequenceOptions& options) {
   const std::string file = path.string();
-  const BagDescription description = DescribeBag(path, options.topics);
+  const std::shared_ptr<const BagReader> opened = OpenBagReader(path);
+  const BagReader& reader = *opened;
+  const BagDescription description = Describe(reader, path, options.topics);
   const BagTopics& topics = description.used;
   for (const auto& [role, topic] : {std::pair{"rgb", topics.rgb}, std::pair{"depth", topics.depth},
                                     std::pair{"odom", topics.odom}}) {
@@ -249,17 +289,16 @@ Sequence Sequence::OpenBag(const fs::path& path, const SequenceOptions& options)
   Sequence sequence;
   sequence.folder_ = path;
   try {
-    const BagReader reader(file);
     auto refs = reader.ImageRefs({topics.rgb, topics.depth});
     std::vector<rosbag_io::ImageRef>& rgb = refs[0];
     std::vector<rosbag_io::ImageRef>& depth = refs[1];
     if (rgb.empty() || depth.empty()) {
       throw InputError(file, 0, "empty sequence: no messages on " + (rgb.empty() ? topics.rgb : topics.depth));
     }
-    SortByStamp(&rgb);
-    SortByStamp(&depth);
+    SortByStamp(reader, file, &rgb);
+    SortByStamp(reader, file, &depth);
     std::string base_frame;
-    const std::vector<StampedPose> odometry = ReadOdometry(reader, topics.odom, &base_frame);
+    const std::vector<StampedPose> odometry = ReadOdometry(reader, file, topics.odom, &base_frame);
     if (odometry.empty()) throw InputError(file, 0, "no odometry: topic " + topics.odom + " holds no messages");
     if (base_frame.empty()) base_frame = "base_link";
 
@@ -270,17 +309,16 @@ Sequence Sequence::OpenBag(const fs::path& path, const SequenceOptions& options)
       throw InputError("--camera", 0, "unknown camera preset '" + options.camera_preset + "' (known: fr1, fr2, fr3, ros)");
     }
     if (options.camera_preset.empty()) {
-      const auto info = topics.info.empty() ? std::nullopt : reader.FirstCameraInfo(topics.info);
-      if (!info) {
+      const auto infos = topics.info.empty() ? std::vector<const rosbag_io::MessageRef*>{} : reader.Messages(topics.info);
+      if (infos.empty()) {
         throw InputError(file, 0, "no camera_info (name its topic with --topics info=TOPIC, or choose --camera "
                                   "fr1|fr2|fr3|ros)");
       }
-      sensor.camera.fx = info->k[0], sensor.camera.cx = info->k[2];
-      sensor.camera.fy = info->k[4], sensor.camera.cy = info->k[5];
-      sensor.camera.width = static_cast<int>(info->width), sensor.camera.height = static_cast<int>(info->height);
-      if (!(sensor.camera.fx > 0.0 && sensor.camera.fy > 0.0)) {
-        throw InputError(file, 0, "topic " + topics.info + ": camera_info has no focal length (K is zero)");
-      }
+      const rosbag_io::CameraInfo info = reader.ReadCameraInfo(*infos.front());
+      CheckCameraInfo(info, file, reader.Describe(*infos.front()));
+      sensor.camera.fx = info.k[0], sensor.camera.cx = info.k[2];
+      sensor.camera.fy = info.k[4], sensor.camera.cy = info.k[5];
+      sensor.camera.width = static_cast<int>(info.width), sensor.camera.height = static_cast<int>(info.height);
     }
     for (const auto& [topic, ref] : {std::pair{topics.rgb, &rgb.front()}, std::pair{topics.depth, &depth.front()}}) {
       if (static_cast<int>(ref->width) != sensor.camera.width || static_cast<int>(ref->height) != sensor.camera.height) {
@@ -302,7 +340,12 @@ Sequence Sequence::OpenBag(const fs::path& path, const SequenceOptions& options)
     }
 
     const std::string camera_frame = StripSlash(rgb.front().frame_id);
-    const auto mounting = MountingFromTf(reader, topics.tf, base_frame, camera_frame);
+    const auto mounting = MountingFromTf(reader, file, topics.tf, base_frame, camera_frame);
+    if (mounting && mounting->translation().norm() > kMaxMountingM) {
+      throw InputError(file, 0, "topic " + topics.tf + ": the camera is mounted " +
+                                    std::to_string(mounting->translation().norm()) + " m from " + base_frame +
+                                    ", more than the " + std::to_string(static_cast<int>(kMaxMountingM)) + " m a mounting may be");
+    }
     // A placeholder transform (an identity, say) would point the optical axis up or down: a
     // camera that maps the floor plan looks roughly level, so one steeper than 45 degrees is
     // not taken for the mounting.
@@ -334,7 +377,7 @@ Sequence Sequence::OpenBag(const fs::path& path, const SequenceOptions& options)
     std::vector<double> rgb_times, depth_times;
     for (const auto& r : rgb) rgb_times.push_back(r.stamp.Seconds());
     for (const auto& r : depth) depth_times.push_back(r.stamp.Seconds());
-    auto frames = std::make_shared<BagFrames>(file, topics.rgb, topics.depth, sensor.camera.depth_factor);
+    auto frames = std::make_shared<BagFrames>(opened, file, sensor.camera.depth_factor);
     for (const auto& [i, j] : sequence.AddFrames(rgb_times, depth_times, odometry, options)) {
       frames->AddFrame(rgb[i], depth[j]);
     }

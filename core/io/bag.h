@@ -51,6 +51,8 @@ struct BagWriteOptions {
   // When set, the sequence's detections are also written there, in the bag's times (a bag holds
   // no detections: `run BAG --detections FILE` reads them).
   std::filesystem::path detections_file;
+  // The path that messages name, where the bag is written to a temporary file first.
+  std::filesystem::path named_as;
 };
 // Writes straight to `bag`: a caller that replaces a file writes to a temporary one (AtomicFile).
 // Stops with Interrupted at the first SIGINT or SIGTERM.

@@ -12,7 +12,7 @@
 #include "core/common/progress.h"
 #include "core/io/bag.h"
 #include "core/io/detections_file.h"
-#include "core/io/rosbag/ros_bag.h"
+#include "core/io/rosbag/bag_writer.h"
 #include "core/io/sequence.h"
 #include "core/io/tum_trajectory.h"
 
@@ -156,7 +156,7 @@ void WriteSequenceBag(const Sequence& sequence, const fs::path& bag, const BagWr
     }
     writer.Close();
   } catch (const rosbag_io::BagError& e) {
-    throw std::runtime_error(bag.string() + ": " + e.what());
+    throw std::runtime_error((options.named_as.empty() ? bag : options.named_as).string() + ": " + e.what());
   }
   if (!options.detections_file.empty()) {
     std::string text = "# timestamp class score x_min y_min x_max y_max (times of " + bag.filename().string() + ")\n";

@@ -20,8 +20,14 @@ T ReadValue(const std::uint8_t* bytes, bool big_endian) {
   return value;
 }
 
+// Before anything is allocated for the image: its rows fit its step, and its data hold its rows.
 void CheckSize(const rosbag_io::Image& image, std::uint32_t bytes_per_pixel, const std::string& where) {
-  if (image.step < image.width * bytes_per_pixel ||
+  if (image.width == 0 || image.height == 0 ||
+      std::uint64_t{image.width} * image.height > static_cast<std::uint64_t>(kMaxImagePixels)) {
+    throw InputError(where, 0, "an image of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                   " pixels (at least one, at most " + std::to_string(kMaxImagePixels) + ")");
+  }
+  if (static_cast<std::uint64_t>(image.step) < std::uint64_t{image.width} * bytes_per_pixel ||
       image.data.size() < static_cast<std::size_t>(image.step) * image.height) {
     throw InputError(where, 0, "image stamped " + std::to_string(image.stamp.Seconds()) + " holds " +
                                    std::to_string(image.data.size()) + " bytes, too few for " +
@@ -52,12 +58,15 @@ bool IsReadableDepthEncoding(const std::string& encoding) { return encoding == "
 bool IsReadableColorEncoding(const std::string& encoding) { return FindColorLayout(encoding) != nullptr; }
 
 DepthImage DecodeDepth(const rosbag_io::Image& image, double depth_factor, const std::string& where) {
+  if (!IsReadableDepthEncoding(image.encoding)) {
+    throw InputError(where, 0, "depth encoding '" + image.encoding + "' is not one roomslam reads (32FC1, 16UC1)");
+  }
+  CheckSize(image, image.encoding == "32FC1" ? 4 : 2, where);
   DepthImage depth;
   depth.width = static_cast<int>(image.width);
   depth.height = static_cast<int>(image.height);
   depth.pixels.assign(static_cast<std::size_t>(depth.width) * depth.height, 0);
   if (image.encoding == "32FC1") {
-    CheckSize(image, 4, where);
     for (int v = 0; v < depth.height; ++v) {
       const std::uint8_t* row = image.data.data() + static_cast<std::size_t>(v) * image.step;
       for (int u = 0; u < depth.width; ++u) {
@@ -68,8 +77,7 @@ DepthImage DecodeDepth(const rosbag_io::Image& image, double depth_factor, const
         }
       }
     }
-  } else if (image.encoding == "16UC1") {
-    CheckSize(image, 2, where);
+  } else {
     const double scale = depth_factor / 1000.0;  // the values are millimetres
     for (int v = 0; v < depth.height; ++v) {
       const std::uint8_t* row = image.data.data() + static_cast<std::size_t>(v) * image.step;
@@ -78,8 +86,6 @@ DepthImage DecodeDepth(const rosbag_io::Image& image, double depth_factor, const
         if (z < 65535.0) depth.pixels[static_cast<std::size_t>(v) * depth.width + u] = static_cast<std::uint16_t>(std::lround(z));
       }
     }
-  } else {
-    throw InputError(where, 0, "depth encoding '" + image.encoding + "' is not one roomslam reads (32FC1, 16UC1)");
   }
   return depth;
 }
@@ -106,9 +112,8 @@ ColorImage DecodeColor(const rosbag_io::Image& image, const std::string& where) 
   return color;
 }
 
-BagFrames::BagFrames(const std::string& path, std::string rgb_topic, std::string depth_topic, double depth_factor)
-    : reader_(path), path_(path), rgb_topic_(std::move(rgb_topic)), depth_topic_(std::move(depth_topic)),
-      depth_factor_(depth_factor) {}
+BagFrames::BagFrames(std::shared_ptr<const rosbag_io::BagReader> reader, std::string path, double depth_factor)
+    : reader_(std::move(reader)), path_(std::move(path)), depth_factor_(depth_factor) {}
 
 void BagFrames::AddFrame(const rosbag_io::ImageRef& rgb, const rosbag_io::ImageRef& depth) {
   rgb_.push_back(rgb);
@@ -116,20 +121,18 @@ void BagFrames::AddFrame(const rosbag_io::ImageRef& rgb, const rosbag_io::ImageR
 }
 
 DepthImage BagFrames::ReadDepth(int frame) const {
-  const std::lock_guard lock(mutex_);
+  const rosbag_io::ImageRef& ref = depth_.at(static_cast<std::size_t>(frame));
   try {
-    return DecodeDepth(reader_.ReadImage(depth_topic_, depth_.at(static_cast<std::size_t>(frame))), depth_factor_,
-                       path_ + ": topic " + depth_topic_);
+    return DecodeDepth(reader_->ReadImage(ref), depth_factor_, path_ + ": " + reader_->Describe(*ref.message));
   } catch (const rosbag_io::BagError& e) {
     throw InputError(path_, 0, e.what());
   }
 }
 
 ColorImage BagFrames::ReadColor(int frame) const {
-  const std::lock_guard lock(mutex_);
+  const rosbag_io::ImageRef& ref = rgb_.at(static_cast<std::size_t>(frame));
   try {
-    return DecodeColor(reader_.ReadImage(rgb_topic_, rgb_.at(static_cast<std::size_t>(frame))),
-                       path_ + ": topic " + rgb_topic_);
+    return DecodeColor(reader_->ReadImage(ref), path_ + ": " + reader_->Describe(*ref.message));
   } catch (const rosbag_io::BagError& e) {
     throw InputError(path_, 0, e.what());
   }

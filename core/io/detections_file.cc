@@ -36,6 +36,14 @@ std::vector<StampedDetection> ReadDetectionsFile(const std::filesystem::path& pa
   return result;
 }
 
+std::size_t KeepBestBoxes(std::vector<Detection>* boxes) {
+  if (boxes->size() <= kMaxBoxesPerFrame) return 0;
+  std::stable_sort(boxes->begin(), boxes->end(), [](const Detection& a, const Detection& b) { return a.score > b.score; });
+  const std::size_t dropped = boxes->size() - kMaxBoxesPerFrame;
+  boxes->resize(kMaxBoxesPerFrame);
+  return dropped;
+}
+
 std::string FormatDetectionLine(const StampedDetection& d) {
   std::string name = d.detection.class_name;
   std::replace(name.begin(), name.end(), ' ', '_');

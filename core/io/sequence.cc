@@ -164,14 +164,11 @@ void Sequence::AttachDetections(const fs::path& path, double tolerance_s) {
     }
     if (best < frame_times.size()) frames_[best].detections.push_back(std::move(d.detection));
   }
-  // The boxes of a frame beyond the cap are its lowest scored: a detector keeps its best.
   for (SequenceFrame& frame : frames_) {
-    if (frame.detections.size() <= kMaxBoxesPerFrame) continue;
-    std::stable_sort(frame.detections.begin(), frame.detections.end(),
-                     [](const Detection& a, const Detection& b) { return a.score > b.score; });
-    dropped_boxes_ += static_cast<long>(frame.detections.size() - kMaxBoxesPerFrame);
-    ++frames_with_dropped_boxes_;
-    frame.detections.resize(kMaxBoxesPerFrame);
+    if (const std::size_t dropped = KeepBestBoxes(&frame.detections)) {
+      dropped_boxes_ += static_cast<long>(dropped);
+      ++frames_with_dropped_boxes_;
+    }
   }
 }
 

@@ -43,10 +43,6 @@ struct SequenceFrame {
 
 class BagFrames;
 
-// The most detector boxes a frame keeps (a detector's own limit: YOLO keeps at most 300 after its
-// non-maximum suppression), so that a detections file cannot make one frame's work unbounded.
-inline constexpr std::size_t kMaxBoxesPerFrame = 300;
-
 // A sequence: a folder in the TUM RGB-D layout (docs: formats.md), or a ROS1 bag. Open() reads
 // and checks every index file (a bag's every message header) up front, so that bad input fails
 // before any output is written; images are read one frame at a time by the caller.
@@ -68,8 +64,8 @@ class Sequence {
   int dropped_frames() const { return dropped_frames_; }
   // Of those, the ones with a depth partner but no odometry reading near their time.
   int dropped_without_odometry() const { return dropped_without_odometry_; }
-  // Detector boxes dropped beyond kMaxBoxesPerFrame, the lowest scored of their frames, and the
-  // number of frames that had too many.
+  // Detector boxes dropped beyond kMaxBoxesPerFrame (detections_file.h), the lowest scored of their
+  // frames, and the number of frames that had too many.
   long dropped_boxes() const { return dropped_boxes_; }
   int frames_with_dropped_boxes() const { return frames_with_dropped_boxes_; }
 

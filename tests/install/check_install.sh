@@ -42,7 +42,7 @@ test -s demo-out/floorplan.png && test -s demo-out/floorplan.svg
 cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/package" > "$work/cpack.log" || { cat "$work/cpack.log"; exit 1; }
 deb="$(ls "$work"/package/roomslam_*.deb)"
 depends="$(dpkg-deb -f "$deb" Depends)"
-for package in libvtk9.1 libpcl-common1.13 libopencv-core406 librosbag-storage4d libglew2.2 libegl-mesa0 libgl1-mesa-dri; do
+for package in libvtk9.1 libpcl-common1.13 libopencv-core406 libbz2-1.0 liblz4-1 libglew2.2 libegl-mesa0 libgl1-mesa-dri; do
   case "$depends" in
     *"$package"*) ;;
     *) echo "check_install: the package does not depend on $package: $depends"; exit 1 ;;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <string>
@@ -99,6 +100,15 @@ inline const char* kMapStart = R"({"format": "roomslam-map/1", )";
 
 inline const char* kRun = "run {seq} -o {out}";
 inline const char* kSim = "simulate {dir}/w.json -o {dir}/sim --width 64 --height 48 --rate 2";
+
+// A bag of the sequence written by tests/tools/foreign_bag.py (a writer that is not roomslam's) as
+// {dir}/f.bag, its detections as {dir}/f.detections.txt, with one damaged thing (its --fault).
+inline void ForeignBag(const fs::path& seq, const fs::path& dir, const std::string& fault) {
+  const std::string command = "python3 " + std::string(ROOMSLAM_SOURCE_DIR) + "/tests/tools/foreign_bag.py " +
+                              seq.string() + " " + (dir / "f.bag").string() + " " +
+                              (dir / "f.detections.txt").string() + (fault.empty() ? "" : " --fault " + fault);
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+}
 
 // The fixture every case runs in: a copy of a small sequence as {seq}, its bag as {dir}/seq.bag, a
 // previous run of it as {out}.

@@ -349,14 +349,33 @@ void BadInput::SetUpTestSuite() {
 
 namespace {
 
-// Every file below `folder` with its content.
-std::map<std::string, std::string> Contents(const fs::path& folder) {
+// Every file below `folder` with its content, but what lies in `except` and the hidden lock
+// files at the top (a lock file stays, by design).
+std::map<std::string, std::string> Contents(const fs::path& folder, const fs::path& except = {}) {
   std::map<std::string, std::string> files;
   if (!fs::exists(folder)) return files;
-  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
-    if (entry.is_regular_file()) files[fs::relative(entry.path(), folder).string()] = ReadText(entry.path());
+  for (auto it = fs::recursive_directory_iterator(folder); it != fs::recursive_directory_iterator(); ++it) {
+    if (!except.empty() && it->path() == except) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    const std::string name = it->path().filename().string();
+    if (it.depth() == 0 && name.size() > 5 && name[0] == '.' && name.ends_with(".lock")) continue;
+    if (it->is_regular_file()) files[fs::relative(it->path(), folder).string()] = ReadText(it->path());
   }
   return files;
+}
+
+// The names of the files that differ between two Contents (a failure lists these, not the bytes).
+std::string Differences(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b) {
+  std::string names;
+  for (const auto& [name, content] : a) {
+    if (!b.count(name) || b.at(name) != content) names += " " + name;
+  }
+  for (const auto& [name, content] : b) {
+    if (!a.count(name)) names += " " + name + " (new)";
+  }
+  return names;
 }
 
 TEST_P(BadInput, ExitsWithItsStatusNamesTheProblemAndLeavesOutAsItWas) {
@@ -370,6 +389,9 @@ TEST_P(BadInput, ExitsWithItsStatusNamesTheProblemAndLeavesOutAsItWas) {
   const auto previous = Contents(out);
   c.setup(seq, dir.path());
   if (HasFailure()) return;
+  // Everything beside OUT (the sequence, the bag, the files a case made): a command that fails
+  // changes none of it, and writes nothing new there.
+  const auto inputs = Contents(dir.path(), out);
   const std::map<std::string, std::string> paths = {{"{seq}", seq.string()}, {"{out}", out.string()},
                                                     {"{dir}", dir.path().string()}};
   const Outcome outcome = RunRoomslam(Substitute(c.command, paths));
@@ -385,7 +407,12 @@ TEST_P(BadInput, ExitsWithItsStatusNamesTheProblemAndLeavesOutAsItWas) {
       EXPECT_TRUE(fs::is_regular_file(out / name)) << name;
     }
   } else {
-    EXPECT_EQ(Contents(out), previous) << "OUT changed";
+    const auto now = Contents(out);
+    EXPECT_TRUE(now == previous) << "OUT changed:" << Differences(previous, now);
+  }
+  if (outcome.status != 0) {
+    const auto now = Contents(dir.path(), out);
+    EXPECT_TRUE(now == inputs) << "a failed command changed its inputs:" << Differences(inputs, now);
   }
   // Beside OUT: no staging folder, no half-written file; at most the lock file of OUT.
   for (const auto& entry : fs::directory_iterator(dir.path())) {

@@ -4,6 +4,8 @@
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,6 +16,10 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <vector>
+
+extern char** environ;
 
 namespace roomslam::testing {
 
@@ -24,9 +30,11 @@ struct Outcome {
 
 // A command that has not ended after 10 minutes is stopped: a hang fails the test (status 124)
 // instead of holding CTest until its own timeout.
-inline Outcome RunRoomslam(const std::string& arguments) {
-  const std::string command =
-      "timeout -k 10 600 env -u DISPLAY " + std::string(ROOMSLAM_BINARY) + " " + arguments + " 2>&1";
+// `prefix` goes before the executable: variables to set ("DISPLAY=:99"), or a shell that sets a
+// limit first ("bash -c 'ulimit -v 540000; exec \"$0\" \"$@\"'").
+inline Outcome RunRoomslam(const std::string& arguments, const std::string& prefix = "") {
+  const std::string command = "timeout -k 10 600 env -u DISPLAY " + prefix + (prefix.empty() ? "" : " ") +
+                              std::string(ROOMSLAM_BINARY) + " " + arguments + " 2>&1";
   Outcome outcome;
   FILE* pipe = ::popen(command.c_str(), "r");
   char buffer[4096];
@@ -71,6 +79,44 @@ inline std::filesystem::path SharedFixture(const std::string& name,
   ::flock(lock, LOCK_UN);
   ::close(lock);
   return folder;
+}
+
+// The roomslam executable started in the background, its output in `log`.
+class Process {
+ public:
+  Process(const std::vector<std::string>& arguments, const std::filesystem::path& log) {
+    std::vector<std::string> argv = {ROOMSLAM_BINARY};
+    argv.insert(argv.end(), arguments.begin(), arguments.end());
+    std::vector<char*> pointers;
+    for (std::string& a : argv) pointers.push_back(a.data());
+    pointers.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    EXPECT_EQ(posix_spawn(&pid_, pointers[0], &actions, nullptr, pointers.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&actions);
+  }
+  pid_t pid() const { return pid_; }
+  void Signal(int signal) const { ::kill(pid_, signal); }
+  // The exit status as a shell reports it (128 + signal when killed by one).
+  int Wait() {
+    int status = 0;
+    ::waitpid(pid_, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+
+ private:
+  pid_t pid_ = -1;
+};
+
+// Waits until `path` exists (the run has started writing), at most a minute.
+inline bool WaitFor(const std::filesystem::path& path) {
+  for (int i = 0; i < 60000; ++i) {
+    if (std::filesystem::exists(path)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  return false;
 }
 
 }  // namespace roomslam::testing

@@ -2,12 +2,8 @@
 // a process killed outright. Each checks the exit status, what is printed and what is left in
 // OUT and beside it.
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -20,53 +16,15 @@
 #include "tests/integration/cli_util.h"
 #include "tests/test_util.h"
 
-extern char** environ;
-
 namespace roomslam {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::Process;
 using testing::ReadText;
 using testing::RunRoomslam;
 using testing::TempDir;
-
-// The roomslam executable started in the background, its output in `log`.
-class Process {
- public:
-  Process(const std::vector<std::string>& arguments, const fs::path& log) {
-    std::vector<std::string> argv = {ROOMSLAM_BINARY};
-    argv.insert(argv.end(), arguments.begin(), arguments.end());
-    std::vector<char*> pointers;
-    for (std::string& a : argv) pointers.push_back(a.data());
-    pointers.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    EXPECT_EQ(posix_spawn(&pid_, pointers[0], &actions, nullptr, pointers.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&actions);
-  }
-  pid_t pid() const { return pid_; }
-  void Signal(int signal) const { ::kill(pid_, signal); }
-  // The exit status as a shell reports it (128 + signal when killed by one).
-  int Wait() {
-    int status = 0;
-    ::waitpid(pid_, &status, 0);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  }
-
- private:
-  pid_t pid_ = -1;
-};
-
-// Waits until `path` exists (the run has started writing), at most a minute.
-bool WaitFor(const fs::path& path) {
-  for (int i = 0; i < 60000; ++i) {
-    if (fs::exists(path)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
-  return false;
-}
+using testing::WaitFor;
 
 // A run long enough to be interrupted: the demo world at 30 Hz, small images (about 7900 frames).
 class Faults : public ::testing::Test {

@@ -8,7 +8,18 @@ The bag: bz2 chunks, Unix timestamps (the folder's times plus 1311868164 s), /ca
 (nav_msgs/Odometry) at 10 Hz, /tf (tf/tfMessage, leading slashes). Detections go beside it in the
 bag's times.
 
-Usage: foreign_bag.py SEQUENCE_FOLDER OUT.bag OUT.detections.txt [--placeholder-tf]
+Usage: foreign_bag.py SEQUENCE_FOLDER OUT.bag OUT.detections.txt [--placeholder-tf] [--fault NAME]
+
+--fault writes one damaged thing into the bag, for the tests of what a reader must refuse:
+  nan-odometry      the third /pose message's x is NaN
+  nan-tf            the mounting's z (base_link to the camera) is NaN
+  nan-camera-info   the first camera_info's fx is NaN
+  one-stamp         every message, and every stamp in it, at one time
+  long-frame-id     the first colour image's frame_id states 0x7fffffff bytes
+  long-data         the first depth image's data state 0x7fffffff bytes
+  many-transforms   the first tf message states 0x7fffffff transforms
+  record-past-chunk the last message of the first chunk states more data than the chunk holds
+  late-nanoseconds  the first odometry message's stamp has 1e9 nanoseconds
 """
 
 import bz2
@@ -92,8 +103,12 @@ def time_bytes(t):
     return struct.pack("<II", sec, nsec)
 
 
+FAULT = None
+ONE_STAMP = None  # with --fault one-stamp: the time every stamp is written at
+
+
 def header(seq, t, frame):
-    return u32(seq) + time_bytes(t) + string(frame)
+    return u32(seq) + time_bytes(ONE_STAMP if ONE_STAMP is not None else t) + string(frame)
 
 
 def doubles(values):
@@ -157,6 +172,8 @@ class BagWriter:
         return record([("op", b"\x07"), ("conn", u32(conn)), ("topic", topic.encode())], data)
 
     def write(self, topic, kind, t, message):
+        if ONE_STAMP is not None:
+            t = ONE_STAMP
         if topic not in self.connections:
             self.connections[topic] = (len(self.connections), kind)
         conn = self.connections[topic][0]
@@ -167,12 +184,17 @@ class BagWriter:
         self.chunk += record([("op", b"\x02"), ("conn", u32(conn)), ("time", time_bytes(t))], message)
         low, high = self.chunk_times or (t, t)
         self.chunk_times = (min(low, t), max(high, t))
+        self.last_data_length = (len(self.chunk) - len(message) - 4, len(message))
         if len(self.chunk) >= self.CHUNK:
             self.flush()
 
     def flush(self):
         if not self.chunk_index:
             return
+        if FAULT == "record-past-chunk" and not self.chunk_infos:
+            # The first chunk's last record states 1000 bytes more data than the chunk holds.
+            at, size = self.last_data_length
+            self.chunk[at:at + 4] = u32(size + 1000)
         position = self.file.tell()
         compressed = bz2.compress(bytes(self.chunk))
         self.file.write(record([("op", b"\x05"), ("compression", b"bz2"), ("size", u32(len(self.chunk)))],
@@ -223,11 +245,22 @@ def read_tum(path):
     return poses
 
 
+def with_u32(message, at, value):
+    """The message with the 4 bytes at `at` replaced by `value`."""
+    return message[:at] + u32(value) + message[at + 4:]
+
+
 def main():
+    global FAULT, ONE_STAMP
     folder, bag_path, detections_path = sys.argv[1:4]
     # --placeholder-tf: as the TUM pioneer bags, no transform reaches the camera from base_link;
     # /world -> /kinect is an identity that says nothing of the mounting.
     placeholder = "--placeholder-tf" in sys.argv[4:]
+    if "--fault" in sys.argv[4:]:
+        FAULT = sys.argv[sys.argv.index("--fault") + 1]
+    if FAULT == "one-stamp":
+        ONE_STAMP = EPOCH
+    nan = float("nan")
     sequence = json.load(open(folder + "/sequence.json"))
     camera, pose = sequence["camera"], sequence["camera_pose"]
     rgb, depth = read_index(folder + "/rgb.txt"), read_index(folder + "/depth.txt")
@@ -239,30 +272,47 @@ def main():
     cy, sy = math.cos(pose["yaw"] / 2), math.sin(pose["yaw"] / 2)
     mounting = [sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy, cr * cp * sy - sr * sp * cy,
                 cr * cp * cy + sr * sp * sy]
+    mount_z = nan if FAULT == "nan-tf" else pose["z"]
     writer = BagWriter(bag_path)
     next_odometry = -1.0
+    odometry_written = 0
     for seq, ((t_rgb, rgb_name), (t_depth, depth_name)) in enumerate(zip(rgb, depth)):
+        first = seq == 0
         t = EPOCH + t_rgb
         width, height, _, _, pixels = read_png(folder + "/" + rgb_name)
         bgr = bytearray(pixels)
         bgr[0::3], bgr[2::3] = pixels[2::3], pixels[0::3]
-        writer.write("/camera/rgb/camera_info", "sensor_msgs/CameraInfo", t, camera_info_message(seq, t, frame, camera))
-        writer.write("/camera/rgb/image_color", "sensor_msgs/Image", t,
-                     image_message(seq, t, frame, width, height, "bgr8", 3 * width, bytes(bgr)))
+        info_camera = dict(camera, fx=nan) if FAULT == "nan-camera-info" and first else camera
+        writer.write("/camera/rgb/camera_info", "sensor_msgs/CameraInfo", t,
+                     camera_info_message(seq, t, frame, info_camera))
+        colour = image_message(seq, t, frame, width, height, "bgr8", 3 * width, bytes(bgr))
+        if FAULT == "long-frame-id" and first:
+            colour = with_u32(colour, 12, 0x7fffffff)  # after seq and the stamp
+        writer.write("/camera/rgb/image_color", "sensor_msgs/Image", t, colour)
         width, height, _, _, raw = read_png(folder + "/" + depth_name)
         values = struct.unpack(">%dH" % (width * height), raw)
-        metres = [v / camera["depth_factor"] if v else float("nan") for v in values]
-        writer.write("/camera/depth/image", "sensor_msgs/Image", EPOCH + t_depth,
-                     image_message(seq, EPOCH + t_depth, frame, width, height, "32FC1", 4 * width,
-                                   struct.pack("<%df" % len(metres), *metres)))
+        metres = struct.pack("<%df" % (width * height), *[v / camera["depth_factor"] if v else nan for v in values])
+        depth_message = image_message(seq, EPOCH + t_depth, frame, width, height, "32FC1", 4 * width, metres)
+        if FAULT == "long-data" and first:
+            depth_message = with_u32(depth_message, len(depth_message) - len(metres) - 4, 0x7fffffff)
+        writer.write("/camera/depth/image", "sensor_msgs/Image", EPOCH + t_depth, depth_message)
         if t_depth >= next_odometry - 1e-6:
             _, x, y, yaw = min(odometry, key=lambda p: abs(p[0] - t_depth))
             stamp = EPOCH + t_depth
-            writer.write("/pose", "nav_msgs/Odometry", stamp, odometry_message(seq, stamp, x, y, yaw))
-            writer.write("/tf", "tf/tfMessage", stamp, tf_message([
+            if FAULT == "nan-odometry" and odometry_written == 2:
+                x = nan
+            odometry_bytes = odometry_message(seq, stamp, x, y, yaw)
+            if FAULT == "late-nanoseconds" and odometry_written == 0:
+                odometry_bytes = with_u32(odometry_bytes, 8, 1000000000)  # the stamp's nanoseconds
+            writer.write("/pose", "nav_msgs/Odometry", stamp, odometry_bytes)
+            tf_bytes = tf_message([
                 (stamp, "/odom", "/base_link", [x, y, 0.0], [0.0, 0.0, math.sin(yaw / 2), math.cos(yaw / 2)]),
                 (stamp, "/world", "/kinect", [0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]) if placeholder else
-                (stamp, "/base_link", frame, [pose["x"], pose["y"], pose["z"]], mounting)]))
+                (stamp, "/base_link", frame, [pose["x"], pose["y"], mount_z], mounting)])
+            if FAULT == "many-transforms" and odometry_written == 0:
+                tf_bytes = with_u32(tf_bytes, 0, 0x7fffffff)
+            writer.write("/tf", "tf/tfMessage", stamp, tf_bytes)
+            odometry_written += 1
             next_odometry = t_depth + 0.1
     writer.close()
     with open(detections_path, "w") as out:

@@ -2,29 +2,29 @@
 
 // Private to core/io: a bag's images, found again frame by frame.
 
-#include <mutex>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/io/image.h"
-#include "core/io/rosbag/ros_bag.h"
+#include "core/io/rosbag/bag_reader.h"
 
 namespace roomslam {
 
 class BagFrames {
  public:
-  BagFrames(const std::string& path, std::string rgb_topic, std::string depth_topic, double depth_factor);
+  BagFrames(std::shared_ptr<const rosbag_io::BagReader> reader, std::string path, double depth_factor);
 
   // One entry per frame of the sequence, in order.
   void AddFrame(const rosbag_io::ImageRef& rgb, const rosbag_io::ImageRef& depth);
-  // Decoded and checked; throw InputError naming the topic.
+  // Decoded and checked; throw InputError naming the bag, the topic and the message. Safe from
+  // several threads (the reader's reads are).
   DepthImage ReadDepth(int frame) const;
   ColorImage ReadColor(int frame) const;
 
  private:
-  mutable std::mutex mutex_;  // the bag's reader is not thread-safe
-  rosbag_io::BagReader reader_;
-  std::string path_, rgb_topic_, depth_topic_;
+  std::shared_ptr<const rosbag_io::BagReader> reader_;
+  std::string path_;
   double depth_factor_;
   std::vector<rosbag_io::ImageRef> rgb_, depth_;
 };

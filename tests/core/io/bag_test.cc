@@ -9,7 +9,7 @@
 #include "core/common/error.h"
 #include "core/frontend/object_detector.h"
 #include "core/io/internal/bag_frames.h"
-#include "core/io/rosbag/ros_bag.h"
+#include "core/io/rosbag/bag_writer.h"
 #include "core/pipeline/run.h"
 #include "core/slam/room_slam.h"
 #include "core/slam/slam_map.h"

@@ -1,4 +1,4 @@
-#include "core/io/rosbag/ros_bag.h"
+#include "tests/tools/reference_bag.h"
 
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/PoseWithCovarianceStamped.h>
@@ -16,7 +16,7 @@
 #include <map>
 #include <string_view>
 
-namespace roomslam::rosbag_io {
+namespace roomslam::reference_bag {
 namespace {
 
 ros::Time ToRos(const Stamp& s) { return ros::Time(s.sec, s.nsec); }
@@ -38,106 +38,13 @@ void CopyPose(const RosPose& p, Pose* pose) {
   pose->orientation = {p.orientation.x, p.orientation.y, p.orientation.z, p.orientation.w};
 }
 
-std::uint32_t LittleEndian32(const unsigned char* bytes) {
-  return std::uint32_t{bytes[0]} | std::uint32_t{bytes[1]} << 8 | std::uint32_t{bytes[2]} << 16 |
-         std::uint32_t{bytes[3]} << 24;
-}
-
-// Whether the fields of a record's header (or a connection's data), each a 4-byte length and
-// then name=value, fit in `bytes`; `visit` sees each field's text.
-template <typename Visit>
-bool FieldsFit(const std::string& bytes, Visit visit) {
-  for (std::size_t at = 0; at < bytes.size();) {
-    if (bytes.size() - at < 4) return false;
-    const std::uint64_t field = LittleEndian32(reinterpret_cast<const unsigned char*>(&bytes[at]));
-    if (field > bytes.size() - at - 4) return false;
-    visit(std::string_view(&bytes[at + 4], field));
-    at += 4 + field;
-  }
-  return true;
-}
-
-// rosbag reads a record's header and data into buffers of the lengths the file states, and a
-// chunk into a buffer of its stated uncompressed size, before checking either against anything:
-// one damaged length asks for gigabytes. So every top-level record of a version 2.0 bag is
-// walked first (headers read, data skipped), its lengths held to what the file holds and a
-// chunk's size to kMaxChunkBytes. A file that is not a version 2.0 bag is left to rosbag.
-void CheckRecordLengths(const std::string& path) {
-  constexpr std::uint64_t kMaxHeaderBytes = 16u << 20;  // the longest message definition is KBs
-  constexpr std::uint64_t kMaxChunkBytes = 256u << 20;  // 4 times a 4096 x 4096 float image
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return;
-  in.seekg(0, std::ios::end);
-  const auto file_size = static_cast<std::uint64_t>(in.tellg());
-  in.seekg(0);
-  char version[13];
-  if (!in.read(version, sizeof(version)) || std::memcmp(version, "#ROSBAG V2.0\n", 13) != 0) return;
-  std::uint64_t position = 13;
-  std::string header;
-  const auto damaged = [&](const std::string& what) {
-    return BagError("not a readable ROS1 bag (truncated or damaged?): the record at byte " +
-                    std::to_string(position) + " " + what);
-  };
-  while (position < file_size) {
-    unsigned char length[4];
-    if (file_size - position < 8 || !in.read(reinterpret_cast<char*>(length), 4)) throw damaged("is cut short");
-    const std::uint64_t header_length = LittleEndian32(length);
-    if (header_length > kMaxHeaderBytes || header_length + 8 > file_size - position) {
-      throw damaged("states a header of " + std::to_string(header_length) + " bytes, more than the file holds");
-    }
-    header.resize(header_length);
-    if (!in.read(header.data(), static_cast<std::streamsize>(header_length)) ||
-        !in.read(reinterpret_cast<char*>(length), 4)) {
-      throw damaged("is cut short");
-    }
-    const std::uint64_t data_length = LittleEndian32(length);
-    if (data_length > file_size - position - 8 - header_length) {
-      throw damaged("states " + std::to_string(data_length) + " bytes of data, more than the file holds");
-    }
-    // The header's fields: a 4-byte length, then name=value. A chunk (op 0x05) states its size.
-    char op = 0;
-    std::uint64_t chunk_size = 0;
-    if (!FieldsFit(header, [&](std::string_view text) {
-          if (text.size() == 4 && text.substr(0, 3) == "op=") op = text[3];
-          if (text.size() == 9 && text.substr(0, 5) == "size=") {
-            chunk_size = LittleEndian32(reinterpret_cast<const unsigned char*>(text.data() + 5));
-          }
-        })) {
-      throw damaged("has a header field longer than its header");
-    }
-    if (op == '\x05' && chunk_size > kMaxChunkBytes) {
-      throw damaged("is a chunk of " + std::to_string(chunk_size) + " bytes uncompressed, more than the " +
-                    std::to_string(kMaxChunkBytes) + " roomslam reads");
-    }
-    // A connection's data (op 0x07) is fields too, which rosbag parses without checking them
-    // against the data's length (a fuzzed bag read past its buffer).
-    if (op == '\x07') {
-      if (data_length > kMaxHeaderBytes) throw damaged("is a connection of " + std::to_string(data_length) + " bytes");
-      std::string connection(data_length, '\0');
-      if (!in.read(connection.data(), static_cast<std::streamsize>(data_length))) throw damaged("is cut short");
-      if (!FieldsFit(connection, [](std::string_view) {})) throw damaged("has a connection field longer than its data");
-    }
-    position += 8 + header_length + data_length;
-    in.seekg(static_cast<std::streamoff>(position));
-  }
-}
-
 }  // namespace
-
-Stamp Stamp::FromSeconds(double seconds) {
-  const double whole = std::floor(seconds);
-  auto nsec = static_cast<std::int64_t>(std::llround((seconds - whole) * 1e9));
-  auto sec = static_cast<std::int64_t>(whole);
-  if (nsec >= 1000000000) sec += 1, nsec -= 1000000000;
-  return {static_cast<std::uint32_t>(sec), static_cast<std::uint32_t>(nsec)};
-}
 
 struct BagReader::Impl {
   rosbag::Bag bag;
 };
 
 BagReader::BagReader(const std::string& path) : impl_(std::make_unique<Impl>()) {
-  CheckRecordLengths(path);
   try {
     impl_->bag.open(path, rosbag::bagmode::Read);
   } catch (const rosbag::BagException& e) {
@@ -389,4 +296,4 @@ void BagWriter::Close() {
   }
 }
 
-}  // namespace roomslam::rosbag_io
+}  // namespace roomslam::reference_bag

@@ -1,8 +1,11 @@
 #pragma once
 
-// ROS1 bag files through Debian's rosbag_storage, behind plain standard types. ROS1's message
-// headers do not compile as C++20, so this part of core/io is built as C++17 on its own and this
-// header must stay C++17 with nothing but the standard library: no Eigen, no roomslam headers.
+// ROS1 bag files through Debian's rosbag_storage (ROS's own bag library), behind plain standard
+// types: the tests' reference for roomslam's own reader and writer (core/io/rosbag), which must
+// read what rosbag writes and write what rosbag reads. ROS1's message headers do not compile as
+// C++20, so this is built as C++17 on its own and this header must stay C++17 with nothing but
+// the standard library (core/io/rosbag/ros_types.h, whose message structures it shares, is such a
+// header).
 
 #include <array>
 #include <cstdint>
@@ -13,7 +16,9 @@
 #include <string>
 #include <vector>
 
-namespace roomslam::rosbag_io {
+#include "core/io/rosbag/ros_types.h"
+
+namespace roomslam::reference_bag {
 
 // A file that is not a bag, or a bag that cannot be read; what() says why.
 class BagError : public std::runtime_error {
@@ -21,27 +26,20 @@ class BagError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A ROS time as seconds and nanoseconds, exact (a double keeps only microseconds at 1.3e9 s).
-struct Stamp {
-  std::uint32_t sec = 0, nsec = 0;
-  double Seconds() const { return sec + 1e-9 * nsec; }
-  static Stamp FromSeconds(double seconds);
-  bool operator==(const Stamp& o) const { return sec == o.sec && nsec == o.nsec; }
-};
-
-struct TopicSummary {
-  std::string topic, type;
-  std::uint64_t messages = 0;
-  double first_s = 0.0, last_s = 0.0;  // bag times
-};
-
-struct Image {
-  Stamp stamp;
-  std::string frame_id, encoding;
-  std::uint32_t width = 0, height = 0, step = 0;
-  bool big_endian = false;
-  std::vector<std::uint8_t> data;
-};
+using rosbag_io::CameraInfo;
+using rosbag_io::Compression;
+using rosbag_io::Image;
+using rosbag_io::Pose;
+using rosbag_io::Stamp;
+using rosbag_io::TopicSummary;
+using rosbag_io::Transform;
+using rosbag_io::kCameraInfoType;
+using rosbag_io::kImageType;
+using rosbag_io::kOdometryType;
+using rosbag_io::kPoseCovarianceType;
+using rosbag_io::kPoseStampedType;
+using rosbag_io::kTfOldType;
+using rosbag_io::kTfType;
 
 // Where an image message is: its bag time (to find it again) and its header.
 struct ImageRef {
@@ -49,39 +47,6 @@ struct ImageRef {
   std::string frame_id, encoding;
   std::uint32_t width = 0, height = 0;
 };
-
-struct CameraInfo {
-  Stamp stamp;
-  std::string frame_id;
-  std::uint32_t width = 0, height = 0;
-  std::array<double, 9> k{};  // row-major intrinsic matrix
-  std::string distortion_model;
-  std::vector<double> d;
-};
-
-// A pose message: nav_msgs/Odometry, geometry_msgs/PoseWithCovarianceStamped or PoseStamped.
-struct Pose {
-  Stamp stamp;
-  std::string frame_id, child_frame_id;
-  std::array<double, 3> position{};
-  std::array<double, 4> orientation{0, 0, 0, 1};  // x y z w
-};
-
-// One transform of a tf message (tf/tfMessage or tf2_msgs/TFMessage).
-struct Transform {
-  Stamp stamp;
-  std::string parent, child;
-  std::array<double, 3> translation{};
-  std::array<double, 4> rotation{0, 0, 0, 1};  // x y z w
-};
-
-inline constexpr const char* kImageType = "sensor_msgs/Image";
-inline constexpr const char* kCameraInfoType = "sensor_msgs/CameraInfo";
-inline constexpr const char* kOdometryType = "nav_msgs/Odometry";
-inline constexpr const char* kPoseCovarianceType = "geometry_msgs/PoseWithCovarianceStamped";
-inline constexpr const char* kPoseStampedType = "geometry_msgs/PoseStamped";
-inline constexpr const char* kTfType = "tf2_msgs/TFMessage";
-inline constexpr const char* kTfOldType = "tf/tfMessage";
 
 class BagReader {
  public:
@@ -107,8 +72,6 @@ class BagReader {
   std::unique_ptr<Impl> impl_;
 };
 
-enum class Compression { kNone, kBz2, kLz4 };
-
 // Writes a bag; every message is written at its header stamp as bag time.
 class BagWriter {
  public:
@@ -130,4 +93,4 @@ class BagWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace roomslam::rosbag_io
+}  // namespace roomslam::reference_bag
