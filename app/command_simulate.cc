@@ -88,9 +88,7 @@ Command AddSimulateCommand(CLI::App& parent) {
     }
     roles.Check();
     std::vector<std::string> own = SequenceFolderEntries();
-    for (const fs::path& file : {bag, detections}) {
-      if (const fs::path inside = InsideFolder(file, s->output); !inside.empty()) own.push_back(inside.begin()->string());
-    }
+    for (std::string& entry : EntriesInside({bag, detections}, s->output)) own.push_back(std::move(entry));
     StagingFolder staging(s->output, own);
     const SimulationSummary summary = SimulateInto(world, staging.path(), s->options);
     std::printf("simulated %d frames (%.1f m, %d detections%s) of world '%s' at profile %s in %.1f s -> %s\n",
@@ -101,12 +99,8 @@ Command AddSimulateCommand(CLI::App& parent) {
       staging.Commit();
       return;
     }
-    // A file inside the sequence folder is written into the staging folder with the rest.
-    const auto place = [&](const fs::path& file) {
-      const fs::path inside = InsideFolder(file, s->output);
-      return inside.empty() ? file : staging.path() / inside;
-    };
-    AtomicFile bag_file(place(bag)), detections_file(place(detections));
+    // A bag inside the sequence folder is written into the staging folder with the rest.
+    AtomicFile bag_file(staging.Place(bag)), detections_file(staging.Place(detections));
     BagWriteOptions options;
     options.detections_file = detections_file.temp_path();
     options.named_as = bag;

@@ -65,12 +65,20 @@ std::vector<std::pair<fs::path, std::string>> ExtraFiles(const RunJob& job) {
   return files;
 }
 
-std::vector<std::string> Replaceable(const RunJob& job) {
+// The run's own entries of the output folder: its fixed outputs, and the demo's sequence.
+std::vector<std::string> OwnEntries(const RunJob& job) {
   std::vector<std::string> own = RunOutputEntries();
   if (job.make_sequence) own.push_back(job.sequence.filename().string());
-  for (const auto& [file, flag] : ExtraFiles(job)) {
-    if (const fs::path inside = InsideFolder(file, job.output); !inside.empty()) own.push_back(inside.begin()->string());
-  }
+  return own;
+}
+
+// What an existing output folder may hold to be replaced: the own entries and the extra files
+// that the run writes inside it.
+std::vector<std::string> Replaceable(const RunJob& job) {
+  std::vector<std::string> own = OwnEntries(job);
+  std::vector<fs::path> extras;
+  for (const auto& [file, flag] : ExtraFiles(job)) extras.push_back(file);
+  for (std::string& entry : EntriesInside(extras, job.output)) own.push_back(std::move(entry));
   return own;
 }
 
@@ -92,9 +100,7 @@ FileRoles RunJobRoles(const RunJob& job, const std::vector<std::string>& image_f
   roles.Input(in.odometry_file, "--odometry");
   roles.Input(in.detections_file, "--detections");
   roles.Input(in.groundtruth_file, "--groundtruth");
-  std::vector<std::string> own = RunOutputEntries();
-  if (job.make_sequence) own.push_back(job.sequence.filename().string());
-  roles.OutputFolder(job.output, own, "-o");
+  roles.OutputFolder(job.output, OwnEntries(job), "-o");
   for (const auto& [file, flag] : ExtraFiles(job)) roles.Output(file, flag);
   return roles;
 }
@@ -163,10 +169,7 @@ RunJobSummary ExecuteRunJob(const RunJob& job) {
   const fs::path out = staging->path();
 
   // A file inside the output folder is part of the set, so it goes into the staging folder.
-  const auto place = [&](const fs::path& path) {
-    const fs::path inside = InsideFolder(path, job.output);
-    return inside.empty() ? path : out / inside;
-  };
+  const auto place = [&](const fs::path& path) { return staging->Place(path); };
 
   // With --snapshot-every N, the 3D view of every N-th frame, rendered headless; with --video,
   // the same view of every video_every-th frame into a video.

@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "core/common/error.h"
+#include "core/common/file_roles.h"
 
 namespace roomslam {
 
@@ -99,6 +100,11 @@ StagingFolder::StagingFolder(const fs::path& output, std::vector<std::string> ow
 StagingFolder::~StagingFolder() {
   std::error_code ignored;
   if (!committed_) std::filesystem::remove_all(path_, ignored);
+}
+
+fs::path StagingFolder::Place(const fs::path& file) const {
+  const fs::path inside = InsideFolder(file, output_);
+  return inside.empty() ? file : path_ / inside;
 }
 
 void StagingFolder::Commit() {

@@ -52,6 +52,9 @@ class StagingFolder {
   static void CheckReplaceable(const std::filesystem::path& output, const std::vector<std::string>& own);
 
   const std::filesystem::path& path() const { return path_; }
+  // Where a file of the set is written: inside the staging folder where it lies in `output` (a
+  // --g2o OUT/graph.g2o), else where it is.
+  std::filesystem::path Place(const std::filesystem::path& file) const;
   void Commit();
 
  private:

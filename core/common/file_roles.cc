@@ -57,17 +57,28 @@ fs::path InsideFolder(const fs::path& path, const fs::path& folder) {
   return relative;
 }
 
+std::vector<std::string> EntriesInside(const std::vector<fs::path>& files, const fs::path& folder) {
+  std::vector<std::string> entries;
+  for (const fs::path& file : files) {
+    if (const fs::path inside = InsideFolder(file, folder); !inside.empty()) entries.push_back(inside.begin()->string());
+  }
+  return entries;
+}
+
+bool PathFitsFileSystem(const fs::path& path) {
+  if (path.native().size() >= PATH_MAX) return false;
+  for (const fs::path& name : path) {
+    if (name.native().size() > NAME_MAX) return false;
+  }
+  return true;
+}
+
 void CheckPathFlag(const fs::path& path, const std::string& flag) {
   if (path.empty()) throw InputError(flag, 0, "an empty path names no file");
-  if (path.native().size() >= PATH_MAX) {
-    throw InputError(flag, 0, Quoted(path) + " is longer than the " + std::to_string(PATH_MAX - 1) +
-                                  " characters a path may have");
-  }
-  for (const fs::path& name : path) {
-    if (name.native().size() > NAME_MAX) {
-      throw InputError(flag, 0, Quoted(path) + " has a name longer than the " + std::to_string(NAME_MAX) +
-                                    " characters a file system allows");
-    }
+  if (!PathFitsFileSystem(path)) {
+    throw InputError(flag, 0, Quoted(path) + " is longer than a file system allows (a name at most " +
+                                  std::to_string(NAME_MAX) + " characters, the path at most " +
+                                  std::to_string(PATH_MAX - 1) + ")");
   }
 }
 
@@ -123,21 +134,20 @@ void FileRoles::Check() const {
     }
   }
   for (const Role& folder : output_folders_) {
-    for (const Role& in : input_files_) {
-      if (EntryOf(in.resolved, folder.resolved, folder.entries)) {
-        throw InputError(folder.label, 0, "the output set in " + Quoted(folder.given) + " would replace " +
-                                              Quoted(in.given) + " (" + in.label + "), which this command reads");
-      }
-    }
     for (const Role& in : input_folders_) {
       if (const auto entry = EntryOf(folder.resolved, in.resolved, in.entries)) {
         throw InputError(folder.label, 0,
                          Quoted(folder.given) + (entry->empty() ? " is " : " lies among the files of ") + in.label +
                              " (" + Quoted(in.given) + "), which this command reads; an output never overwrites an input");
       }
-      if (EntryOf(in.resolved, folder.resolved, folder.entries)) {
-        throw InputError(folder.label, 0, "the output set in " + Quoted(folder.given) + " would replace " + in.label +
-                                              " (" + Quoted(in.given) + "), which this command reads");
+    }
+    // An input, file or folder, that the new set would take the place of.
+    for (const auto* inputs : {&input_files_, &input_folders_}) {
+      for (const Role& in : *inputs) {
+        if (EntryOf(in.resolved, folder.resolved, folder.entries)) {
+          throw InputError(folder.label, 0, "the output set in " + Quoted(folder.given) + " would replace " +
+                                                Quoted(in.given) + " (" + in.label + "), which this command reads");
+        }
       }
     }
   }

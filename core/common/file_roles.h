@@ -42,6 +42,15 @@ class FileRoles {
 // output set in OUT), else empty; compared as written, after normalisation.
 std::filesystem::path InsideFolder(const std::filesystem::path& path, const std::filesystem::path& folder);
 
+// The first names, inside `folder`, of those of `files` that lie in it (the entries they add to
+// an output set there).
+std::vector<std::string> EntriesInside(const std::vector<std::filesystem::path>& files,
+                                       const std::filesystem::path& folder);
+
+// Whether a file system can hold the path: no name longer than NAME_MAX, the whole shorter than
+// PATH_MAX.
+bool PathFitsFileSystem(const std::filesystem::path& path);
+
 // Throws InputError naming `flag` for an empty path or one that no file system can hold (a name
 // over NAME_MAX, the whole over PATH_MAX), before any file is opened.
 void CheckPathFlag(const std::filesystem::path& path, const std::string& flag);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/common/error.h"
+#include "core/common/file_roles.h"
 #include "core/io/bag.h"
 #include "core/io/detections_file.h"
 #include "core/io/internal/bag_frames.h"
@@ -32,14 +33,6 @@ bool StaysInside(const std::string& relative) {
   if (path.has_root_path()) return false;
   const fs::path normal = path.lexically_normal();
   return normal.empty() || *normal.begin() != "..";
-}
-
-// Whether every name along a path fits the file system's limit (a longer one can name no file).
-bool FitsFileSystem(const std::string& relative) {
-  for (const fs::path& name : fs::path(relative)) {
-    if (name.native().size() > NAME_MAX) return false;
-  }
-  return true;
 }
 
 SensorSetup LoadSensor(const fs::path& folder, const SequenceOptions& options) {
@@ -75,10 +68,10 @@ std::vector<ImageIndexEntry> ReadImageIndex(const fs::path& path) {
                        "the image path '" + QuoteStart(entry.path) +
                            "' leaves the sequence folder (paths are relative to it, without '..' above it)");
     }
-    if (!FitsFileSystem(entry.path)) {
+    if (!PathFitsFileSystem(entry.path)) {
       throw InputError(file, row.line,
-                       "the image path '" + QuoteStart(entry.path) + "' is too long for a file name (at most " +
-                           std::to_string(NAME_MAX) + " characters a name)");
+                       "the image path '" + QuoteStart(entry.path) + "' is too long for a file system (a name at most " +
+                           std::to_string(NAME_MAX) + " characters)");
     }
     if (!entries.empty() && entry.timestamp <= entries.back().timestamp) {
       throw InputError(file, row.line,

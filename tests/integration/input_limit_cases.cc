@@ -114,7 +114,7 @@ std::vector<Case> InputLimitCases() {
        {"{seq}/depth.txt: lists no images"}},
       {"RgbTxtImagePathTooLongForAName",
        [](auto& s, auto&) { ReplaceLine(s / "rgb.txt", 5, "0.5 rgb/" + std::string(3990, 'x') + ".png"); }, kRun, 2,
-       {"rgb.txt:5: the image path 'rgb/xxxx", "is too long for a file name"}},
+       {"rgb.txt:5: the image path 'rgb/xxxx", "is too long for a file system"}},
       {"SequenceJsonOfAFutureFormat",
        [](auto& s, auto&) { Replace(s / "sequence.json", "roomslam-sequence/1", "roomslam-sequence/9"); }, kRun, 2,
        {"sequence.json: key 'format': expected \"roomslam-sequence/1\""}},

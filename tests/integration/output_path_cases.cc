@@ -81,7 +81,7 @@ std::vector<Case> OutputPathCases() {
       // Paths no file system takes.
       {"RunOutputEmpty", none, "run {seq} -o ''", 2, {"-o: an empty path names no file"}},
       {"RunOutputNameTooLong", none, "run {seq} -o {dir}/" + std::string(300, 'o'), 2,
-       {"-o:", "has a name longer than the 255 characters"}},
+       {"-o:", "is longer than a file system allows (a name at most 255 characters"}},
       {"RunG2oPathTooLong", none, "run {seq} -o {out} --g2o {dir}/" + std::string(300, 'g') + ".g2o", 2, {"--g2o:"}},
 
       // demo checks every flag before it simulates, and replaces its whole folder as one set.

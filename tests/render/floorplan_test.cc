@@ -148,6 +148,18 @@ TEST(FloorPlan, IsDrawnSquareToTheWallsWhateverTheMapFramesAngle) {
   }
 }
 
+// A map whose one object lies 140 km from the rest (a legal map.json) is drawn on a page of the
+// bounded size, with a grid of a few hundred lines, not one a metre (280,000: a 28 MB SVG).
+TEST(FloorPlan, AMapOfAnyExtentIsABoundedDrawing) {
+  FloorPlanInput input = KnownMap();
+  const std::size_t near = BuildFloorPlan(input).elements.size();
+  input.map.objects.push_back({1, "chair", {99999.0, 99999.0}, 0, 3});
+  const Drawing far = BuildFloorPlan(input);
+  EXPECT_LE(far.width, FloorPlanStyle{}.max_size_px);
+  EXPECT_LE(far.height, FloorPlanStyle{}.max_size_px);
+  EXPECT_LT(far.elements.size(), near + 1000);
+}
+
 // The viewer's pane: a page of a given size, the map fitted into it whatever its extent, and a
 // pixel turned back into the map point drawn there.
 TEST(FloorPlan, APageOfAGivenSizeFitsTheMapAndItsPixelsTurnBackIntoMapPoints) {
