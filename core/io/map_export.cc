@@ -89,17 +89,6 @@ double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const
   return (p - (a + t * ab)).norm();
 }
 
-bool InsideQuadrilateral(const std::array<Eigen::Vector2d, 4>& q, const Eigen::Vector2d& p) {
-  bool inside = false;
-  for (int i = 0, j = 3; i < 4; j = i++) {
-    if ((q[i].y() > p.y()) != (q[j].y() > p.y()) &&
-        p.x() < (q[j].x() - q[i].x()) * (p.y() - q[i].y()) / (q[j].y() - q[i].y()) + q[i].x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
 // What the grid marks occupied: the real walls' seen pieces, or their sides.
 std::vector<WallPiece> OccupiedSegments(const MapSnapshot& map) {
   std::vector<WallPiece> segments;
@@ -267,32 +256,57 @@ OccupancyGrid RasteriseMap(const MapSnapshot& map, double resolution, double mar
   const auto centre = [&](int column, int row) {
     return Eigen::Vector2d(grid.origin + resolution * Eigen::Vector2d(column + 0.5, grid.height - 1 - row + 0.5));
   };
-  // Visits the cells of the box around `points`, widened by `pad`.
-  const auto each_cell = [&](std::initializer_list<Eigen::Vector2d> points, double pad, const auto& visit) {
-    Eigen::Vector2d a = Eigen::Vector2d::Constant(1e18), b = -a;
-    for (const auto& p : points) a = a.cwiseMin(p), b = b.cwiseMax(p);
-    const Eigen::Vector2i c0 = grid.CellOf(Eigen::Vector2d(a.x() - pad, b.y() + pad));
-    const Eigen::Vector2i c1 = grid.CellOf(Eigen::Vector2d(b.x() + pad, a.y() - pad));
-    for (int row = std::max(0, c0.y()); row <= std::min(grid.height - 1, c1.y()); ++row) {
-      for (int column = std::max(0, c0.x()); column <= std::min(grid.width - 1, c1.x()); ++column) {
-        visit(column, row);
-      }
-    }
+  const auto cell = [&](int column, int row) -> std::uint8_t& {
+    return grid.cells[static_cast<std::size_t>(row) * grid.width + column];
   };
+  // A room: row by row, the cells whose centres lie inside it by the even-odd rule, found from
+  // where the row's centre line crosses the sides, so that the cost is the rows and the cells
+  // filled, not the box around a long sliver.
   for (const RoomSnapshot& room : map.rooms) {
     const auto& q = room.polygon;
-    each_cell({q[0], q[1], q[2], q[3]}, 0.0, [&](int column, int row) {
-      if (InsideQuadrilateral(q, centre(column, row))) grid.cells[static_cast<std::size_t>(row) * grid.width + column] = OccupancyGrid::kFree;
-    });
-  }
-  // Walls a cell thick at least, about 10 cm.
-  const double half_thickness = std::max(0.05, 0.75 * resolution);  // every cell the line crosses
-  for (const WallPiece& w : walls) {
-    each_cell({w[0], w[1]}, half_thickness, [&](int column, int row) {
-      if (SegmentDistance(centre(column, row), w[0], w[1]) <= half_thickness) {
-        grid.cells[static_cast<std::size_t>(row) * grid.width + column] = OccupancyGrid::kOccupied;
+    double low_y = q[0].y(), high_y = q[0].y();
+    for (const auto& p : q) low_y = std::min(low_y, p.y()), high_y = std::max(high_y, p.y());
+    const int first_row = std::max(0, grid.CellOf(Eigen::Vector2d(0.0, high_y)).y());
+    const int last_row = std::min(grid.height - 1, grid.CellOf(Eigen::Vector2d(0.0, low_y)).y());
+    for (int row = first_row; row <= last_row; ++row) {
+      const double y = centre(0, row).y();
+      std::vector<double> crossings;
+      for (int i = 0, j = 3; i < 4; j = i++) {
+        if ((q[i].y() > y) != (q[j].y() > y)) {
+          crossings.push_back((q[j].x() - q[i].x()) * (y - q[i].y()) / (q[j].y() - q[i].y()) + q[i].x());
+        }
       }
-    });
+      std::sort(crossings.begin(), crossings.end());
+      for (std::size_t k = 0; k + 1 < crossings.size(); k += 2) {
+        // Inside: centres x with crossings[k] <= x < crossings[k + 1] (an odd number of crossings
+        // to their right). The columns found by division, one either side, then tested exactly.
+        const auto column_near = [&](double x) { return static_cast<int>(std::floor((x - grid.origin.x()) / resolution)); };
+        const int from = std::max(0, column_near(crossings[k]) - 1);
+        const int to = std::min(grid.width - 1, column_near(crossings[k + 1]) + 1);
+        for (int column = from; column <= to; ++column) {
+          const double x = centre(column, row).x();
+          if (crossings[k] <= x && x < crossings[k + 1]) cell(column, row) = OccupancyGrid::kFree;
+        }
+      }
+    }
+  }
+  // Walls a cell thick at least, about 10 cm: every cell whose centre lies within half the
+  // thickness of the wall, found around points a cell apart along it (each such centre lies within
+  // half the thickness and half a cell of one of them, so within `reach` cells of its cell), so
+  // that a long diagonal wall costs its length, not its box.
+  const double half_thickness = std::max(0.05, 0.75 * resolution);  // every cell the line crosses
+  const int reach = static_cast<int>(std::ceil((half_thickness + resolution) / resolution));
+  for (const WallPiece& w : walls) {
+    const double length = (w[1] - w[0]).norm();
+    const int steps = std::max(1, static_cast<int>(std::ceil(length / resolution)));
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::Vector2i at = grid.CellOf(w[0] + (w[1] - w[0]) * (static_cast<double>(k) / steps));
+      for (int row = std::max(0, at.y() - reach); row <= std::min(grid.height - 1, at.y() + reach); ++row) {
+        for (int column = std::max(0, at.x() - reach); column <= std::min(grid.width - 1, at.x() + reach); ++column) {
+          if (SegmentDistance(centre(column, row), w[0], w[1]) <= half_thickness) cell(column, row) = OccupancyGrid::kOccupied;
+        }
+      }
+    }
   }
   return grid;
 }

@@ -106,6 +106,34 @@ TEST(OccupancyGrid, RoomsFreeSeenWallsOccupiedDoorwaysOpenTheRestUnknown) {
   EXPECT_EQ(cell(4.3, 1.5), OccupancyGrid::kUnknown);
 }
 
+// A sliver of a room with a real diagonal wall 3 km long (a corner of nearly parallel walls, in a
+// map.json that a fuzzer found took minutes): the wall's cells are found along it, the room's row
+// by row, so the cost is what is drawn, not the box around it; what is drawn is every cell whose
+// centre lies within the wall's half thickness, and the cells inside the sliver.
+TEST(OccupancyGrid, ADiagonalWallAndASliverAreDrawnWhereTheyAreAndNowhereElse) {
+  MapSnapshot map;
+  RoomSnapshot room;
+  const Eigen::Vector2d a(0, 0), b(3000, 300), c(0, 1);
+  room.polygon = {a, b, c, Eigen::Vector2d(-0.5, 0.5)};
+  for (int k = 0; k < 4; ++k) room.walls[k] = {k, 0.0, 0.0, k == 1, {}};  // wall 1 runs from a to b
+  map.rooms.push_back(room);
+  const OccupancyGrid grid = RasteriseMap(map, 0.1, 3.0);
+  const Eigen::Vector2d along = (b - a).normalized(), across(-along.y(), along.x());
+  for (double t : {1.0, 700.0, 1500.5, 2999.0}) {
+    const Eigen::Vector2i on = grid.CellOf(a + t * along);
+    EXPECT_EQ(grid.at(on.x(), on.y()), OccupancyGrid::kOccupied) << t;
+    const Eigen::Vector2i off = grid.CellOf(a + t * along - 2.0 * across);  // 2 m outside the sliver
+    EXPECT_EQ(grid.at(off.x(), off.y()), OccupancyGrid::kUnknown) << t;
+  }
+  const Eigen::Vector2i inside = grid.CellOf({100.0, 10.5});  // between the side a-b (y 10) and b-c (y 11)
+  EXPECT_EQ(grid.at(inside.x(), inside.y()), OccupancyGrid::kFree);
+  std::size_t occupied = 0;
+  for (const std::uint8_t v : grid.cells) occupied += v == OccupancyGrid::kOccupied;
+  const double cells_along = (b - a).norm() / 0.1;  // a band about one and a half cells wide
+  EXPECT_GT(static_cast<double>(occupied), 0.9 * cells_along);
+  EXPECT_LT(static_cast<double>(occupied), 4.0 * cells_along);
+}
+
 TEST(OccupancyGrid, WritesTheYamlAndThePgmThatMapServerReads) {
   testing::TempDir dir;
   const OccupancyGrid grid = RasteriseMap(RoomWithADoor(), 0.1, 0.5);
