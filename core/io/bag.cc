@@ -34,8 +34,6 @@ const std::vector<std::string> kDepthTopics = {"/camera/depth/image", "/camera/d
 const std::vector<std::string> kOdomTopics = {"/pose", "/odom", "/base_odometry/odom",
                                               "/robot_pose_ekf/odom_combined"};
 
-bool IsTfType(const std::string& type) { return type == rosbag_io::kTfType || type == rosbag_io::kTfOldType; }
-
 std::string StripSlash(const std::string& frame) {
   return frame.empty() || frame[0] != '/' ? frame : frame.substr(1);
 }
@@ -63,7 +61,7 @@ BagTopics ChooseTopics(const std::map<std::string, std::string>& types, const Ba
   if (used.rgb.empty()) used.rgb = FindTopic(types, {}, is_image, "color");
   used.depth = FindTopic(types, kDepthTopics, is_image, "depth");
   used.odom = FindTopic(types, kOdomTopics, rosbag_io::IsPoseType, "odom");
-  used.tf = FindTopic(types, {"/tf"}, IsTfType, "");
+  used.tf = FindTopic(types, {"/tf"}, rosbag_io::IsTfType, "");
   for (const auto& [role, chosen, wanted] :
        {std::tuple{"rgb", &used.rgb, overrides.rgb}, std::tuple{"depth", &used.depth, overrides.depth},
         std::tuple{"odom", &used.odom, overrides.odom}, std::tuple{"info", &used.info, overrides.info},

@@ -1,5 +1,4 @@
 #include <cstring>
-#include <fstream>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -10,6 +9,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/input_file.h"
 #include "core/io/image.h"
 
 namespace roomslam {
@@ -69,20 +69,14 @@ struct ImageFile {
 };
 
 ImageFile ReadImageFile(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) throw InputError(path.string(), 0, "no such file");
-  std::error_code error;
-  const std::uintmax_t length = std::filesystem::file_size(path, error);
-  if (error) throw InputError(path.string(), 0, "cannot read the image file: " + error.message());
-  if (length > kMaxImageFileBytes) {
-    throw InputError(path.string(), 0,
-                     "the file is " + std::to_string(length >> 20) + " MB, more than an image of at most " +
-                         std::to_string(kMaxImagePixels) + " pixels can be; not decoded");
-  }
+  InputFile file(path, kMaxImageFileBytes);
   thread_local std::vector<unsigned char> bytes;
-  bytes.resize(static_cast<std::size_t>(length));
-  std::ifstream in(path, std::ios::binary);
-  if (!in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(length))) {
-    throw InputError(path.string(), 0, "cannot read the image file");
+  bytes.resize(static_cast<std::size_t>(file.size()));
+  std::size_t read = 0;
+  while (read < bytes.size()) {
+    const std::size_t n = file.Read(reinterpret_cast<char*>(bytes.data()) + read, bytes.size() - read);
+    if (n == 0) throw InputError(path.string(), 0, "cannot read the image file: it was cut short while read");
+    read += n;
   }
   const auto size = DeclaredSize(bytes);
   if (!size) throw InputError(path.string(), 0, "not a PNG or JPEG image (or its header is cut short)");

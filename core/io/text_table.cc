@@ -54,15 +54,8 @@ class LineReader {
   std::size_t at_ = 0, end_ = 0;
 };
 
-}  // namespace
-
-std::string QuoteStart(std::string_view text) {
-  constexpr std::size_t kQuoted = 80;
-  if (text.size() <= kQuoted) return std::string(text);
-  return std::string(text.substr(0, kQuoted)) + "...";
-}
-
-void ForEachTextRow(const std::filesystem::path& path, const std::function<void(const TextRow&)>& visit) {
+// The data rows in order, while `visit` returns true.
+void VisitTextRows(const std::filesystem::path& path, const std::function<bool(const TextRow&)>& visit) {
   InputFile file(path, kMaxTextFileBytes);
   LineReader lines(&file);
   TextRow row;
@@ -77,8 +70,33 @@ void ForEachTextRow(const std::filesystem::path& path, const std::function<void(
     row.fields.clear();
     std::istringstream fields(line);
     for (std::string field; fields >> field;) row.fields.push_back(std::move(field));
-    visit(row);
+    if (!visit(row)) return;
   }
+}
+
+}  // namespace
+
+std::string QuoteStart(std::string_view text) {
+  constexpr std::size_t kQuoted = 80;
+  if (text.size() <= kQuoted) return std::string(text);
+  return std::string(text.substr(0, kQuoted)) + "...";
+}
+
+
+void ForEachTextRow(const std::filesystem::path& path, const std::function<void(const TextRow&)>& visit) {
+  VisitTextRows(path, [&](const TextRow& row) {
+    visit(row);
+    return true;
+  });
+}
+
+std::optional<TextRow> FirstTextRow(const std::filesystem::path& path) {
+  std::optional<TextRow> first;
+  VisitTextRows(path, [&](const TextRow& row) {
+    first = row;
+    return false;
+  });
+  return first;
 }
 
 std::vector<TextRow> ReadTextTable(const std::filesystem::path& path) {

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,6 +30,8 @@ struct TextRow {
 // InputError. A UTF-8 byte order mark at the start is skipped.
 void ForEachTextRow(const std::filesystem::path& path, const std::function<void(const TextRow&)>& visit);
 std::vector<TextRow> ReadTextTable(const std::filesystem::path& path);
+// The first data row, read as the others are; nothing for a file without one.
+std::optional<TextRow> FirstTextRow(const std::filesystem::path& path);
 
 // At most the first 80 characters of `text`, for messages that quote the input.
 std::string QuoteStart(std::string_view text);

@@ -73,12 +73,9 @@ std::vector<StampedPose> ReadStataPoses(const std::filesystem::path& path) {
 
 std::vector<StampedPose> ReadGroundTruthFile(const std::filesystem::path& path, bool* describes_base) {
   // MIT Stata's files separate their fields with commas; TUM's with spaces.
-  bool first = true, stata = false;
-  ForEachTextRow(path, [&](const TextRow& row) {
-    if (first) stata = std::any_of(row.fields.begin(), row.fields.end(), [](const std::string& field) {
-      return field.find(',') != std::string::npos;
-    });
-    first = false;
+  const std::optional<TextRow> first = FirstTextRow(path);
+  const bool stata = first && std::any_of(first->fields.begin(), first->fields.end(), [](const std::string& field) {
+    return field.find(',') != std::string::npos;
   });
   if (describes_base) *describes_base = stata;
   return stata ? ReadStataPoses(path) : ReadTumTrajectory(path);

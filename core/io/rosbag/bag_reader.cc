@@ -32,9 +32,21 @@ std::string StampText(const Stamp& s) {
 // so the frames of one chunk go to each of them about the same time.
 constexpr std::size_t kCachedChunks = 4;
 
+// A record's header fields and its op; every failure named after `where`.
+std::pair<Fields, Op> RecordHeader(std::span<const std::uint8_t> bytes, const std::string& where) {
+  Fields header;
+  try {
+    header = ParseFields(bytes);
+  } catch (const BagError& e) {
+    throw BagError(Unreadable(where + ": its header: " + e.what()));
+  }
+  const auto op = static_cast<Op>(IntegerField(header, "op", 1, Unreadable(where)));
+  return {std::move(header), op};
+}
+
 }  // namespace
 
-BagReader::BagReader(const std::string& path) : path_(path) {
+BagReader::BagReader(const std::string& path) {
   fd_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd_ < 0) throw BagError(std::string("cannot be read: ") + std::strerror(errno));
   struct stat status = {};
@@ -86,13 +98,7 @@ void BagReader::Walk() {
     if (data_size > file_size_ - data_at) {
       throw BagError(Unreadable(where + " states " + std::to_string(data_size) + " bytes of data, more than the file holds"));
     }
-    Fields header;
-    try {
-      header = ParseFields(header_bytes);
-    } catch (const BagError& e) {
-      throw BagError(Unreadable(where + ": its header: " + e.what()));
-    }
-    const auto op = static_cast<Op>(IntegerField(header, "op", 1, Unreadable(where)));
+    const auto [header, op] = RecordHeader(header_bytes, where);
     if (op == Op::kChunk) {
       const auto compression = CompressionNamed(header.count("compression") ? header.at("compression") : "");
       if (!compression) throw BagError(Unreadable(where + " is a chunk of an unknown compression"));
@@ -114,8 +120,8 @@ void BagReader::Walk() {
       if (data_size > kMaxHeaderBytes) throw BagError(Unreadable(where + " is a connection of " + std::to_string(data_size) + " bytes"));
       AddConnection(header, ReadAt(data_at, data_size), where);
     } else if (op == Op::kMessageData) {
-      AddMessage(header, MessageRef::kNoChunk, data_at, ReadAt(data_at, std::min<std::uint64_t>(data_size, kPrefixBytes)), where);
-      messages_.back().size = static_cast<std::uint32_t>(data_size);
+      AddMessage(header, MessageRef::kNoChunk, data_at, static_cast<std::uint32_t>(data_size),
+                 ReadAt(data_at, std::min<std::uint64_t>(data_size, kPrefixBytes)), where);
     } else if (op != Op::kBagHeader && op != Op::kIndexData && op != Op::kChunkInfo) {
       throw BagError(Unreadable(where + " is of an unknown kind (op " + std::to_string(static_cast<int>(op)) + ")"));
     }
@@ -141,19 +147,13 @@ void BagReader::WalkChunk(std::span<const std::uint8_t> records, std::uint32_t c
       throw BagError(Unreadable(where + " states " + std::to_string(data_size) + " bytes of data, past the chunk's end (" +
                                 std::to_string(records.size() - data_at) + " left)"));
     }
-    Fields header;
-    try {
-      header = ParseFields(records.subspan(at + 4, header_size));
-    } catch (const BagError& e) {
-      throw BagError(Unreadable(where + ": its header: " + e.what()));
-    }
-    const auto op = static_cast<Op>(IntegerField(header, "op", 1, Unreadable(where)));
+    const auto [header, op] = RecordHeader(records.subspan(at + 4, header_size), where);
     const auto data = records.subspan(data_at, data_size);
     if (op == Op::kConnection) {
       AddConnection(header, data, where);
     } else if (op == Op::kMessageData) {
-      AddMessage(header, chunk, data_at, data.first(std::min<std::size_t>(data.size(), kPrefixBytes)), where);
-      messages_.back().size = static_cast<std::uint32_t>(data_size);
+      AddMessage(header, chunk, data_at, static_cast<std::uint32_t>(data_size),
+                 data.first(std::min<std::size_t>(data.size(), kPrefixBytes)), where);
     } else {
       throw BagError(Unreadable(where + " is neither a connection nor a message (op " + std::to_string(static_cast<int>(op)) + ")"));
     }
@@ -182,7 +182,7 @@ void BagReader::AddConnection(const Fields& header, std::span<const std::uint8_t
   }
 }
 
-void BagReader::AddMessage(const Fields& header, std::uint32_t chunk, std::uint64_t offset,
+void BagReader::AddMessage(const Fields& header, std::uint32_t chunk, std::uint64_t offset, std::uint32_t size,
                            std::span<const std::uint8_t> prefix, const std::string& where) {
   MessageRef m;
   m.connection = static_cast<std::uint32_t>(IntegerField(header, "conn", 4, Unreadable(where)));
@@ -191,6 +191,7 @@ void BagReader::AddMessage(const Fields& header, std::uint32_t chunk, std::uint6
   if (m.time.nsec >= 1000000000u) throw BagError(Unreadable(where + " is a message whose time has a nanosecond field over a second"));
   m.chunk = chunk;
   m.offset = offset;
+  m.size = size;
   const auto connection = connections_.find(m.connection);
   if (connection != connections_.end() && IsDecodedType(connection->second.type)) {
     m.prefix_kept = true;
@@ -247,9 +248,12 @@ std::string BagReader::Describe(const MessageRef& message) const {
 }
 
 std::shared_ptr<const std::vector<std::uint8_t>> BagReader::ChunkRecords(std::uint32_t chunk) const {
+  const auto find = [&] {
+    return std::find_if(cache_.begin(), cache_.end(), [&](const CachedChunk& c) { return c.chunk == chunk; });
+  };
   std::unique_lock lock(cache_mutex_);
   for (;;) {
-    const auto cached = std::find_if(cache_.begin(), cache_.end(), [&](const CachedChunk& c) { return c.chunk == chunk; });
+    const auto cached = find();
     if (cached == cache_.end()) break;
     if (cached->records) return cached->records;
     cache_ready_.wait(lock);  // another thread decompresses it
@@ -262,12 +266,12 @@ std::shared_ptr<const std::vector<std::uint8_t>> BagReader::ChunkRecords(std::ui
     records = std::make_shared<const std::vector<std::uint8_t>>(Decompress(c.compression, ReadAt(c.data_at, c.data_size), c.size));
   } catch (...) {
     lock.lock();
-    cache_.erase(std::find_if(cache_.begin(), cache_.end(), [&](const CachedChunk& c) { return c.chunk == chunk; }));
+    cache_.erase(find());
     cache_ready_.notify_all();
     throw;
   }
   lock.lock();
-  std::find_if(cache_.begin(), cache_.end(), [&](const CachedChunk& c) { return c.chunk == chunk; })->records = records;
+  find()->records = records;
   for (auto it = cache_.begin(); cache_.size() > kCachedChunks && it != cache_.end();) {
     it = it->records ? cache_.erase(it) : std::next(it);  // the oldest first, never one being made
   }
@@ -285,8 +289,7 @@ std::vector<std::uint8_t> BagReader::Read(const MessageRef& message) const {
 template <typename Decode>
 auto BagReader::DecodeMessage(const MessageRef& message, const char* wanted, bool prefix_will_do, Decode decode) const {
   const std::string& type = TypeOf(message);
-  const bool fits = wanted ? type == wanted : IsDecodedType(type);
-  if (!fits) throw BagError(Describe(message) + ": holds " + type + ", not " + (wanted ? wanted : "a message roomslam reads"));
+  if (type != wanted) throw BagError(Describe(message) + ": holds " + type + ", not " + wanted);
   const MessageSchema* schema = FindMessageSchema(type);
   const std::string& md5 = connections_.at(message.connection).md5sum;
   if (schema && !md5.empty() && md5 != "*" && md5 != schema->md5sum) {
@@ -350,7 +353,7 @@ void BagReader::ForEachTransform(const std::string& topic,
                                  const std::function<void(const Transform&, const MessageRef&)>& visit) const {
   for (const MessageRef* m : Messages(topic)) {
     const std::string& type = TypeOf(*m);
-    if (type != kTfType && type != kTfOldType) throw BagError(Describe(*m) + ": holds " + type + ", not " + kTfType);
+    if (!IsTfType(type)) throw BagError(Describe(*m) + ": holds " + type + ", not " + kTfType);
     for (const Transform& t : DecodeMessage(*m, type.c_str(), false, DecodeTransforms)) visit(t, *m);
   }
 }

@@ -89,8 +89,8 @@ class BagReader {
   void Walk();
   void WalkChunk(std::span<const std::uint8_t> records, std::uint32_t chunk, std::uint64_t chunk_at);
   void AddConnection(const Fields& header, std::span<const std::uint8_t> data, const std::string& where);
-  void AddMessage(const Fields& header, std::uint32_t chunk, std::uint64_t offset, std::span<const std::uint8_t> bytes,
-                  const std::string& where);
+  void AddMessage(const Fields& header, std::uint32_t chunk, std::uint64_t offset, std::uint32_t size,
+                  std::span<const std::uint8_t> prefix, const std::string& where);
   void IndexTopics();
   std::vector<std::uint8_t> ReadAt(std::uint64_t at, std::uint64_t size) const;
   std::shared_ptr<const std::vector<std::uint8_t>> ChunkRecords(std::uint32_t chunk) const;
@@ -98,7 +98,6 @@ class BagReader {
   template <typename Decode>
   auto DecodeMessage(const MessageRef& message, const char* wanted, bool prefix_will_do, Decode decode) const;
 
-  std::string path_;
   int fd_ = -1;
   std::uint64_t file_size_ = 0;
   std::map<std::uint32_t, Connection> connections_;

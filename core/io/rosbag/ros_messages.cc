@@ -142,8 +142,10 @@ bool IsPoseType(const std::string& type) {
   return type == kOdometryType || type == kPoseCovarianceType || type == kPoseStampedType;
 }
 
+bool IsTfType(const std::string& type) { return type == kTfType || type == kTfOldType; }
+
 bool IsDecodedType(const std::string& type) {
-  return type == kImageType || type == kCameraInfoType || IsPoseType(type) || type == kTfType || type == kTfOldType;
+  return type == kImageType || type == kCameraInfoType || IsPoseType(type) || IsTfType(type);
 }
 
 ImageHeader DecodeImageHeader(std::span<const std::uint8_t> bytes) {

@@ -25,6 +25,7 @@ class MessageError : public std::runtime_error {
 // Whether roomslam decodes messages of `type` (one of the names above).
 bool IsDecodedType(const std::string& type);
 bool IsPoseType(const std::string& type);
+bool IsTfType(const std::string& type);  // tf2_msgs/TFMessage, or tf/tfMessage, its older name
 
 // Each throws MessageError for bytes that do not hold the message. DecodeImageHeader reads only as far
 // as the pixels' length (the rest may be cut off: a prefix of the message will do).
