@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <opencv2/core.hpp>
 #include <opencv2/dnn.hpp>
@@ -10,6 +9,7 @@
 
 #include "core/common/assets.h"
 #include "core/common/error.h"
+#include "core/common/input_file.h"
 #include "core/frontend/object_detector.h"
 
 namespace roomslam {
@@ -20,11 +20,7 @@ std::vector<std::string> ReadClassNames(const std::string& path) {
   if (path.empty()) {
     text.str(std::string(BundledAsset("classes/coco.names")));
   } else {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "cannot read the class names file");
-    std::ostringstream all;
-    all << in.rdbuf();
-    text.str(all.str());
+    text.str(ReadInputFile(path, kMaxSettingsFileBytes));
   }
   std::vector<std::string> names;
   for (std::string line; std::getline(text, line);) {
@@ -130,8 +126,8 @@ YoloDetector::YoloDetector(const DetectorOptions& options) : impl_(std::make_uni
   impl_->options = options;
   impl_->names = ReadClassNames(options.class_names);
   const std::string& model = options.model;
-  std::ifstream probe(model);
-  if (!probe) throw InputError(model, 0, "cannot read the YOLO model file");
+  // OpenCV opens the files by their paths: a FIFO there would block it, /dev/zero feed it for ever.
+  CheckInputFile(model, kMaxModelFileBytes);
   try {
     if (model.size() > 5 && model.substr(model.size() - 5) == ".onnx") {
       impl_->net = cv::dnn::readNetFromONNX(model);
@@ -140,9 +136,7 @@ YoloDetector::YoloDetector(const DetectorOptions& options) : impl_(std::make_uni
       if (options.model_config.empty()) {
         throw InputError(model, 0, "a Darknet .weights model needs its .cfg (detector.model_config)");
       }
-      if (!std::ifstream(options.model_config)) {
-        throw InputError(options.model_config, 0, "cannot read the Darknet cfg file");
-      }
+      CheckInputFile(options.model_config, kMaxSettingsFileBytes);
       impl_->net = cv::dnn::readNetFromDarknet(options.model_config, model);
     }
   } catch (const cv::Exception& error) {

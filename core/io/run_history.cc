@@ -1,8 +1,10 @@
 #include "core/io/run_history.h"
 
+#include <cstring>
 #include <stdexcept>
 
 #include "core/common/error.h"
+#include "core/common/input_file.h"
 #include "core/io/internal/map_json_value.h"
 #include "core/io/json_util.h"
 #include "core/io/text_table.h"
@@ -100,12 +102,48 @@ void HistoryWriter::Write(const HistoryFrame& frame) {
   if (!out_) throw std::runtime_error("could not write " + path_.string());
 }
 
+namespace {
+
+// The lines of an input file, read in blocks. A line is one frame's record and map: at most
+// kMaxMapFileBytes.
+class LineReader {
+ public:
+  explicit LineReader(InputFile* in) : in_(in) {}
+  // The next line without its newline; false at the end of the file.
+  bool Next(int number, std::string* line) {
+    line->clear();
+    for (;;) {
+      if (next_ == end_) {
+        end_ = in_->Read(buffer_, sizeof(buffer_));
+        next_ = 0;
+        if (end_ == 0) return !line->empty();
+      }
+      const char* start = buffer_ + next_;
+      const char* newline = static_cast<const char*>(std::memchr(start, '\n', end_ - next_));
+      const std::size_t count = newline ? static_cast<std::size_t>(newline - start) : end_ - next_;
+      if (line->size() + count > kMaxMapFileBytes) {
+        throw InputError(in_->path().string(), number, "a line longer than " + FormatMiB(kMaxMapFileBytes));
+      }
+      line->append(start, count);
+      next_ += count + (newline ? 1 : 0);
+      if (newline) return true;
+    }
+  }
+
+ private:
+  InputFile* in_;
+  char buffer_[65536];
+  std::size_t next_ = 0, end_ = 0;
+};
+
+}  // namespace
+
 std::vector<HistoryFrame> ReadRunHistory(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), 0, std::filesystem::exists(path) ? "cannot be read" : "no such file");
+  InputFile file(path, kMaxHistoryFileBytes);
+  LineReader in(&file);
   std::vector<HistoryFrame> frames;
   std::string text;
-  for (int number = 1; std::getline(in, text); ++number) {
+  for (int number = 1; in.Next(number, &text); ++number) {
     if (text.empty()) continue;
     const std::string label = path.string() + ":" + std::to_string(number);
     const JsonNode line = JsonNode::Parse(text, label);

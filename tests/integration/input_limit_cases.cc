@@ -64,6 +64,13 @@ std::vector<Case> InputLimitCases() {
       {"GroundTruthTxtIsAFifo", [](auto& s, auto&) { Fifo(s / "groundtruth.txt"); }, kRun, 2, {"groundtruth.txt: ", kNotAFile}},
       {"ConfigIsAFifo", [](auto&, auto& d) { Fifo(d / "c.json"); }, "run {seq} -o {out} --config {dir}/c.json", 2,
        {"c.json: ", kNotAFile}},
+      {"DetectorModelIsAFifo",
+       [](auto&, auto& d) {
+         Fifo(d / "m.onnx");
+         WriteText(d / "c.json", R"({"format": "roomslam-config/1", "detector": {"type": "yolo", "model": ")" +
+                                     (d / "m.onnx").string() + "\"}}");
+       },
+       "run {seq} -o {out} --config {dir}/c.json", 2, {"m.onnx: ", kNotAFile}},
       {"WorldIsAFifo", [](auto&, auto& d) { Fifo(d / "w.json"); }, kSim, 2, {"w.json: ", kNotAFile}, Left::kNoOutput},
       {"EvalGroundTruthIsAFifo", [](auto&, auto& d) { Fifo(d / "gt.txt"); },
        "eval --gt {dir}/gt.txt --est {out}/trajectory.txt", 2, {"gt.txt: ", kNotAFile}, Left::kNoOutput},

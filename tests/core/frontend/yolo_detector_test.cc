@@ -3,6 +3,7 @@
 // letterboxing, decoding and non-maximum suppression run for real.
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdint>
 #include <cstring>
@@ -156,6 +157,30 @@ TEST_F(YoloTest, LoadingErrorsNameTheFile) {
   DetectorOptions no_cfg = options_;
   no_cfg.model_config.clear();
   EXPECT_THROW(YoloDetector{no_cfg}, InputError);
+}
+
+// OpenCV opens the network's files by their paths: a FIFO there would block it for ever, so each
+// file is refused first, by name.
+TEST_F(YoloTest, FilesThatAreNoRegularFilesAreRefused) {
+  ASSERT_EQ(::mkfifo((dir_ / "fifo").c_str(), 0644), 0);
+  const auto expect_refused = [&](DetectorOptions options, const std::string& what) {
+    try {
+      YoloDetector detector(options);
+      ADD_FAILURE() << what << " was read";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("fifo: is not a regular file"), std::string::npos) << error.what();
+    }
+  };
+  DetectorOptions model = options_, cfg = options_, names = options_;
+  model.model = (dir_ / "fifo").string();
+  cfg.model_config = (dir_ / "fifo").string();
+  names.class_names = (dir_ / "fifo").string();
+  expect_refused(model, "the model");
+  expect_refused(cfg, "the cfg");
+  expect_refused(names, "the class names");
+  DetectorOptions device = options_;
+  device.model = "/dev/zero";
+  EXPECT_THROW(YoloDetector{device}, InputError);
 }
 
 // Protocol buffers' wire format, enough of it to write an ONNX model (onnx.proto's field

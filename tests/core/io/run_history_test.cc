@@ -1,6 +1,7 @@
 #include "core/io/run_history.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "core/common/error.h"
 #include "tests/test_util.h"
@@ -64,6 +65,36 @@ TEST(RunHistory, AFullDiskIsAnError) {
         writer.Close();
       },
       std::runtime_error);
+}
+
+// Lines longer than the reader's block (a map of thousands of objects) read back whole, with or
+// without a newline at the end.
+TEST(RunHistory, ReadsLinesLongerThanItsBlock) {
+  testing::TempDir dir;
+  HistoryWriter writer(dir / "history.jsonl");
+  for (int i = 0; i < 3; ++i) writer.Add({{i, 0.1 * i, Pose2(), 0, 1, 0, 0.0, 0.0}, MapWithObjects(1500 + i)});
+  writer.Close();
+  std::string text = testing::ReadText(dir / "history.jsonl");
+  ASSERT_GT(text.size(), 3u * 65536u);
+  for (const bool newline_at_end : {true, false}) {
+    if (!newline_at_end) testing::WriteText(dir / "history.jsonl", text.substr(0, text.size() - 1));
+    const std::vector<HistoryFrame> frames = ReadRunHistory(dir / "history.jsonl");
+    ASSERT_EQ(frames.size(), 3u);
+    EXPECT_EQ(frames[2].map->objects.size(), 1502u);
+    EXPECT_EQ(frames[2].map->objects.back().id, 1501);
+  }
+}
+
+// A FIFO would block the viewer's replay for ever: refused before it is read.
+TEST(RunHistory, AFifoIsRefused) {
+  testing::TempDir dir;
+  ASSERT_EQ(::mkfifo((dir / "history.jsonl").c_str(), 0644), 0);
+  try {
+    ReadRunHistory(dir / "history.jsonl");
+    ADD_FAILURE() << "a FIFO was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("history.jsonl: is not a regular file"), std::string::npos) << e.what();
+  }
 }
 
 TEST(RunHistory, BadLinesNameTheFileAndLine) {
