@@ -12,6 +12,7 @@ add_executable(roomslam
   command_view.cc
   flags.cc
   main.cc
+  map_evaluation_report.cc
   map_exports.cc
   out_of_memory.cc
   run_job.cc)

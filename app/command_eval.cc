@@ -5,10 +5,14 @@
 #include <string>
 
 #include "app/commands.h"
+#include "app/map_evaluation_report.h"
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/file_roles.h"
+#include "core/eval/map_evaluation.h"
 #include "core/eval/trajectory_error.h"
+#include "core/io/map_json.h"
+#include "core/io/world.h"
 #include "core/io/text_table.h"
 #include "core/io/tum_trajectory.h"
 #include "render/trajectory_plot.h"
@@ -21,18 +25,35 @@ constexpr double kMaxStat = 1e12;
 // Poses further apart in time than this are not the same moment of a trajectory.
 constexpr double kMaxDifferenceS = 60.0;
 
+// The map frame in the world frame: the rigid 2D fit of the estimate's positions, in the map
+// frame as trajectory.txt gives them, onto the matched true ones.
+Eigen::Matrix3d MapToWorld(const AteResult& ate) {
+  const Eigen::Matrix4d to_estimate = ate.alignment.inverse();
+  std::vector<Eigen::Vector2d> estimate, truth;
+  for (std::size_t k = 0; k < ate.aligned_positions.size(); ++k) {
+    estimate.push_back((to_estimate * ate.aligned_positions[k].homogeneous()).head<2>());
+    truth.push_back(ate.groundtruth_positions[k].head<2>());
+  }
+  return FitMapToWorld(estimate, truth);
+}
+
 }  // namespace
 
 Command AddEvalCommand(CLI::App& parent) {
-  auto* command = parent.add_subcommand("eval", "trajectory error of an estimate (ATE as TUM's evaluate_ate.py, RPE)");
+  auto* command = parent.add_subcommand("eval", "trajectory error of an estimate (ATE as TUM's evaluate_ate.py, RPE); with --map and --world, its map's rooms and objects");
   struct Settings {
-    std::string groundtruth, estimate, odometry, plot, json;
+    std::string groundtruth, estimate, odometry, plot, json, map, world;
     double max_difference = 0.02, delta = 1.0;
   };
   auto s = std::make_shared<Settings>();
   command->add_option("--gt", s->groundtruth, "ground truth: TUM format, or MIT Stata's t_us,x,y,theta (*.gt.laser.poses)")->required();
   command->add_option("--est", s->estimate, "estimate, TUM format")->required();
   command->add_option("--odom", s->odometry, "odometry, TUM format: evaluated and drawn beside the estimate");
+  auto* map_flag = command->add_option("--map", s->map, "map.json of the run that wrote --est: scored against --world");
+  auto* world_flag = command->add_option("--world", s->world,
+                                    "the world file the sequence was simulated from (its true rooms and objects)");
+  map_flag->needs(world_flag);
+  world_flag->needs(map_flag);
   command->add_option("--plot", s->plot, "PNG to write: the aligned trajectories and the error over time");
   command->add_option("--json", s->json, "JSON file to write with every figure");
   command->add_option("--max-difference", s->max_difference,
@@ -49,6 +70,8 @@ Command AddEvalCommand(CLI::App& parent) {
             roles.Input(s->groundtruth, "--gt");
             roles.Input(s->estimate, "--est");
             roles.Input(s->odometry, "--odom");
+            roles.Input(s->map, "--map");
+            roles.Input(s->world, "--world");
             if (!s->plot.empty()) roles.Output(s->plot, "--plot");
             if (!s->json.empty()) roles.Output(s->json, "--json");
             roles.Check();
@@ -70,6 +93,13 @@ Command AddEvalCommand(CLI::App& parent) {
               odometry = ComputeAte(gt, ReadTumTrajectory(s->odometry), s->max_difference);
               std::printf("odometry_ate_rmse_m=%.6f\n", odometry->rmse);
             }
+            std::optional<MapEvaluation> map_evaluation;
+            if (!s->map.empty()) {
+              World world = LoadWorld(s->world);
+              const MapSnapshot map = ReadMapJson(s->map);
+              map_evaluation = EvaluateMap(map, world, MapToWorld(ate));
+              std::printf("%s", MapEvaluationText(*map_evaluation).c_str());
+            }
             if (!s->json.empty()) {
               nlohmann::json json = {
                   {"ate", {{"matched", ate.matched}, {"rmse_m", ate.rmse}, {"mean_m", ate.mean},
@@ -79,6 +109,7 @@ Command AddEvalCommand(CLI::App& parent) {
                            {"translation_mean_m", rpe.translation_mean_m},
                            {"rotation_rmse_deg", rpe.rotation_rmse_deg}}}};
               if (odometry) json["odometry_ate_rmse_m"] = odometry->rmse;
+              if (map_evaluation) json["map"] = MapEvaluationJson(*map_evaluation);
               WriteFileAtomically(s->json, json.dump(2) + "\n");
             }
             if (!s->plot.empty()) {

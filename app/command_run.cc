@@ -5,6 +5,7 @@
 
 #include "app/commands.h"
 #include "app/flags.h"
+#include "app/map_evaluation_report.h"
 #include "app/map_exports.h"
 #include "app/run_job.h"
 #include "core/common/assets.h"
@@ -67,14 +68,7 @@ void PrintSummary(const RunJob& job, const RunJobSummary& summary) {
     std::printf("ate_rmse_m=%.4f (odometry alone: %.4f)\n", *summary.ate_rmse_m,
                 summary.odometry_ate_rmse_m.value_or(0.0));
   }
-  if (const auto& e = summary.map_evaluation) {
-    std::printf("map vs world: %d rooms mapped for %d true; worst room overlap %.1f %%; %d objects of the world's "
-                "classes, median error %.3f m, %d duplicates; %d of all %d objects with no true one of their class "
-                "within 0.6 m; %d true rooms entered, the least covered %.1f %% inside mapped rooms\n",
-                e->mapped_rooms, e->true_rooms, 100.0 * e->worst_overlap, e->mapped_objects,
-                e->median_object_error_m, e->duplicate_objects, e->unmatched_objects, e->all_mapped_objects,
-                e->entered_rooms, 100.0 * e->worst_coverage);
-  }
+  if (const auto& e = summary.map_evaluation) std::printf("%s", MapEvaluationText(*e).c_str());
   const std::string out = job.output.string();
   std::printf("floor plan: %s/floorplan.png and %s/floorplan.svg\n", out.c_str(), out.c_str());
   std::printf("also written: %s/trajectory.txt, map.json, stats.csv\n", out.c_str());

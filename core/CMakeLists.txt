@@ -90,7 +90,7 @@ roomslam_layer(sim
           sim/world_generator.cc
   LAYERS roomslam::io roomslam::types roomslam::common)
 roomslam_layer(eval
-  SOURCES eval/map_evaluation.cc eval/trajectory_error.cc
+  SOURCES eval/map_evaluation.cc eval/room_scores.cc eval/trajectory_error.cc
   LAYERS roomslam::io roomslam::types roomslam::common)
 roomslam_layer(frontend
   SOURCES frontend/cloud_accumulator.cc frontend/cloud_builder.cc frontend/depth_cloud.cc frontend/front_end.cc

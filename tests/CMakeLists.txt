@@ -72,6 +72,9 @@ target_include_directories(core_frontend_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS}
 roomslam_add_test(slam_accuracy_test LABEL integration COST 100
   SOURCES integration/slam_accuracy_test.cc
   LIBS roomslam::core)
+roomslam_add_test(real_floor_test LABEL integration COST 60
+  SOURCES integration/real_floor_test.cc
+  LIBS roomslam::core)
 roomslam_add_test(profile_accuracy_test LABEL integration COST 100
   SOURCES integration/profile_accuracy_test.cc
   LIBS roomslam::core)
@@ -83,7 +86,7 @@ roomslam_add_test(core_sim_test LABEL core
           core/sim/world_generator_test.cc
   LIBS roomslam::sim)
 roomslam_add_test(core_eval_test LABEL core
-  SOURCES core/eval/trajectory_error_test.cc core/eval/map_evaluation_test.cc
+  SOURCES core/eval/trajectory_error_test.cc core/eval/map_evaluation_test.cc core/eval/room_scores_test.cc
   LIBS roomslam::core)
 roomslam_add_test(render_test LABEL render
   SOURCES render/floorplan_test.cc render/svg_test.cc render/scene_test.cc render/line_chart_test.cc

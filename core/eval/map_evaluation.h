@@ -1,10 +1,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/common/polygon.h"  // PolygonArea, PolygonContains: the evaluation's own tools too
+#include "core/eval/room_scores.h"
 #include "core/io/world.h"
 #include "core/types/map_snapshot.h"
 
@@ -13,15 +15,20 @@ namespace roomslam {
 // How a map compares with the world it was built in (the simulator's ground truth). The map is
 // first moved into the world frame by `map_to_world` (the rigid fit of the trajectory).
 struct MapEvaluation {
-  int true_rooms = 0, mapped_rooms = 0;  // a mapped room of several parts counts once
+  int true_rooms = 0, mapped_rooms = 0;  // a room of several parts (one name, one id) counts once
   double worst_overlap = 0.0;          // largest intersection / smaller area over room pairs
   int overlapping_pairs = 0;           // pairs above 10 %
-  // Each true room the robot's path enters: the share of its area inside some mapped room.
+  // The IPA benchmark's scores (room_scores.h); none for a world without true rooms.
+  std::optional<double> room_recall, room_precision;
+  std::vector<TrueRoomScore> room_scores;  // per true room (its parts of one name together)
+  // Each true room the robot's path enters (PathEnters): the share of its area inside some
+  // mapped room.
   int entered_rooms = 0;
   double worst_coverage = 1.0;         // the least covered entered room's share
   int uncovered_rooms = 0;             // entered rooms less than kCoveredShare covered
   static constexpr double kCoveredShare = 0.8;
   int mapped_objects = 0, true_objects_seen = 0, true_objects = 0;
+  int true_objects_found = 0;          // true objects with a mapped one of their class within 0.6 m
   double median_object_error_m = 0.0;  // each mapped object to the nearest true one of its class
   double max_object_error_m = 0.0;
   int duplicate_objects = 0;           // extra mapped objects of one true instance in one room
@@ -39,13 +46,5 @@ Eigen::Matrix3d FitMapToWorld(const std::vector<Eigen::Vector2d>& estimate,
 
 // True objects marked clutter are left out: no detector class, nothing to map.
 MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eigen::Matrix3d& map_to_world);
-
-// The share of `polygon`'s area inside the union of `cover`'s polygons (any shapes), sampled on
-// a grid of `step` metres.
-double CoveredShare(const std::vector<Eigen::Vector2d>& polygon,
-                    const std::vector<std::vector<Eigen::Vector2d>>& cover, double step = 0.05);
-
-// The area shared by two convex polygons (Sutherland-Hodgman clipping).
-double ConvexIntersectionArea(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b);
 
 }  // namespace roomslam

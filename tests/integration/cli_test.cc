@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 #include <string>
@@ -317,6 +318,27 @@ TEST_F(CliSequence, RunWritesEveryOutputWithoutADisplay) {
                            (out_ / "trajectory.txt").string());
   EXPECT_EQ(eval.status, 0) << eval.output;
   EXPECT_TRUE(Contains(eval, "ate_rmse_m=")) << eval.output;
+
+  // The map against its world: the run's summary and eval's agree, and eval's JSON has each figure.
+  EXPECT_TRUE(Contains(run, "rooms as the IPA benchmark scores them: recall ")) << run.output;
+  const std::string scored = " --map " + (out_ / "map.json").string() + " --world " + (seq_ / "world.json").string();
+  const Outcome map_eval = RunRoomslam("eval --gt " + (seq_ / "groundtruth.txt").string() + " --est " +
+                                       (out_ / "trajectory.txt").string() + scored + " --json " +
+                                       (dir_ / "eval.json").string());
+  ASSERT_EQ(map_eval.status, 0) << map_eval.output;
+  const auto line = [](const Outcome& o) {
+    const std::size_t at = o.output.find("rooms as the IPA benchmark");
+    return at == std::string::npos ? std::string() : o.output.substr(at, o.output.find('\n', at) - at);
+  };
+  EXPECT_EQ(line(map_eval), line(run));
+  const nlohmann::json json = nlohmann::json::parse(testing::ReadText(dir_ / "eval.json"));
+  EXPECT_TRUE(json["map"]["rooms"]["recall"].is_number()) << json.dump();
+  EXPECT_EQ(json["map"]["rooms"]["per_true_room"].size(), json["map"]["rooms"]["true"].get<std::size_t>());
+  // --map needs --world, and the other way round.
+  EXPECT_EQ(RunRoomslam("eval --gt " + (seq_ / "groundtruth.txt").string() + " --est " +
+                        (out_ / "trajectory.txt").string() + " --map " + (out_ / "map.json").string())
+                .status,
+            2);
 }
 
 TEST_F(CliSequence, SnapshotsGraphExportPlotsAndTheFloorPlanCommand) {

@@ -88,6 +88,7 @@ TEST(MapEvaluation, CountsObjectsWithNoTrueOneOfTheirClassNearAndLeavesClutterOu
   EXPECT_EQ(e.mapped_objects, 2);
   EXPECT_EQ(e.unmatched_objects, 3);
   EXPECT_EQ(e.true_objects, 1);
+  EXPECT_EQ(e.true_objects_found, 1);
 }
 
 TEST(MapEvaluation, FitsTheMapFrameOntoTheWorld) {

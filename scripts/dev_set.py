@@ -1,0 +1,262 @@
+#!/usr/bin/env python3
+"""Runs the development set and writes its table into docs/results.md.
+
+The development set is the ten real floors of ../shared/worlds/ipa (the IPA room segmentation
+benchmark's maps, with their hand-drawn rooms) and the bundled worlds of assets/worlds, at both
+simulator profiles and seeds 1-3, 320x240, 10 Hz. Each sequence is simulated once and mapped with
+every configuration asked for (`--variant NAME=CONFIG.json`; the default configuration is always
+`on`), so an ablation costs one run a sequence, not one simulation. Each run is scored by
+`roomslam eval --map --world --json`; the records go to WORK/records.jsonl, which `--table-only`
+turns into the tables again without running anything.
+
+Usage:
+  scripts/dev_set.py [--worlds ipa|bundled|all|NAME,...] [--profiles default,realistic]
+                     [--seeds 1,2,3] [--jobs 2] [--work DIR] [--bin ROOMSLAM] [--variant NAME=CONFIG ...]
+                     [--write docs/results.md] [--table-only]
+"""
+
+import argparse
+import concurrent.futures
+import json
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+BIN = ROOT / "build" / "bin" / "roomslam"
+IPA = (ROOT / ".." / "shared" / "worlds" / "ipa").resolve()
+BUNDLED = ROOT / "assets" / "worlds"
+
+# The issue's targets: rooms as the benchmark scores them, the trajectory per profile, objects.
+TARGETS = {
+    "recall": 0.85, "precision": 0.85, "worst_overlap": 0.10, "least_covered": 0.80,
+    "ate": {"default": 0.10, "realistic": 0.25}, "ate_ratio": {"default": 0.25, "realistic": 0.50},
+    "objects_found": 0.60, "object_error": 0.25, "unmatched": 0.10,
+}
+BEGIN, END = "<!-- dev_set.py: begin -->", "<!-- dev_set.py: end -->"
+
+
+def worlds(selection):
+    ipa = sorted(IPA.glob("*.json")) if IPA.is_dir() else []
+    bundled = sorted(BUNDLED.glob("*.json"))
+    if selection == "ipa":
+        return ipa
+    if selection == "bundled":
+        return bundled
+    if selection == "all":
+        return ipa + bundled
+    by_name = {w.stem: w for w in ipa + bundled}
+    chosen = []
+    for name in selection.split(","):
+        if name not in by_name:
+            sys.exit(f"dev_set.py: --worlds: no world named {name!r} (have {', '.join(sorted(by_name))})")
+        chosen.append(by_name[name])
+    return chosen
+
+
+def run(command):
+    result = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    if result.returncode != 0:
+        raise RuntimeError(f"{' '.join(map(str, command))}: exit {result.returncode}\n{result.stderr[-2000:]}")
+    return result.stdout
+
+
+def score(world, profile, seed, variants, work):
+    """Simulates one sequence, maps it with each variant and returns one record per variant."""
+    name = f"{world.stem}-{profile}-{seed}"
+    sequence = work / name
+    start = time.monotonic()
+    run([BIN, "simulate", world, "-o", sequence, "--width", "320", "--height", "240", "--rate", "10",
+         "--seed", str(seed), "--profile", profile])
+    simulated = time.monotonic() - start
+    records = []
+    try:
+        for variant, config in variants.items():
+            out = work / f"{name}-{variant}"
+            began = time.monotonic()
+            command = [BIN, "run", sequence, "-o", out]
+            if config:
+                command += ["--config", config]
+            run(command)
+            seconds = time.monotonic() - began
+            evaluation = out / "evaluation.json"
+            run([BIN, "eval", "--gt", sequence / "groundtruth.txt", "--est", out / "trajectory.txt",
+                 "--odom", sequence / "odometry.txt", "--map", out / "map.json", "--world", sequence / "world.json",
+                 "--json", evaluation])
+            figures = json.loads(evaluation.read_text())
+            records.append({"world": world.stem, "set": "ipa" if world.parent == IPA else "bundled",
+                            "profile": profile, "seed": seed, "variant": variant,
+                            "simulate_s": simulated, "run_s": seconds, "ate_m": figures["ate"]["rmse_m"],
+                            "odometry_ate_m": figures["odometry_ate_rmse_m"], "map": figures["map"]})
+            shutil.rmtree(out)
+    finally:
+        shutil.rmtree(sequence, ignore_errors=True)
+    return records
+
+
+def misses(r):
+    """The targets a run misses, as short words."""
+    rooms, objects, profile = r["map"]["rooms"], r["map"]["objects"], r["profile"]
+    missed = []
+    if rooms["recall"] is not None and rooms["recall"] < TARGETS["recall"]:
+        missed.append("recall")
+    if rooms["precision"] is None or rooms["precision"] < TARGETS["precision"]:
+        missed.append("precision")
+    if rooms["worst_overlap"] > TARGETS["worst_overlap"]:
+        missed.append("overlap")
+    if rooms["least_covered"] is not None and rooms["least_covered"] < TARGETS["least_covered"]:
+        missed.append("coverage")
+    if r["ate_m"] > TARGETS["ate"][profile]:
+        missed.append("ATE")
+    if r["ate_m"] > TARGETS["ate_ratio"][profile] * r["odometry_ate_m"]:
+        missed.append("ratio")
+    if objects["true"] and objects["true_found_within_0.6_m"] < TARGETS["objects_found"] * objects["true"]:
+        missed.append("objects")
+    if objects["mapped_of_world_classes"] and objects["median_error_m"] >= TARGETS["object_error"]:
+        missed.append("object error")
+    if objects["duplicates"] > 0:
+        missed.append("duplicates")
+    if objects["mapped"] and objects["unmatched"] > TARGETS["unmatched"] * objects["mapped"]:
+        missed.append("unmatched")
+    return missed
+
+
+def mean(values):
+    values = [v for v in values if v is not None]
+    return sum(values) / len(values) if values else None
+
+
+def fmt(value, digits=2):
+    return "n/a" if value is None else f"{value:.{digits}f}"
+
+
+def per_map_table(records, variant="on"):
+    rows = ["| world | profile | runs | recall (min) | precision (min) | worst overlap (max) | least covered (min) | "
+            "ATE m (max) | ATE / odometry (max) | objects found (min) | median object error m (max) | duplicates | "
+            "unmatched (max) | targets met | missed |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    groups = {}
+    for r in records:
+        if r["variant"] == variant:
+            groups.setdefault((r["set"], r["world"], r["profile"]), []).append(r)
+    for (_, world, profile), runs in sorted(groups.items()):
+        rooms = [r["map"]["rooms"] for r in runs]
+        objects = [r["map"]["objects"] for r in runs]
+        found = [o["true_found_within_0.6_m"] / o["true"] if o["true"] else None for o in objects]
+        unmatched = [o["unmatched"] / o["mapped"] if o["mapped"] else 0.0 for o in objects]
+        missed = sorted({m for r in runs for m in misses(r)})
+        rows.append(
+            f"| {world} | {profile} | {len(runs)} | {fmt(min_or_none(x['recall'] for x in rooms))} | "
+            f"{fmt(min_or_none(x['precision'] for x in rooms))} | {100 * max(x['worst_overlap'] for x in rooms):.0f} % | "
+            f"{fmt(min_or_none(x['least_covered'] for x in rooms))} | {max(r['ate_m'] for r in runs):.3f} | "
+            f"{100 * max(r['ate_m'] / r['odometry_ate_m'] for r in runs):.0f} % | {fmt(min_or_none(found))} | "
+            f"{max(o['median_error_m'] for o in objects):.3f} | {sum(o['duplicates'] for o in objects)} | "
+            f"{100 * max(unmatched):.0f} % | {sum(not misses(r) for r in runs)} of {len(runs)} | "
+            f"{', '.join(missed) or '-'} |")
+    return rows
+
+
+def min_or_none(values):
+    values = [v for v in values if v is not None]
+    return min(values) if values else None
+
+
+def totals_table(records):
+    rows = ["| variant | set | runs | mean recall | mean precision | runs with overlap > 10 % | mean ATE m | "
+            "mean objects found | duplicates | runs meeting every target |",
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    groups = {}
+    for r in records:
+        groups.setdefault((r["variant"] != "on", r["variant"], r["set"]), []).append(r)
+    for (_, variant, world_set), runs in sorted(groups.items()):
+        rooms = [r["map"]["rooms"] for r in runs]
+        objects = [r["map"]["objects"] for r in runs]
+        rows.append(
+            f"| {variant} | {world_set} | {len(runs)} | {fmt(mean(x['recall'] for x in rooms), 3)} | "
+            f"{fmt(mean(x['precision'] for x in rooms), 3)} | {sum(x['worst_overlap'] > 0.10 for x in rooms)} | "
+            f"{mean(r['ate_m'] for r in runs):.3f} | "
+            f"{fmt(mean(o['true_found_within_0.6_m'] / o['true'] if o['true'] else None for o in objects))} | "
+            f"{sum(o['duplicates'] for o in objects)} | {sum(not misses(r) for r in runs)} of {len(runs)} |")
+    return rows
+
+
+def section(records, command):
+    seeds = sorted({r["seed"] for r in records})
+    profiles = sorted({r["profile"] for r in records})
+    lines = [BEGIN, "## The development set", "",
+             f"Made by `{command}` on {time.strftime('%Y-%m-%d')} ({len(records)} runs; seeds "
+             f"{', '.join(map(str, seeds))}; profiles {', '.join(profiles)}; 320x240, 10 Hz). Each row is one "
+             "world at one profile over its seeds, with the worst seed's figure in each column. Rooms are scored "
+             "as the IPA benchmark scores a segmentation (recall over the true rooms the path enters, precision "
+             "over the mapped rooms); objects found are the share of the world's objects with a mapped object of "
+             "their class within 0.6 m (all of the world's objects, not only those the camera saw).", "",
+             "Targets: recall and precision >= 0.85, worst overlap <= 10 %, every entered room >= 80 % covered, "
+             "ATE <= 0.10 m and 25 % of the odometry's (default) or 0.25 m and 50 % (realistic), objects found "
+             ">= 60 %, median object error < 0.25 m, no duplicates, <= 10 % unmatched.", "",
+             "### Totals", ""] + totals_table(records) + ["", "### Per world (configuration `on`)", ""]
+    lines += per_map_table(records) + ["", END]
+    return "\n".join(lines) + "\n"
+
+
+def write_results(path, text):
+    old = path.read_text() if path.exists() else "# Results\n\nTables written by the scripts that measure them.\n\n"
+    if BEGIN in old and END in old:
+        new = old[: old.index(BEGIN)] + text + old[old.index(END) + len(END) + 1:]
+    else:
+        new = old.rstrip("\n") + "\n\n" + text
+    temporary = path.with_suffix(".md.tmp")
+    temporary.write_text(new)
+    os.replace(temporary, path)
+
+
+def main():
+    global BIN
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--worlds", default="all")
+    parser.add_argument("--profiles", default="default,realistic")
+    parser.add_argument("--seeds", default="1,2,3")
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--bin", type=pathlib.Path, default=BIN, help="the roomslam executable to run")
+    parser.add_argument("--work", type=pathlib.Path, default=pathlib.Path("/tmp/roomslam-dev-set"))
+    parser.add_argument("--variant", action="append", default=[], help="NAME=CONFIG.json, mapped beside 'on'")
+    parser.add_argument("--write", type=pathlib.Path, help="results file to write the tables into")
+    parser.add_argument("--table-only", action="store_true", help="tables from WORK/records.jsonl, no runs")
+    args = parser.parse_args()
+
+    BIN = args.bin.resolve()
+    records_file = args.work / "records.jsonl"
+    if not args.table_only:
+        variants = {"on": None}
+        for item in args.variant:
+            name, _, config = item.partition("=")
+            if not name or not config or name == "on" or not pathlib.Path(config).is_file():
+                sys.exit(f"dev_set.py: --variant {item!r}: expected NAME=CONFIG.json naming a file, NAME not 'on'")
+            variants[name] = str(pathlib.Path(config).resolve())
+        args.work.mkdir(parents=True, exist_ok=True)
+        cases = [(w, p, int(s)) for w in worlds(args.worlds) for p in args.profiles.split(",")
+                 for s in args.seeds.split(",")]
+        records_file.write_text("")
+        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            futures = {pool.submit(score, w, p, s, variants, args.work): (w, p, s) for w, p, s in cases}
+            for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
+                world, profile, seed = futures[future]
+                for record in future.result():
+                    with records_file.open("a") as f:
+                        f.write(json.dumps(record) + "\n")
+                    rooms = record["map"]["rooms"]
+                    print(f"[{done}/{len(cases)}] {world.stem} {profile} {seed} {record['variant']}: recall "
+                          f"{fmt(rooms['recall'])} precision {fmt(rooms['precision'])} overlap "
+                          f"{100 * rooms['worst_overlap']:.0f} % ATE {record['ate_m']:.3f} m; missed "
+                          f"{', '.join(misses(record)) or 'none'}", flush=True)
+    records = [json.loads(line) for line in records_file.read_text().splitlines() if line]
+    text = section(records, "scripts/dev_set.py " + " ".join(sys.argv[1:]))
+    print(text)
+    if args.write:
+        write_results(args.write, text)
+
+
+if __name__ == "__main__":
+    main()
