@@ -269,9 +269,6 @@ int RoomSlam::Impl::AddGraphPose(const SequenceFrame& frame, const Pose2& odomet
   info.keyframe = id;
   Keyframe& kf = map.keyframes[id];
   AssociateWalls(&kf, measured.walls);
-  if (options.rooms.align_virtual_rooms) {
-    AlignVirtualRoom(&map, current_room, pose, options.association.wall_theta_deg * kDegree, options.rooms);
-  }
   AssociateObjects(&kf, measured.objects);
   kf.detected = measured.detected;
   ShareSidesReachedInto(&map, current_room, options.rooms.outside_margin_m);

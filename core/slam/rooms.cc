@@ -5,8 +5,6 @@
 #include <numbers>
 #include <optional>
 
-#include "core/common/polygon.h"
-
 namespace roomslam {
 namespace {
 
@@ -72,9 +70,8 @@ double KnownRoomAhead(const SlamMap& map, int except, const Eigen::Vector2d& ori
 // room begins across the new room's width (KnownRoomAhead), so that a side the robot has not
 // seen does not reach into a room already mapped (a bath entered beside a hall, the wall between
 // them not yet seen). A room that holds the robot does not stop a side.
-// `except`: a room that is not to stop them (the room itself, when its sides are made again).
 void StopAtKnownRooms(const SlamMap& map, const Pose2& robot, double axis, const std::array<bool, 4>& stop,
-                      std::array<double, 4>* distance, int except = -1) {
+                      std::array<double, 4>* distance) {
   const std::array<double, 4> across = *distance;  // the width, as the room was made
   for (int l = 0; l < 4; ++l) {
     if (!stop[l]) continue;
@@ -82,7 +79,7 @@ void StopAtKnownRooms(const SlamMap& map, const Pose2& robot, double axis, const
     const Eigen::Vector2d along(std::cos(along_theta), std::sin(along_theta));
     // Across it, side l + 1 lies to the left, side l + 3 to the right.
     const double right = -across[(l + 3) % 4], left = across[(l + 1) % 4];
-    (*distance)[l] = std::min((*distance)[l], KnownRoomAhead(map, except, robot.translation(), along, right, left));
+    (*distance)[l] = std::min((*distance)[l], KnownRoomAhead(map, -1, robot.translation(), along, right, left));
   }
 }
 
@@ -121,35 +118,6 @@ int CreateVirtualRoom(SlamMap* map, const Pose2& robot, const RoomOptions& optio
   StopAtKnownRooms(*map, robot, axis, {true, true, true, true}, &distance);
   for (int l = 0; l < 4; ++l) walls[l] = AddVirtualWall(map, robot, distance[l], axis + l * kHalfPi);
   return map->AddRoom(walls);
-}
-
-bool AlignVirtualRoom(SlamMap* map, int room_id, const Pose2& robot, double gate_rad, const RoomOptions& options) {
-  Room& room = map->rooms[room_id];
-  for (const int id : room.walls) {
-    if (map->walls[id].real) return false;
-  }
-  QuarterTurnMean measured;
-  for (const int id : room.free_walls) {
-    const Wall& wall = map->walls[id];
-    if (wall.real && wall.seen) measured.Add(wall.line.theta, wall.SeenLength());
-  }
-  const std::optional<double> dominant = measured.Mean();
-  if (!dominant) return false;
-  const double off = 0.25 * std::fabs(WrapAngle(4.0 * (map->walls[room.walls[0]].line.theta - *dominant)));
-  if (off < gate_rad) return false;
-  // The sides enclose the room's graph poses and the robot, min_virtual_distance_m beyond them.
-  const double axis = *dominant - robot.theta();
-  std::array<double, 4> distance{};
-  for (int l = 0; l < 4; ++l) {
-    const double theta = robot.theta() + axis + l * kHalfPi;
-    const Eigen::Vector2d along(std::cos(theta), std::sin(theta));
-    double reach = 0.0;
-    for (const int k : room.keyframes) reach = std::max(reach, (map->keyframes[k].pose.translation() - robot.translation()).dot(along));
-    distance[l] = reach + options.min_virtual_distance_m;
-  }
-  StopAtKnownRooms(*map, robot, axis, {true, true, true, true}, &distance, room_id);
-  for (int l = 0; l < 4; ++l) room.walls[l] = AddVirtualWall(map, robot, distance[l], axis + l * kHalfPi);
-  return true;
 }
 
 RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, const Pose2& pose,

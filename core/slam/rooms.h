@@ -26,16 +26,6 @@ int CreateRoom(SlamMap* map, const Pose2& robot, int real_wall, const RoomOption
 // the map's dominant directions once it has seen walls.
 int CreateVirtualRoom(SlamMap* map, const Pose2& robot, const RoomOptions& options);
 
-// A room none of whose sides is real took their directions from the robot's heading, or the
-// map's, when it was made: nothing measured them. Once real free walls were measured in it, and
-// their dominant direction (seen-length weighted, modulo 90 degrees) is at least `gate_rad` off
-// its sides, so that no measured wall can take a side (walls take virtual sides by direction,
-// within the association's angle gate), its sides turn to that direction, enclosing the room's
-// graph poses and the robot by min_virtual_distance_m. Returns whether they turned. Not in the
-// paper: a robot that starts facing a diagonal mapped a whole floor as one room of four virtual
-// sides at 45 degrees to every wall.
-bool AlignVirtualRoom(SlamMap* map, int room, const Pose2& robot, double gate_rad, const RoomOptions& options);
-
 struct RoomChange {
   enum class Kind { kStayed, kPushedVirtualWall, kSetAsideWall, kEnteredKnownRoom, kCreatedRoom };
   Kind kind = Kind::kStayed;

@@ -126,7 +126,6 @@ std::vector<Section> Describe(SlamOptions& o) {
                  {"open_span_m", &o.rooms.open_span_m, 0.0, kBig},
                  {"close_open_ends", &o.rooms.close_open_ends},
                  {"off_axis_deg", &o.rooms.off_axis_deg, 0.0, 45.0},
-                 {"align_virtual_rooms", &o.rooms.align_virtual_rooms},
                  {"min_part_m", &o.rooms.min_part_m, 0.0, kBig}}},
       {"association", {{"object_chi2", &o.association.object_chi2, 0.01, 1000.0},
                        {"wall_rho_m", &o.association.wall_rho_m, 0.0, 10.0},

@@ -57,9 +57,6 @@ struct RoomOptions {                    // paper, Section III-F
   // more than this off them (a diagonal wall) does not turn a new room but is kept as a free
   // wall of it.
   double off_axis_deg = 15.0;
-  // Not in the paper: a room of four virtual sides turns them to the walls measured in it when
-  // no measured wall could take one (AlignVirtualRoom).
-  bool align_virtual_rooms = true;
   // Not in the paper: two free walls at right angles making an inner corner inside a room, each
   // seen at least this long, split it into two quadrilateral parts (an L-shaped room).
   double min_part_m = 1.0;
