@@ -91,6 +91,11 @@ Command AddEvalCommand(CLI::App& parent) {
             std::optional<AteResult> odometry;
             if (!s->odometry.empty()) {
               odometry = ComputeAte(gt, ReadTumTrajectory(s->odometry), s->max_difference);
+              if (odometry->matched < 3) {
+                throw InputError(s->odometry, 0,
+                                 "fewer than 3 poses match the ground truth's timestamps within " +
+                                     std::to_string(s->max_difference) + " s (is its clock offset?)");
+              }
               std::printf("odometry_ate_rmse_m=%.6f\n", odometry->rmse);
             }
             std::optional<MapEvaluation> map_evaluation;

@@ -6,12 +6,13 @@ benchmark's maps, with their hand-drawn rooms) and the bundled worlds of assets/
 simulator profiles and seeds 1-3, 320x240, 10 Hz. Each sequence is simulated once and mapped with
 every configuration asked for (`--variant NAME=CONFIG.json`; the default configuration is always
 `on`), so an ablation costs one run a sequence, not one simulation. Each run is scored by
-`roomslam eval --map --world --json`; the records go to WORK/records.jsonl, which `--table-only`
-turns into the tables again without running anything.
+`roomslam eval --map --world --json`; the records go to WORK/records.jsonl (the command to
+WORK/command.txt), which `--table-only` turns into the tables again without running anything.
 
 Usage:
   scripts/dev_set.py [--worlds ipa|bundled|all|NAME,...] [--profiles default,realistic]
-                     [--seeds 1,2,3] [--jobs 2] [--work DIR] [--bin ROOMSLAM] [--variant NAME=CONFIG ...]
+                     [--seeds 1,2,3] [--jobs 2] [--work DIR] [--bin ROOMSLAM] [--ipa DIR]
+                     [--variant NAME=CONFIG ...]
                      [--write docs/results.md] [--table-only]
 """
 
@@ -20,6 +21,7 @@ import concurrent.futures
 import json
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -40,6 +42,8 @@ BEGIN, END = "<!-- dev_set.py: begin -->", "<!-- dev_set.py: end -->"
 
 
 def worlds(selection):
+    if selection in ("ipa", "all") and not IPA.is_dir():
+        sys.exit(f"dev_set.py: no folder {IPA} of the IPA worlds: give it with --ipa DIR")
     ipa = sorted(IPA.glob("*.json")) if IPA.is_dir() else []
     bundled = sorted(BUNDLED.glob("*.json"))
     if selection == "ipa":
@@ -80,17 +84,20 @@ def score(world, profile, seed, variants, work):
             command = [BIN, "run", sequence, "-o", out]
             if config:
                 command += ["--config", config]
-            run(command)
+            summary = run(command)
             seconds = time.monotonic() - began
+            # The run's own figure: the dead reckoning at the frames' times (an odometry file's
+            # clock may be offset from the ground truth's, so its poses need not match by stamp).
+            odometry = re.search(r"odometry alone: ([0-9.]+)", summary)
             evaluation = out / "evaluation.json"
             run([BIN, "eval", "--gt", sequence / "groundtruth.txt", "--est", out / "trajectory.txt",
-                 "--odom", sequence / "odometry.txt", "--map", out / "map.json", "--world", sequence / "world.json",
+                 "--map", out / "map.json", "--world", sequence / "world.json",
                  "--json", evaluation])
             figures = json.loads(evaluation.read_text())
             records.append({"world": world.stem, "set": "ipa" if world.parent == IPA else "bundled",
                             "profile": profile, "seed": seed, "variant": variant,
                             "simulate_s": simulated, "run_s": seconds, "ate_m": figures["ate"]["rmse_m"],
-                            "odometry_ate_m": figures["odometry_ate_rmse_m"], "map": figures["map"]})
+                            "odometry_ate_m": float(odometry.group(1)) if odometry else None, "map": figures["map"]})
             shutil.rmtree(out)
     finally:
         shutil.rmtree(sequence, ignore_errors=True)
@@ -111,7 +118,7 @@ def misses(r):
         missed.append("coverage")
     if r["ate_m"] > TARGETS["ate"][profile]:
         missed.append("ATE")
-    if r["ate_m"] > TARGETS["ate_ratio"][profile] * r["odometry_ate_m"]:
+    if r["odometry_ate_m"] and r["ate_m"] > TARGETS["ate_ratio"][profile] * r["odometry_ate_m"]:
         missed.append("ratio")
     if objects["true"] and objects["true_found_within_0.6_m"] < TARGETS["objects_found"] * objects["true"]:
         missed.append("objects")
@@ -152,11 +159,19 @@ def per_map_table(records, variant="on"):
             f"| {world} | {profile} | {len(runs)} | {fmt(min_or_none(x['recall'] for x in rooms))} | "
             f"{fmt(min_or_none(x['precision'] for x in rooms))} | {100 * max(x['worst_overlap'] for x in rooms):.0f} % | "
             f"{fmt(min_or_none(x['least_covered'] for x in rooms))} | {max(r['ate_m'] for r in runs):.3f} | "
-            f"{100 * max(r['ate_m'] / r['odometry_ate_m'] for r in runs):.0f} % | {fmt(min_or_none(found))} | "
+            f"{ratio(runs)} | {fmt(min_or_none(found))} | "
             f"{max(o['median_error_m'] for o in objects):.3f} | {sum(o['duplicates'] for o in objects)} | "
             f"{100 * max(unmatched):.0f} % | {sum(not misses(r) for r in runs)} of {len(runs)} | "
             f"{', '.join(missed) or '-'} |")
     return rows
+
+
+def ratio(runs):
+    """The largest ATE over the odometry's of the runs that have the odometry's (0: not measured)."""
+    ratios = [r["ate_m"] / r["odometry_ate_m"] for r in runs if r["odometry_ate_m"]]
+    missing = len(runs) - len(ratios)
+    text = f"{100 * max(ratios):.0f} %" if ratios else "n/a"
+    return text + (f" ({missing} not measured)" if missing else "")
 
 
 def min_or_none(values):
@@ -213,13 +228,14 @@ def write_results(path, text):
 
 
 def main():
-    global BIN
+    global BIN, IPA
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--worlds", default="all")
     parser.add_argument("--profiles", default="default,realistic")
     parser.add_argument("--seeds", default="1,2,3")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--bin", type=pathlib.Path, default=BIN, help="the roomslam executable to run")
+    parser.add_argument("--ipa", type=pathlib.Path, default=IPA, help="the folder of the IPA worlds")
     parser.add_argument("--work", type=pathlib.Path, default=pathlib.Path("/tmp/roomslam-dev-set"))
     parser.add_argument("--variant", action="append", default=[], help="NAME=CONFIG.json, mapped beside 'on'")
     parser.add_argument("--write", type=pathlib.Path, help="results file to write the tables into")
@@ -227,6 +243,7 @@ def main():
     args = parser.parse_args()
 
     BIN = args.bin.resolve()
+    IPA = args.ipa.resolve()
     records_file = args.work / "records.jsonl"
     if not args.table_only:
         variants = {"on": None}
@@ -239,6 +256,7 @@ def main():
         cases = [(w, p, int(s)) for w in worlds(args.worlds) for p in args.profiles.split(",")
                  for s in args.seeds.split(",")]
         records_file.write_text("")
+        (args.work / "command.txt").write_text(" ".join(["scripts/dev_set.py"] + sys.argv[1:]) + "\n")
         with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
             futures = {pool.submit(score, w, p, s, variants, args.work): (w, p, s) for w, p, s in cases}
             for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
@@ -252,7 +270,9 @@ def main():
                           f"{100 * rooms['worst_overlap']:.0f} % ATE {record['ate_m']:.3f} m; missed "
                           f"{', '.join(misses(record)) or 'none'}", flush=True)
     records = [json.loads(line) for line in records_file.read_text().splitlines() if line]
-    text = section(records, "scripts/dev_set.py " + " ".join(sys.argv[1:]))
+    command_file = args.work / "command.txt"
+    command = command_file.read_text().strip() if command_file.exists() else "scripts/dev_set.py " + " ".join(sys.argv[1:])
+    text = section(records, command)
     print(text)
     if args.write:
         write_results(args.write, text)

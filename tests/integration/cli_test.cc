@@ -334,6 +334,20 @@ TEST_F(CliSequence, RunWritesEveryOutputWithoutADisplay) {
   const nlohmann::json json = nlohmann::json::parse(testing::ReadText(dir_ / "eval.json"));
   EXPECT_TRUE(json["map"]["rooms"]["recall"].is_number()) << json.dump();
   EXPECT_EQ(json["map"]["rooms"]["per_true_room"].size(), json["map"]["rooms"]["true"].get<std::size_t>());
+  // Odometry whose stamps match none of the ground truth's is an error, not an ATE of 0.
+  std::string shifted;
+  for (const StampedPose& p : ReadTumTrajectory(seq_ / "odometry.txt")) {
+    const Eigen::Vector3d t = p.pose.translation();
+    const Eigen::Quaterniond q(p.pose.linear());
+    shifted += std::to_string(p.timestamp + 0.05) + " " + std::to_string(t.x()) + " " + std::to_string(t.y()) + " " +
+               std::to_string(t.z()) + " " + std::to_string(q.x()) + " " + std::to_string(q.y()) + " " +
+               std::to_string(q.z()) + " " + std::to_string(q.w()) + "\n";
+  }
+  WriteText(dir_ / "shifted.txt", shifted);
+  const Outcome offset = RunRoomslam("eval --gt " + (seq_ / "groundtruth.txt").string() + " --est " +
+                                     (out_ / "trajectory.txt").string() + " --odom " + (dir_ / "shifted.txt").string());
+  EXPECT_EQ(offset.status, 2) << offset.output;
+  EXPECT_TRUE(Contains(offset, "shifted.txt: fewer than 3 poses match")) << offset.output;
   // --map needs --world, and the other way round.
   EXPECT_EQ(RunRoomslam("eval --gt " + (seq_ / "groundtruth.txt").string() + " --est " +
                         (out_ / "trajectory.txt").string() + " --map " + (out_ / "map.json").string())
