@@ -12,9 +12,9 @@
 #include "core/eval/map_evaluation.h"
 #include "core/eval/trajectory_error.h"
 #include "core/io/map_json.h"
-#include "core/io/world.h"
 #include "core/io/text_table.h"
 #include "core/io/tum_trajectory.h"
+#include "core/io/world.h"
 #include "render/trajectory_plot.h"
 
 namespace roomslam::app {
@@ -40,7 +40,9 @@ Eigen::Matrix3d MapToWorld(const AteResult& ate) {
 }  // namespace
 
 Command AddEvalCommand(CLI::App& parent) {
-  auto* command = parent.add_subcommand("eval", "trajectory error of an estimate (ATE as TUM's evaluate_ate.py, RPE); with --map and --world, its map's rooms and objects");
+  auto* command = parent.add_subcommand(
+      "eval", "trajectory error of an estimate (ATE as TUM's evaluate_ate.py, RPE); with --map and --world, its "
+              "map's rooms and objects against the world's");
   struct Settings {
     std::string groundtruth, estimate, odometry, plot, json, map, world;
     double max_difference = 0.02, delta = 1.0;
@@ -50,8 +52,8 @@ Command AddEvalCommand(CLI::App& parent) {
   command->add_option("--est", s->estimate, "estimate, TUM format")->required();
   command->add_option("--odom", s->odometry, "odometry, TUM format: evaluated and drawn beside the estimate");
   auto* map_flag = command->add_option("--map", s->map, "map.json of the run that wrote --est: scored against --world");
-  auto* world_flag = command->add_option("--world", s->world,
-                                    "the world file the sequence was simulated from (its true rooms and objects)");
+  auto* world_flag = command->add_option(
+      "--world", s->world, "the world file the sequence was simulated from (its true rooms and objects)");
   map_flag->needs(world_flag);
   world_flag->needs(map_flag);
   command->add_option("--plot", s->plot, "PNG to write: the aligned trajectories and the error over time");
@@ -100,7 +102,7 @@ Command AddEvalCommand(CLI::App& parent) {
             }
             std::optional<MapEvaluation> map_evaluation;
             if (!s->map.empty()) {
-              World world = LoadWorld(s->world);
+              const World world = LoadWorld(s->world);
               const MapSnapshot map = ReadMapJson(s->map);
               map_evaluation = EvaluateMap(map, world, MapToWorld(ate));
               std::printf("%s", MapEvaluationText(*map_evaluation).c_str());
