@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/common/polygon.h"
 #include "core/eval/map_evaluation.h"
 
 namespace roomslam {
@@ -17,12 +18,6 @@ MapPick Picked(MapPick::Kind kind, int id, int room, const Eigen::Vector2d& a = 
   pick.room = room;
   pick.segment = {a, b};
   return pick;
-}
-
-double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double t = ab.squaredNorm() > 0 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
 }
 
 }  // namespace

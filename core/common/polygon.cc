@@ -1,5 +1,6 @@
 #include "core/common/polygon.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace roomslam {
@@ -12,6 +13,13 @@ double PolygonArea(const std::vector<Eigen::Vector2d>& polygon) {
     twice += a.x() * b.y() - a.y() * b.x();
   }
   return 0.5 * std::fabs(twice);
+}
+
+double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
 }
 
 bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& point) {

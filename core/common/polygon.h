@@ -11,6 +11,9 @@ namespace roomslam {
 // The area of a simple polygon (either winding), m^2.
 double PolygonArea(const std::vector<Eigen::Vector2d>& polygon);
 
+// The distance from p to the segment a-b (to a, when a and b coincide).
+double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b);
+
 // Whether a point lies inside a simple polygon (any shape; even-odd rule).
 bool PolygonContains(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& point);
 

@@ -47,13 +47,6 @@ Bounds BoundsOf(const Polygon2& polygon) {
   return b;
 }
 
-double SegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d d = b - a;
-  const double length2 = d.squaredNorm();
-  const double t = length2 > 0.0 ? std::clamp((p - a).dot(d) / length2, 0.0, 1.0) : 0.0;
-  return (a + t * d - p).norm();
-}
-
 // The edges of a region's outline: those of its parts, less the cuts two parts share.
 std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> OutlineEdges(const RoomRegion& room) {
   std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>> edges;

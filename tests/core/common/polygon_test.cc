@@ -54,3 +54,17 @@ TEST(QuarterTurnMean, WallsSquareToEachOtherShareOneDirection) {
 
 }  // namespace
 }  // namespace roomslam
+
+namespace roomslam {
+namespace {
+
+TEST(SegmentDistance, ToTheNearestPointOfTheSegment) {
+  const Eigen::Vector2d a(0, 0), b(4, 0);
+  EXPECT_NEAR(SegmentDistance({2, 3}, a, b), 3.0, 1e-12);   // above its middle
+  EXPECT_NEAR(SegmentDistance({7, 4}, a, b), 5.0, 1e-12);   // past b: to b
+  EXPECT_NEAR(SegmentDistance({-1, 0}, a, b), 1.0, 1e-12);  // before a, on its line
+  EXPECT_NEAR(SegmentDistance({3, 4}, a, a), 5.0, 1e-12);   // a point: to it
+}
+
+}  // namespace
+}  // namespace roomslam
