@@ -24,8 +24,14 @@ std::string MapEvaluationText(const MapEvaluation& e) {
                 e.mapped_rooms, e.true_rooms, 100.0 * e.worst_overlap, e.mapped_objects, e.median_object_error_m,
                 e.duplicate_objects, e.unmatched_objects, e.all_mapped_objects, e.entered_rooms,
                 100.0 * e.worst_coverage);
-  return std::string(line) + "rooms as the IPA benchmark scores them: recall " + Score(e.room_recall) +
-         ", precision " + Score(e.room_precision) + "\n";
+  std::string text = std::string(line) + "rooms as the IPA benchmark scores them: recall " + Score(e.room_recall) +
+                     ", precision " + Score(e.room_precision) + "\n";
+  if (e.true_objects_detected) {
+    text += "objects the camera saw (boxed in " + std::to_string(MapEvaluation::kDetectedFrames) +
+            " frames or more): " + std::to_string(e.detected_objects_found) + " of " +
+            std::to_string(*e.true_objects_detected) + " mapped within 0.6 m\n";
+  }
+  return text;
 }
 
 nlohmann::json MapEvaluationJson(const MapEvaluation& e) {
@@ -42,8 +48,11 @@ nlohmann::json MapEvaluationJson(const MapEvaluation& e) {
             {"least_covered", e.entered_rooms > 0 ? nlohmann::json(e.worst_coverage) : nlohmann::json()},
             {"uncovered", e.uncovered_rooms}, {"per_true_room", rooms}}},
           {"objects",
-           {{"true", e.true_objects}, {"true_seen", e.true_objects_seen},
-            {"true_found_within_0.6_m", e.true_objects_found}, {"mapped", e.all_mapped_objects},
+           {{"true", e.true_objects}, {"true_matched", e.true_objects_matched},
+            {"true_found_within_0.6_m", e.true_objects_found},
+            {"detected", e.true_objects_detected ? nlohmann::json(*e.true_objects_detected) : nlohmann::json()},
+            {"detected_found_within_0.6_m", e.true_objects_detected ? nlohmann::json(e.detected_objects_found) : nlohmann::json()},
+            {"mapped", e.all_mapped_objects},
             {"mapped_of_world_classes", e.mapped_objects}, {"median_error_m", e.median_object_error_m},
             {"max_error_m", e.max_object_error_m}, {"duplicates", e.duplicate_objects},
             {"unmatched", e.unmatched_objects}}}};

@@ -120,7 +120,7 @@ def misses(r):
         missed.append("ATE")
     if r["odometry_ate_m"] and r["ate_m"] > TARGETS["ate_ratio"][profile] * r["odometry_ate_m"]:
         missed.append("ratio")
-    if objects["true"] and objects["true_found_within_0.6_m"] < TARGETS["objects_found"] * objects["true"]:
+    if found_share(objects) is not None and found_share(objects) < TARGETS["objects_found"]:
         missed.append("objects")
     if objects["mapped_of_world_classes"] and objects["median_error_m"] >= TARGETS["object_error"]:
         missed.append("object error")
@@ -129,6 +129,14 @@ def misses(r):
     if objects["mapped"] and objects["unmatched"] > TARGETS["unmatched"] * objects["mapped"]:
         missed.append("unmatched")
     return missed
+
+
+def found_share(objects):
+    """The share of the objects the camera saw (of all the world's, in records made before the
+    simulator counted them) with a mapped object of their class within 0.6 m."""
+    if objects.get("detected") is not None:
+        return objects["detected_found_within_0.6_m"] / objects["detected"] if objects["detected"] else None
+    return objects["true_found_within_0.6_m"] / objects["true"] if objects["true"] else None
 
 
 def mean(values):
@@ -152,7 +160,7 @@ def per_map_table(records, variant="on"):
     for (_, world, profile), runs in sorted(groups.items()):
         rooms = [r["map"]["rooms"] for r in runs]
         objects = [r["map"]["objects"] for r in runs]
-        found = [o["true_found_within_0.6_m"] / o["true"] if o["true"] else None for o in objects]
+        found = [found_share(o) for o in objects]
         unmatched = [o["unmatched"] / o["mapped"] if o["mapped"] else 0.0 for o in objects]
         missed = sorted({m for r in runs for m in misses(r)})
         rows.append(
@@ -193,7 +201,7 @@ def totals_table(records):
             f"| {variant} | {world_set} | {len(runs)} | {fmt(mean(x['recall'] for x in rooms), 3)} | "
             f"{fmt(mean(x['precision'] for x in rooms), 3)} | {sum(x['worst_overlap'] > 0.10 for x in rooms)} | "
             f"{mean(r['ate_m'] for r in runs):.3f} | "
-            f"{fmt(mean(o['true_found_within_0.6_m'] / o['true'] if o['true'] else None for o in objects))} | "
+            f"{fmt(mean(found_share(o) for o in objects))} | "
             f"{sum(o['duplicates'] for o in objects)} | {sum(not misses(r) for r in runs)} of {len(runs)} |")
     return rows
 
@@ -201,13 +209,16 @@ def totals_table(records):
 def section(records, command):
     seeds = sorted({r["seed"] for r in records})
     profiles = sorted({r["profile"] for r in records})
+    counted = all(r["map"]["objects"].get("detected") is not None for r in records)
+    denominator = ("the objects the camera saw (boxed in 10 frames or more)" if counted else
+                   "all of the world's objects (these records predate the simulator's counts of what the camera saw)")
     lines = [BEGIN, "## The development set", "",
              f"Made by `{command}` on {time.strftime('%Y-%m-%d')} ({len(records)} runs; seeds "
              f"{', '.join(map(str, seeds))}; profiles {', '.join(profiles)}; 320x240, 10 Hz). Each row is one "
              "world at one profile over its seeds, with the worst seed's figure in each column. Rooms are scored "
              "as the IPA benchmark scores a segmentation (recall over the true rooms the path enters, precision "
-             "over the mapped rooms); objects found are the share of the world's objects with a mapped object of "
-             "their class within 0.6 m (all of the world's objects, not only those the camera saw).", "",
+             "over the mapped rooms); objects found are the share of " + denominator + " with a mapped object "
+             "of their class within 0.6 m.", "",
              "Targets: recall and precision >= 0.85, worst overlap <= 10 %, every entered room >= 80 % covered, "
              "ATE <= 0.10 m and 25 % of the odometry's (default) or 0.25 m and 50 % (realistic), objects found "
              ">= 60 %, median object error < 0.25 m, no duplicates, <= 10 % unmatched.", "",

@@ -88,10 +88,21 @@ MapEvaluation EvaluateMap(const MapSnapshot& map, const World& world, const Eige
     seen[best_index] = true;
     if (++instances[{object.room, best_index}] > 1) ++e.duplicate_objects;
   }
-  e.true_objects_seen = static_cast<int>(std::count(seen.begin(), seen.end(), true));
+  e.true_objects_matched = static_cast<int>(std::count(seen.begin(), seen.end(), true));
   e.true_objects_found = static_cast<int>(std::count(found.begin(), found.end(), true));
   e.true_objects = static_cast<int>(
       std::count_if(world.objects.begin(), world.objects.end(), [](const WorldObject& o) { return !o.clutter; }));
+  const bool counted = std::all_of(world.objects.begin(), world.objects.end(),
+                                   [](const WorldObject& o) { return o.clutter || o.detected_frames; });
+  if (counted) {
+    e.true_objects_detected = 0;
+    for (std::size_t t = 0; t < world.objects.size(); ++t) {
+      const WorldObject& o = world.objects[t];
+      if (o.clutter || *o.detected_frames < MapEvaluation::kDetectedFrames) continue;
+      ++*e.true_objects_detected;
+      e.detected_objects_found += found[t];
+    }
+  }
   if (!e.object_errors_m.empty()) {
     std::vector<double> sorted = e.object_errors_m;
     std::sort(sorted.begin(), sorted.end());

@@ -27,8 +27,15 @@ struct MapEvaluation {
   double worst_coverage = 1.0;         // the least covered entered room's share
   int uncovered_rooms = 0;             // entered rooms less than kCoveredShare covered
   static constexpr double kCoveredShare = 0.8;
-  int mapped_objects = 0, true_objects_seen = 0, true_objects = 0;
+  int mapped_objects = 0, true_objects = 0;
+  int true_objects_matched = 0;        // true objects nearest to some mapped one of their class
   int true_objects_found = 0;          // true objects with a mapped one of their class within 0.6 m
+  // The objects the camera saw: boxed by the detector in at least kDetectedFrames frames (one
+  // second at 10 Hz, as a detector's boxes must persist to be trusted), and of those the found
+  // ones. Only when the world says how often each was boxed (a simulated sequence's world.json).
+  static constexpr int kDetectedFrames = 10;
+  std::optional<int> true_objects_detected;
+  int detected_objects_found = 0;
   double median_object_error_m = 0.0;  // each mapped object to the nearest true one of its class
   double max_object_error_m = 0.0;
   int duplicate_objects = 0;           // extra mapped objects of one true instance in one room

@@ -50,6 +50,10 @@ WorldObject ParseObject(const JsonNode& node) {
     size.Fail("expected positive width, depth and height of at most " + Json(kMaxSizeM).dump() + " m");
   }
   if (const auto yaw = node.Find("yaw")) object.yaw = yaw->NumberIn(-kMaxAngleRad, kMaxAngleRad);
+  if (const auto detections = node.Find("detections")) {
+    object.detected_frames = detections->Integer();
+    if (*object.detected_frames < 0) detections->Fail("expected a count of frames, 0 or more");
+  }
   return object;
 }
 
@@ -126,6 +130,7 @@ std::string WorldToJson(const World& world) {
                    {"size", {o.size.x(), o.size.y(), o.size.z()}},
                    {"yaw", o.yaw}};
     if (o.clutter) object["clutter"] = true;
+    if (o.detected_frames) object["detections"] = *o.detected_frames;
     objects.push_back(object);
   }
   Json rooms = Json::array();

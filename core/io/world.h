@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct WorldObject {
   // Furniture of no detector class (a cupboard, stacked cartons): it occludes and returns depth
   // but is never detected, and the evaluation does not count it. Its class may be any name.
   bool clutter = false;
+  // Frames in which the simulator's detector boxed it, written beside a simulated sequence so
+  // that the evaluation can count the objects the camera saw; absent in a world made by hand.
+  std::optional<int> detected_frames = std::nullopt;
 };
 
 struct WorldRoom {

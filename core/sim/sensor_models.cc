@@ -253,6 +253,8 @@ std::vector<Detection> DetectionSimulator::Detect(const std::vector<const WorldO
     d.score = score;
     clamped(box[0], box[1], box[2], box[3], &d);
     detections.push_back(d);
+    if (boxed_frames_.size() < objects.size()) boxed_frames_.resize(objects.size(), 0);
+    ++boxed_frames_[i];
   }
   // False boxes, centred on a wall or a piece of furniture, of a size such things have.
   for (int k = Poisson(model_.false_per_frame * effect, &false_boxes_); k > 0; --k) {

@@ -41,12 +41,15 @@ class DetectionSimulator {
   DetectionSimulator(const DetectionModel& model, double noise_scale, double fx, std::uint64_t seed);
 
   std::vector<Detection> Detect(const std::vector<const WorldObject*>& objects, const RaycastImage& image);
+  // Per object index of Detect's `objects`, the frames it was boxed in so far (under any class).
+  const std::vector<int>& BoxedFrames() const { return boxed_frames_; }
 
  private:
   DetectionModel model_;
   double noise_scale_, fx_;
   Random boxes_, misses_, confusions_, false_boxes_;
   std::vector<bool> missing_;  // per object, in a run of misses
+  std::vector<int> boxed_frames_;
 };
 
 // The wheel odometry of a run: at the frames (rate 0), or on its own clock with its own offset;

@@ -216,6 +216,11 @@ SimulationSummary SimulateInto(const World& world, const fs::path& folder, const
     if (InterruptRequested()) throw Interrupted{InterruptSignal()};  // the staging folder goes
   }
   summary.frames = static_cast<int>(truth.size());
+  // The scene's objects come first in Detect's order, before the people.
+  const std::vector<int>& boxed = detector.BoxedFrames();
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (!scene.objects[i].clutter) scene.objects[i].detected_frames = i < boxed.size() ? boxed[i] : 0;
+  }
 
   WriteFileAtomically(folder / "rgb.txt", rgb_txt);
   WriteFileAtomically(folder / "depth.txt", depth_txt);

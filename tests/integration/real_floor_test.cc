@@ -20,7 +20,9 @@ TEST(RealFloor, RoomsScoreAsTheBenchmarkAsks) {
   simulator.rate_hz = 10.0;
   simulator.seed = 1;
   Simulate(world, dir.path() / "seq", simulator);
-  const testing::Outcome o = testing::MapSequence(Sequence::Open(dir.path() / "seq", {}), world);
+  // The sequence's copy of the world says which objects the camera saw.
+  const World seen = LoadWorld(dir.path() / "seq" / "world.json");
+  const testing::Outcome o = testing::MapSequence(Sequence::Open(dir.path() / "seq", {}), seen);
   ASSERT_TRUE(o.map.room_recall && o.map.room_precision);
   EXPECT_GE(*o.map.room_recall, 0.85);
   EXPECT_GE(*o.map.room_precision, 0.85);
@@ -29,7 +31,9 @@ TEST(RealFloor, RoomsScoreAsTheBenchmarkAsks) {
   EXPECT_GE(o.map.worst_coverage, 0.80);
   EXPECT_LE(o.ate, 0.25 * o.odometry_ate);
   EXPECT_EQ(o.map.duplicate_objects, 0);
-  EXPECT_GE(o.map.true_objects_found, 0.6 * o.map.true_objects);
+  ASSERT_TRUE(o.map.true_objects_detected);
+  EXPECT_GT(*o.map.true_objects_detected, 0);
+  EXPECT_GE(o.map.detected_objects_found, 0.6 * *o.map.true_objects_detected);
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ TEST(MapEvaluation, CountsOverlapsErrorsAndDuplicates) {
   EXPECT_NEAR(e.worst_overlap, 0.5 * 4 / 16.0, 1e-12);  // 0.5 m x 4 m of a 16 m2 room
   EXPECT_EQ(e.overlapping_pairs, 1);
   EXPECT_EQ(e.duplicate_objects, 1);
-  EXPECT_EQ(e.true_objects_seen, 2);
+  EXPECT_EQ(e.true_objects_matched, 2);
   EXPECT_NEAR(e.median_object_error_m, 0.3, 1e-12);
   EXPECT_NEAR(e.max_object_error_m, 0.4, 1e-12);
 }
@@ -89,6 +89,27 @@ TEST(MapEvaluation, CountsObjectsWithNoTrueOneOfTheirClassNearAndLeavesClutterOu
   EXPECT_EQ(e.unmatched_objects, 3);
   EXPECT_EQ(e.true_objects, 1);
   EXPECT_EQ(e.true_objects_found, 1);
+}
+
+// Objects the camera saw: only those boxed in enough frames count, found or not.
+TEST(MapEvaluation, CountsTheObjectsTheCameraSawWhenTheWorldSaysHowOften) {
+  World world;
+  world.objects = {{"chair", {1, 1}, {0.5, 0.5, 0.9}, 0},
+                   {"sofa", {5, 1}, {1.8, 0.8, 0.8}, 0},
+                   {"tvmonitor", {9, 1}, {1.0, 0.2, 0.6}, 0},
+                   {"cupboard", {3, 1}, {1, 0.5, 1.8}, 0, true}};
+  MapSnapshot map;
+  map.objects = {{0, "chair", {1.2, 1.0}, 0, 3}, {1, "tvmonitor", {9.1, 1.0}, 0, 3}};
+  EXPECT_FALSE(EvaluateMap(map, world, Eigen::Matrix3d::Identity()).true_objects_detected);
+
+  world.objects[0].detected_frames = MapEvaluation::kDetectedFrames;      // seen, found
+  world.objects[1].detected_frames = 40;                                 // seen, not found
+  world.objects[2].detected_frames = MapEvaluation::kDetectedFrames - 1;  // a glimpse, found
+  const MapEvaluation e = EvaluateMap(map, world, Eigen::Matrix3d::Identity());
+  ASSERT_TRUE(e.true_objects_detected);
+  EXPECT_EQ(*e.true_objects_detected, 2);
+  EXPECT_EQ(e.detected_objects_found, 1);
+  EXPECT_EQ(e.true_objects_found, 2);
 }
 
 TEST(MapEvaluation, FitsTheMapFrameOntoTheWorld) {

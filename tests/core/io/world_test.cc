@@ -60,6 +60,22 @@ TEST(World, ClutterTakesAnyClassNameAndRoundTrips) {
   EXPECT_FALSE(again.objects[1].clutter);
 }
 
+TEST(World, DetectionCountsRoundTripAndMustNotBeNegative) {
+  const std::string text = R"({"format": "roomslam-world/1", "walls": [],
+      "objects": [{"class": "chair", "position": [0, 0], "size": [0.5, 0.5, 0.9], "detections": 12},
+                  {"class": "sofa", "position": [2, 0], "size": [1.8, 0.8, 0.8]}],
+      "path": [[0, 0], [1, 0]]})";
+  const World world = ParseWorld(text, "w.json");
+  EXPECT_EQ(world.objects[0].detected_frames, 12);
+  EXPECT_FALSE(world.objects[1].detected_frames);
+  const World again = ParseWorld(WorldToJson(world), "copy.json");
+  EXPECT_EQ(again.objects[0].detected_frames, 12);
+  EXPECT_FALSE(again.objects[1].detected_frames);
+  std::string negative = text;
+  negative.replace(negative.find("12"), 2, "-3");
+  ExpectError(negative, {"w.json", "'objects[0].detections'", "0 or more"});
+}
+
 TEST(World, NamesTheKeyOfEveryMistake) {
   ExpectError("{", {"w.json", "not valid JSON", "line 1"});
   ExpectError(R"({"format": "roomslam-world/2", "walls": [], "path": [[0,0],[1,0]]})",

@@ -124,6 +124,26 @@ TEST(Simulator, ASeedGivesTheSameSequenceFromAnyBuild) {
   EXPECT_EQ(hashes["depth pixels"], 0x6a513e831ca34966ull);
 }
 
+// The sequence's world.json says how often each object was boxed: the objects the camera saw.
+TEST(Simulator, CountsTheFramesEachObjectWasBoxedIn) {
+  TempDir dir;
+  const World world = ParseWorld(R"({"format": "roomslam-world/1", "name": "seen",
+      "walls": [{"from": [2.1, -20], "to": [2.1, 20]}],
+      "objects": [{"class": "chair", "position": [1.2, 0], "size": [0.5, 0.5, 0.9]},
+                  {"class": "sofa", "position": [3.5, 0], "size": [1.8, 0.8, 0.8]},
+                  {"class": "cupboard", "clutter": true, "position": [1.2, 1.5], "size": [0.6, 0.4, 1.8]}],
+      "path": [[0, 0], [0.4, 0]]})",
+                                 "seen.json");
+  SimulatorOptions options = Small();
+  options.detection_noise = 0.0;  // no misses: every frame with the chair in view boxes it
+  const SimulationSummary summary = Simulate(world, dir / "seq", options);
+  const World written = LoadWorld(dir / "seq" / "world.json");
+  ASSERT_EQ(written.objects.size(), 3u);
+  EXPECT_EQ(written.objects[0].detected_frames, summary.frames);  // in view throughout
+  EXPECT_EQ(written.objects[1].detected_frames, 0);               // behind the wall
+  EXPECT_FALSE(written.objects[2].detected_frames);               // clutter is never detected
+}
+
 TEST(Simulator, ReplacesASequenceButNotOtherFolders) {
   TempDir dir;
   const World world = WallAhead();
