@@ -65,6 +65,19 @@ double KnownRoomAhead(const SlamMap& map, int except, const Eigen::Vector2d& ori
   return nearest;
 }
 
+// How far beyond a side of `room`, from `from` on its line along `outward`, a room already
+// mapped (but `room`) begins that reaches across more than 0.3 m of the room's width there
+// (KnownRoomAhead); 1e18 if none.
+double KnownRoomBeyondSide(const SlamMap& map, const Room& room, const Eigen::Vector2d& from,
+                           const Eigen::Vector2d& outward) {
+  const Eigen::Vector2d beside(-outward.y(), outward.x());
+  double low = 1e18, high = -1e18;
+  for (const Eigen::Vector2d& corner : map.Corners(room)) {
+    low = std::min(low, (corner - from).dot(beside)), high = std::max(high, (corner - from).dot(beside));
+  }
+  return KnownRoomAhead(map, room.id, from, outward, low, high);
+}
+
 // Not in the paper: the new room's sides lie at `distance[l]` from the robot along robot-frame
 // directions axis + l * 90 degrees; each made-up side (`stop[l]`) is brought in to where a known
 // room begins across the new room's width (KnownRoomAhead), so that a side the robot has not
@@ -131,7 +144,14 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
     const double inward_b = map->InwardDistance(room, k, b);  // negative: b is outside
     // A correction from the back-end can carry the robot past a virtual wall between two frames
     // without the step between them crossing it: beyond a virtual wall is outside all the same.
-    if (!SegmentCrosses(wall.line, a, b) && (wall.real || inward_b >= 0.0)) continue;
+    const bool crosses = SegmentCrosses(wall.line, a, b);
+    if (wall.real && options.leave_when_outside) {
+      // In a room is inside its outline: the robot leaves once it ends a step beyond the wall,
+      // by crossing it or by being carried or having entered past it by more than the margin.
+      if (inward_b >= 0.0 || (!crosses && -inward_b <= options.outside_margin_m)) continue;
+    } else if (!crosses && (wall.real || inward_b >= 0.0)) {
+      continue;
+    }
     change.crossed_wall = wall.id;
     const int entered = wall.real ? RoomEntered(*map, current_room, wall.id, b, options.outside_margin_m) : -1;
     // A wall that another room has for a side, the robot crossing it into that room, is the
@@ -139,7 +159,9 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
     const bool between_rooms = entered >= 0 && WallIndex(map->rooms[entered], wall.id) >= 0;
     if (wall.real && !between_rooms) {
       const double da = wall.line.SignedDistance(a), db = wall.line.SignedDistance(b);
-      const Eigen::Vector2d crossing = a + (b - a) * (da / (da - db));
+      // Where the step crossed the line, or, when it began beyond it, where b stands on it.
+      const Eigen::Vector2d crossing = crosses ? Eigen::Vector2d(a + (b - a) * (da / (da - db)))
+                                               : Eigen::Vector2d(b - db * wall.line.normal());
       if (wall.BeyondSeen(crossing) > options.doorway_m && wall.OpenSpan(crossing) > options.open_span_m) {
         // Not the room's boundary here (the camera saw through the line over more than a
         // doorway's width): the wall stays in the room as a free wall. The side becomes the
@@ -168,10 +190,24 @@ RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, con
         return change;
       }
     }
+    if (!wall.real && options.enter_through_virtual_sides) {
+      // A virtual side stands for space nobody has mapped: beyond it, inside a known room's
+      // outline, the robot is in that room, and the side is not pushed over it.
+      const int known = RoomEntered(*map, current_room, wall.id, b, 0.0);
+      if (known >= 0) {
+        change.kind = RoomChange::Kind::kEnteredKnownRoom;
+        change.room = known;
+        return change;
+      }
+    }
     if (!wall.real) {
       // Push the virtual wall outward, far enough that the robot is inside again.
-      const double shift = std::max(options.virtual_push_m, -inward_b + options.virtual_push_m);
+      double shift = std::max(options.virtual_push_m, -inward_b + options.virtual_push_m);
       const double side = inward_b / wall.line.SignedDistance(b);  // +1 or -1: which side is in
+      if (options.enter_through_virtual_sides) {  // ...but not over a known room beyond it
+        const Eigen::Vector2d on_line = b - wall.line.SignedDistance(b) * wall.line.normal();
+        shift = std::min(shift, KnownRoomBeyondSide(*map, room, on_line, -side * wall.line.normal()));
+      }
       wall.line.rho -= side * shift;
       change.kind = RoomChange::Kind::kPushedVirtualWall;
       return change;

@@ -40,7 +40,12 @@ struct RoomChange {
 // line more than doorway_m beyond the part of it that was seen, where the camera saw through the
 // line over more than open_span_m, is not leaving: the wall is set aside as a free wall, and the
 // side becomes the nearest parallel free wall up to 3 m ahead of the robot, else a virtual wall
-// just beyond it (not in the paper).
+// just beyond it (not in the paper). With leave_when_outside (not in the paper), leaving across
+// a real wall is ending a step beyond it, or more than outside_margin_m beyond it however the
+// robot got there, and a step back in across it is not leaving.
+// With enter_through_virtual_sides (not in the paper), crossing a virtual wall into a known
+// room's outline enters that room instead of pushing the wall, and a push stops where a known
+// room begins.
 RoomChange DetectRoom(SlamMap* map, int current_room, const Pose2& previous, const Pose2& pose,
                       const RoomOptions& options);
 

@@ -124,6 +124,8 @@ std::vector<Section> Describe(SlamOptions& o) {
                  {"confirm_keyframes", &o.rooms.confirm_keyframes, 1, 1000},
                  {"doorway_m", &o.rooms.doorway_m, 0.0, kBig},
                  {"open_span_m", &o.rooms.open_span_m, 0.0, kBig},
+                 {"leave_when_outside", &o.rooms.leave_when_outside},
+                 {"enter_through_virtual_sides", &o.rooms.enter_through_virtual_sides},
                  {"close_open_ends", &o.rooms.close_open_ends},
                  {"off_axis_deg", &o.rooms.off_axis_deg, 0.0, 45.0},
                  {"min_part_m", &o.rooms.min_part_m, 0.0, kBig}}},

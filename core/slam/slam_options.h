@@ -33,6 +33,13 @@ struct RoomOptions {                    // paper, Section III-F
   double min_virtual_distance_m = 2.0;  // the constant of createRoom
   double virtual_push_m = 0.5;          // the constant of DetectRoom
   double outside_margin_m = 0.3;        // a wall seen beyond a real wall belongs to another room
+  // Not in the paper: the robot leaves across a real wall when it is more than outside_margin_m
+  // beyond it, whether or not the last step crossed the line (it entered within the margin, or
+  // a correction moved it), and a step back in across the line is not leaving.
+  bool leave_when_outside = true;
+  // Not in the paper: crossing a virtual side into a known room's outline is entering that room,
+  // and a crossed side is pushed no further than where a known room begins beyond it.
+  bool enter_through_virtual_sides = true;
   bool share_walls = true;              // a virtual wall turning real may reuse a neighbour's wall
   // Not in the paper: ...unless the two lines, more than this apart, cross between the measured
   // stretch and the wall's seen part (two walls meeting at a corner; the headings of two rooms'
