@@ -11,11 +11,13 @@ set(ROOMSLAM_ASSET_FILES
     config/default.json
     worlds/corridor40.json
     worlds/demo.json
+    worlds/diagonal_hall.json
     worlds/hall.json
     worlds/home.json
     worlds/l_shape.json
     worlds/open_plan.json
     worlds/ring.json
+    worlds/room_in_room.json
     worlds/small_rooms.json
     worlds/studio.json
     worlds/suite.json

@@ -407,8 +407,89 @@ def studio():
     return b.rotated(0.35)
 
 
+def room_in_room():
+    """A study standing inside a living room against its north wall, so that the living room is a
+    U around it; a corridor south and a bedroom east. The robot walks into both pockets beside the
+    study before it enters the study (issue 42: a larger room mapped as one rectangle over a
+    smaller one inside it)."""
+    b = Builder("room_in_room")
+    b.wall((0, -1.6), (13, -1.6)), b.wall((0, -1.6), (0, 7)), b.wall((0, 7), (9, 7)), b.wall((9, 0), (9, 7))
+    b.wall((13, -1.6), (13, 5)), b.wall((9, 5), (13, 5))
+    b.wall((0, 0), (13, 0), doors=[(1.0, 1.9), (10.5, 11.4)])   # corridor, north side
+    b.wall((3, 4.5), (3, 7)), b.wall((6, 4.5), (6, 7)), b.wall((3, 4.5), (6, 4.5), doors=[(1.1, 1.9)])   # study
+    b.room("corridor", 0, -1.6, 13, 0)
+    b.polygon_room("living", [(0, 0), (9, 0), (9, 7), (6, 7), (6, 4.5), (3, 4.5), (3, 7), (0, 7)])
+    b.room("study", 3, 4.5, 6, 7)
+    b.room("bedroom", 9, 0, 13, 5)
+    b.obj("sofa", 0.5, 2.5, [0.8, 1.8, 0.8])
+    b.obj("tvmonitor", 8.85, 3.0, [0.15, 1.0, 1.1])
+    b.obj("dining table", 8.3, 6.2, [0.9, 1.4, 0.75])
+    b.obj("chair", 8.4, 4.9, [0.5, 0.5, 0.9])
+    b.obj("pottedplant", 0.4, 6.6, [0.4, 0.4, 1.0])
+    b.obj("chair", 3.6, 6.3, [0.5, 0.5, 0.9])
+    b.obj("pottedplant", 5.6, 6.6, [0.4, 0.4, 1.0])
+    b.obj("bed", 12.2, 3.9, [1.4, 2.0, 0.55])
+    b.obj("chair", 9.5, 0.5, [0.5, 0.5, 0.9])
+    b.obj("bench", 6.0, -1.3, [1.2, 0.45, 0.45])
+    b.path = [[0.8, -0.8], [1.45, -0.8], [1.45, 1.5], [1.45, 5.8], [1.45, 3.6], [4.5, 3.6], [4.5, 5.6],
+              [5.2, 5.6], [4.5, 5.6], [4.5, 3.6], [7.2, 3.6], [7.2, 5.8], [7.2, 1.2], [1.45, 1.2], [1.45, -0.8],
+              [10.95, -0.8], [10.95, 1.5], [10.0, 2.6], [10.95, 1.5], [10.95, -0.8], [3.0, -0.8]]
+    return b
+
+
+def diagonal_hall():
+    """A house square to the axes but for one wall: its hall runs east, then north, and the outer
+    corner where it turns is one diagonal wall 4.2 m long. Seven rooms off the hall. The robot
+    starts in the turn facing the diagonal wall (issue 42: a hall that turns at a diagonal wall
+    mapped as one 45-degree room over most of the house)."""
+    b = Builder("diagonal_hall")
+    b.wall((0, -4), (9, -4)), b.wall((0, -4), (0, 10)), b.wall((0, 10), (14, 10)), b.wall((14, 3), (14, 10))
+    b.wall((9, 3), (14, 3)), b.wall((9, -4), (9, 3))
+    b.wall((0, 0), (9, 0), doors=[(2.0, 2.9), (5.0, 5.9)])      # hall's south side, two bedrooms beyond
+    b.wall((6, 0), (9, 3))                                      # the diagonal wall at the turn
+    b.wall((4.5, -4), (4.5, 0))
+    b.wall((0, 2), (7, 2), doors=[(1.5, 2.4), (5.0, 5.9)])      # hall's north side
+    b.wall((3.5, 2), (3.5, 6)), b.wall((0, 6), (7, 6))
+    b.wall((7, 2), (7, 10), doors=[(5.5, 6.4)])                 # north leg, west side
+    b.wall((9, 3), (9, 10), doors=[(1.2, 2.1), (5.0, 5.9)])     # north leg, east side
+    b.wall((9, 6.5), (14, 6.5))
+    b.polygon_room("hall", [(0, 0), (6, 0), (9, 3), (9, 10), (7, 10), (7, 2), (0, 2)])
+    b.room("bedroom", 0, -4, 4.5, 0)
+    b.room("living", 4.5, -4, 9, 0)
+    b.room("kitchen", 0, 2, 3.5, 6)
+    b.room("dining", 3.5, 2, 7, 6)
+    b.room("lounge", 0, 6, 7, 10)
+    b.room("guest", 9, 3, 14, 6.5)
+    b.room("office", 9, 6.5, 14, 10)
+    b.obj("chair", 0.5, -0.5, [0.5, 0.5, 0.9])
+    b.obj("bed", 3.5, -3.0, [1.4, 2.0, 0.55])
+    b.obj("sofa", 8.4, -1.5, [0.8, 1.8, 0.8])
+    b.obj("tvmonitor", 4.7, -2.0, [0.15, 1.0, 1.1])
+    b.obj("refrigerator", 0.4, 5.5, [0.7, 0.7, 1.8])
+    b.obj("sink", 3.2, 2.5, [0.5, 0.6, 0.9])
+    b.obj("dining table", 5.6, 5.3, [1.6, 0.9, 0.75])
+    b.obj("chair", 3.9, 5.5, [0.5, 0.5, 0.9])
+    b.obj("sofa", 0.5, 8.0, [0.8, 1.8, 0.8])
+    b.obj("tvmonitor", 3.5, 9.85, [1.0, 0.15, 1.1])
+    b.obj("pottedplant", 6.6, 9.6, [0.4, 0.4, 1.0])
+    b.obj("chair", 2.0, 6.5, [0.5, 0.5, 0.9])
+    b.obj("bed", 13.2, 4.3, [1.4, 2.0, 0.55])
+    b.obj("chair", 10.0, 3.4, [0.5, 0.5, 0.9])
+    b.obj("bench", 11.5, 9.7, [1.2, 0.45, 0.45])
+    b.obj("tvmonitor", 13.85, 8.5, [0.15, 1.0, 1.1])
+    b.obj("pottedplant", 8.6, 9.6, [0.4, 0.4, 1.0])
+    b.obj("bench", 3.5, 1.75, [1.2, 0.45, 0.45])
+    b.path = [[7.5, 2.7], [7.8, 2.4], [6.3, 1.2], [5.45, 1.0], [5.45, -1.5], [7.3, -2.8], [5.45, -1.5],
+              [5.45, 1.0], [5.45, 3.8], [4.3, 3.8], [5.45, 3.8], [5.45, 1.0], [2.45, 1.0], [2.45, -1.5],
+              [1.2, -2.8], [2.45, -1.5], [2.45, 1.0], [1.95, 1.0], [1.95, 3.8], [2.8, 4.8], [1.95, 3.8],
+              [1.95, 1.0], [6.3, 1.2], [8.0, 3.0], [8.0, 4.65], [10.5, 4.65], [11.5, 5.5], [10.5, 4.65],
+              [8.0, 4.65], [8.0, 7.95], [5.5, 7.95], [3.0, 8.5], [5.5, 7.95], [8.0, 7.95], [8.0, 8.45],
+              [10.5, 8.45], [12.5, 9.0], [10.5, 8.45], [8.0, 8.45], [8.0, 3.0], [6.3, 1.2], [1.0, 1.0]]
+    return b
+
+
 if __name__ == "__main__":
     folder = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "assets", "worlds")
     for builder in (demo(), l_shape(), ring(), suite(), t_junction(), hall(), small_rooms(), home(),
-                    open_plan(), corridor40(), studio()):
+                    open_plan(), corridor40(), studio(), room_in_room(), diagonal_hall()):
         builder.write(folder)

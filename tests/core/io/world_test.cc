@@ -130,7 +130,7 @@ TEST(World, BundledWorldsParseAndHaveRoomsObjectsAndPaths) {
   for (const char* name : {"worlds/demo.json", "worlds/l_shape.json", "worlds/ring.json", "worlds/suite.json",
                            "worlds/t_junction.json", "worlds/hall.json", "worlds/small_rooms.json",
                            "worlds/home.json", "worlds/open_plan.json", "worlds/corridor40.json",
-                           "worlds/studio.json"}) {
+                           "worlds/studio.json", "worlds/room_in_room.json", "worlds/diagonal_hall.json"}) {
     const World world = ParseWorld(std::string(BundledAsset(name)), name);
     EXPECT_GE(world.rooms.size(), 3u) << name;
     EXPECT_GE(world.objects.size(), 6u) << name;
@@ -164,6 +164,27 @@ TEST(World, TheWorldsMadeToBreakRectangularRoomsHaveWhatTheyAreFor) {
   EXPECT_NEAR(std::atan2(first_wall.y(), first_wall.x()), 0.35, 1e-3);
   EXPECT_TRUE(std::any_of(studio.objects.begin(), studio.objects.end(),
                           [](const WorldObject& o) { return o.clutter && o.size.z() >= 2.0; }));
+  // room_in_room: a study whose outline lies within the living room's bounds, the living room a U
+  // around it (eight corners).
+  const World nested = ParseWorld(std::string(BundledAsset("worlds/room_in_room.json")), "room_in_room.json");
+  ASSERT_EQ(nested.rooms.size(), 4u);
+  EXPECT_EQ(nested.rooms[1].polygon.size(), 8u);
+  for (const Eigen::Vector2d& corner : nested.rooms[2].polygon) {
+    EXPECT_TRUE(corner.x() >= 0.0 && corner.x() <= 9.0 && corner.y() >= 0.0 && corner.y() <= 7.0);
+  }
+  // diagonal_hall: one wall at 45 degrees, every other square to the axes, and the robot starts
+  // facing it.
+  const World diagonal = ParseWorld(std::string(BundledAsset("worlds/diagonal_hall.json")), "diagonal_hall.json");
+  int slanted = 0;
+  Eigen::Vector2d slant = Eigen::Vector2d::Zero();
+  for (const WorldWall& w : diagonal.walls) {
+    const Eigen::Vector2d d = (w.to - w.from).normalized();
+    if (std::fabs(d.x()) > 1e-9 && std::fabs(d.y()) > 1e-9) ++slanted, slant = d;
+  }
+  EXPECT_EQ(slanted, 1);
+  EXPECT_NEAR(std::fabs(slant.x()), std::sqrt(0.5), 1e-9);
+  const Eigen::Vector2d heading = (diagonal.path[1] - diagonal.path[0]).normalized();
+  EXPECT_NEAR(std::fabs(heading.dot(slant)), 0.0, 1e-9);
 }
 
 }  // namespace
