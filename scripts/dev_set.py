@@ -12,7 +12,7 @@ WORK/command.txt), which `--table-only` turns into the tables again without runn
 Usage:
   scripts/dev_set.py [--worlds ipa|bundled|all|NAME,...] [--profiles default,realistic]
                      [--seeds 1,2,3] [--jobs 2] [--work DIR] [--bin ROOMSLAM] [--ipa DIR]
-                     [--variant NAME=CONFIG ...] [--ablate SECTION.KEY,...]
+                     [--variant NAME=CONFIG ...] [--ablate SECTION.KEY[=VALUE],...]
                      [--write docs/results.md] [--table-only]
 """
 
@@ -249,7 +249,9 @@ def main():
     parser.add_argument("--ipa", type=pathlib.Path, default=IPA, help="the folder of the IPA worlds")
     parser.add_argument("--work", type=pathlib.Path, default=pathlib.Path("/tmp/roomslam-dev-set"))
     parser.add_argument("--variant", action="append", default=[], help="NAME=CONFIG.json, mapped beside 'on'")
-    parser.add_argument("--ablate", default="", help="SECTION.KEY,...: a variant KEY_off for each switch, set false")
+    parser.add_argument("--ablate", default="",
+                        help="SECTION.KEY[=VALUE],...: a variant KEY_off for each switch, set false, or KEY_VALUE "
+                             "for each parameter set to VALUE (the paper's value of a changed default)")
     parser.add_argument("--write", type=pathlib.Path, help="results file to write the tables into")
     parser.add_argument("--table-only", action="store_true", help="tables from WORK/records.jsonl, no runs")
     args = parser.parse_args()
@@ -266,12 +268,18 @@ def main():
             variants[name] = str(pathlib.Path(config).resolve())
         args.work.mkdir(parents=True, exist_ok=True)
         for switch in filter(None, args.ablate.split(",")):
-            table, _, key = switch.partition(".")
-            if not table or not key or f"{key}_off" in variants:
-                sys.exit(f"dev_set.py: --ablate {switch!r}: expected SECTION.KEY, each once")
-            config = args.work / f"{key}_off.json"
-            config.write_text(json.dumps({"format": "roomslam-config/1", table: {key: False}}) + "\n")
-            variants[f"{key}_off"] = str(config)
+            setting, _, value = switch.partition("=")
+            table, _, key = setting.partition(".")
+            name = f"{key}_{value}" if value else f"{key}_off"
+            try:  # an integer stays one: integer keys refuse 3.0
+                number = (int(value) if value.lstrip("-").isdigit() else float(value)) if value else False
+            except ValueError:
+                number = None
+            if not table or not key or name in variants or number is None:
+                sys.exit(f"dev_set.py: --ablate {switch!r}: expected SECTION.KEY or SECTION.KEY=NUMBER, each once")
+            config = args.work / f"{name}.json"
+            config.write_text(json.dumps({"format": "roomslam-config/1", table: {key: number}}) + "\n")
+            variants[name] = str(config)
         cases = [(w, p, int(s)) for w in worlds(args.worlds) for p in args.profiles.split(",")
                  for s in args.seeds.split(",")]
         records_file.write_text("")

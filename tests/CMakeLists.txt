@@ -67,6 +67,7 @@ roomslam_add_test(core_slam_test LABEL core
   LIBS roomslam::core Ceres::ceres)
 roomslam_add_test(core_frontend_test LABEL core
   SOURCES core/frontend/floor_calibration_test.cc core/frontend/front_end_test.cc core/frontend/yolo_detector_test.cc
+          core/frontend/wall_accuracy_test.cc
   LIBS roomslam::core pcl_common)
 target_include_directories(core_frontend_test SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 roomslam_add_test(slam_accuracy_test LABEL integration COST 100
