@@ -1,11 +1,14 @@
 // How far the front-end's walls lie from the true ones under the simulator's depth noise: the
 // figure a wall gate is judged against (association.wall_rho_m, the paper's 0.2 m, is about
-// eight of it; docs/method.md, "Tried and not landed: a tight wall gate").
+// eight of it; docs/method.md, "a wall gate that tells a wall's two faces apart").
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "core/common/assets.h"
 #include "core/common/random.h"
@@ -70,8 +73,7 @@ TEST(WallAccuracy, TheWallsLieWithinAFewCentimetresOfTheTrueOnesAtBothProfiles) 
     for (const double e : errors) sum += e, squares += e * e;
     const double mean = sum / errors.size(), rms = std::sqrt(squares / errors.size());
     EXPECT_LT(std::fabs(mean), 0.01) << profile.name;  // no bias a room's size would show
-    // A gate must hold a few of these, and two faces 0.1 m apart are then two walls.
-    EXPECT_LT(rms, 0.03) << profile.name;
+    EXPECT_LT(rms, 0.03) << profile.name;  // 0.023 m (default) and 0.025 m (realistic) measured
     RecordProperty(profile.name + "_rms_m", std::to_string(rms));
     RecordProperty(profile.name + "_mean_m", std::to_string(mean));
   }
