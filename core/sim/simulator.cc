@@ -31,24 +31,6 @@ constexpr std::uint64_t kDepthStream = 0x64657074ULL;
 // 2 million frames are 18 hours of driving at 30 Hz; a path longer than that is a mistake.
 constexpr long kMaxSimulatedFrames = 2'000'000;
 
-SensorSetup SimulatedSensor(const SimulatorOptions& options) {
-  SensorSetup sensor;
-  CameraIntrinsics& c = sensor.camera;
-  // The Kinect's 525 px focal length at 640x480, scaled with the image.
-  c.width = options.width;
-  c.height = options.height;
-  c.fx = 525.0 * options.width / 640.0;
-  c.fy = 525.0 * options.height / 480.0;
-  c.cx = (options.width - 1) / 2.0;
-  c.cy = (options.height - 1) / 2.0;
-  c.depth_factor = 5000.0;
-  sensor.camera_in_base = CameraFromBodyPose(options.camera_forward_m, 0.0, options.camera_height_m,
-                                             options.camera_roll_deg, options.camera_pitch_deg, 0.0);
-  sensor.groundtruth_frame = SensorSetup::Frame::kBase;
-  sensor.description = "simulated camera";
-  return sensor;
-}
-
 std::string SimulatorSettingsJson(const World& world, const SimulatorOptions& options,
                                   const SimulatedOdometry& odometry, int clutter) {
   nlohmann::json profile = {{"name", options.profile.name}};
@@ -75,6 +57,24 @@ std::string SimulatorSettingsJson(const World& world, const SimulatorOptions& op
 }
 
 }  // namespace
+
+SensorSetup SimulatedSensor(const SimulatorOptions& options) {
+  SensorSetup sensor;
+  CameraIntrinsics& c = sensor.camera;
+  // The Kinect's 525 px focal length at 640x480, scaled with the image.
+  c.width = options.width;
+  c.height = options.height;
+  c.fx = 525.0 * options.width / 640.0;
+  c.fy = 525.0 * options.height / 480.0;
+  c.cx = (options.width - 1) / 2.0;
+  c.cy = (options.height - 1) / 2.0;
+  c.depth_factor = 5000.0;
+  sensor.camera_in_base = CameraFromBodyPose(options.camera_forward_m, 0.0, options.camera_height_m,
+                                             options.camera_roll_deg, options.camera_pitch_deg, 0.0);
+  sensor.groundtruth_frame = SensorSetup::Frame::kBase;
+  sensor.description = "simulated camera";
+  return sensor;
+}
 
 void SimulatorOptions::UseProfile(const SimulatorProfile& p) {
   profile = p;

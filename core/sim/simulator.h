@@ -6,6 +6,7 @@
 
 #include "core/common/pose2.h"
 #include "core/common/random.h"
+#include "core/io/sensor.h"
 #include "core/io/world.h"
 #include "core/sim/profile.h"
 
@@ -42,6 +43,9 @@ Pose2 NoisyOdometryStep(const Pose2& true_step, double scale, Random* random);
 // profile's; sensor_models.h has every profile's).
 double DepthNoiseSigma(double z);
 inline constexpr double kMinDepthM = 0.5, kMaxDepthM = 4.5;
+// The camera `simulate` writes into sequence.json for these options: the Kinect's 525 px focal
+// length at 640x480 scaled with the image, mounted as the options say.
+SensorSetup SimulatedSensor(const SimulatorOptions& options);
 // Depth value stored for a true depth z (noise added by the caller): 0 outside the range.
 std::uint16_t QuantizeDepth(double z, double depth_factor);
 

@@ -25,10 +25,9 @@ namespace {
 // The distance error of each measured wall against the world wall it lies along (parallel
 // within 3 degrees, overlapping what was measured): measured minus true, in metres.
 std::vector<double> WallErrors(const World& world, const SimulatorProfile& profile, int width, int height) {
-  SensorSetup sensor;
-  sensor.camera = {525.0 * width / 640, 525.0 * height / 480, (width - 1) / 2.0, (height - 1) / 2.0,
-                   width, height, 5000.0};
-  sensor.camera_in_base = LevelForwardCamera(0.1, 1.0);
+  SimulatorOptions options;
+  options.width = width, options.height = height;
+  const SensorSetup sensor = SimulatedSensor(options);
   const Raycaster raycaster(world, sensor);
   FrontEnd front_end(FrontEndOptions{}, sensor);
   Random random(11);
@@ -42,7 +41,7 @@ std::vector<double> WallErrors(const World& world, const SimulatorProfile& profi
       RaycastImage truth;
       raycaster.Render(pose, &truth);
       DepthImage depth;
-      SenseDepth(truth, profile.depth, 1.0, sensor.camera.fx, 5000.0, &random, &depth, nullptr);
+      SenseDepth(truth, profile.depth, 1.0, sensor.camera.fx, sensor.camera.depth_factor, &random, &depth, nullptr);
       ColorImage color;
       color.width = width, color.height = height, color.rgb = truth.rgb;
       for (const WallMeasurement& m : front_end.Process(depth, color, {}).walls) {
