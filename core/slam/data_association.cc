@@ -24,7 +24,7 @@ std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pos
   double best_real_cost = 1e18, best_virtual_cost = 1e18;
   for (int k = 0; k < 4; ++k) {
     const Wall& wall = map.walls[room.walls[k]];
-    const WallLine predicted = WallInRobotFrame(wall.line, robot).Canonical();  // eq. (2)
+    const WallLine predicted = SeenFace(wall, robot);  // eq. (2)
     const double d_theta = AngleDistance(predicted.theta, measurement.line.theta);
     if (d_theta >= gates.theta_rad) continue;
     if (wall.real) {
@@ -41,14 +41,14 @@ std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pos
 std::optional<int> NearerFreeWall(const SlamMap& map, const Room& room, const Pose2& robot,
                                   const WallMeasurement& measurement, int side, const WallGates& gates) {
   const auto side_cost =
-      WallGateCost(WallInRobotFrame(map.walls[side].line, robot).Canonical(), measurement.line, gates);
+      WallGateCost(SeenFace(map.walls[side], robot), measurement.line, gates);
   const Eigen::Vector2d from = robot * measurement.from, to = robot * measurement.to;
   std::optional<int> best;
   double best_cost = side_cost ? *side_cost : 1e18;
   for (const int id : room.free_walls) {
     const Wall& wall = map.walls[id];
     if (!wall.real || !wall.seen || wall.SeenOverlap(from, to) < 0.5 * (to - from).norm()) continue;
-    const auto cost = WallGateCost(WallInRobotFrame(wall.line, robot).Canonical(), measurement.line, gates);
+    const auto cost = WallGateCost(SeenFace(wall, robot), measurement.line, gates);
     if (cost && *cost < best_cost) best_cost = *cost, best = id;
   }
   return best;
@@ -92,7 +92,7 @@ std::optional<int> SharedWall(const SlamMap& map, int room_id, const Pose2& robo
         continue;
       }
       if (MeetAtCorner(wall, line, from, to, corner_rad)) continue;
-      const auto cost = WallGateCost(WallInRobotFrame(wall.line, robot).Canonical(), measurement.line, gates);
+      const auto cost = WallGateCost(SeenFace(wall, robot), measurement.line, gates);
       if (cost && *cost < best_cost) best_cost = *cost, best = w;
     }
   }

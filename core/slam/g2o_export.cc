@@ -78,7 +78,10 @@ std::string GraphToG2o(const SlamMap& map, const GraphOptions& options) {
     }
     for (const WallObservation& o : kf.walls) {
       if (!map.walls[o.wall].real) continue;
-      const G2oLine z = G2oWallMeasurement(o);
+      // The other face's measurement, moved out by the thickness, is the residual roomslam minimised.
+      WallObservation seen = o;
+      seen.measured.rho += map.walls[o.wall].FaceOffset(o.sign);
+      const G2oLine z = G2oWallMeasurement(seen);
       Append(&out, "EDGE_SE2_LINE2D %d %d %.17g %.17g %.17g 0 %.17g\n", kf.id, wall_base + o.wall, z.theta, z.rho,
              wall_theta_information, wall_rho_information);
     }

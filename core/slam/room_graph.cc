@@ -1,7 +1,5 @@
 #include "core/slam/room_graph.h"
 
-#include <boost/math/distributions/chi_squared.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -27,6 +25,8 @@ struct GraphJob::Data {
   double* PoseBlock(const SlamMap& map, int k);
   double* WallBlock(const SlamMap& map, int w);
   double* ObjectBlock(const SlamMap& map, int o);
+  // The thickness of wall w, with its prior, for a measurement from the side opposite `face`.
+  double* ThicknessBlock(const SlamMap& map, int w, int face);
   // Each returns the number of edges it added.
   int AddPoseEdges(const SlamMap& map, const GraphSelection& selection, const std::unordered_set<int>& in);
   int AddObservations(const SlamMap& map, int k, const std::unordered_set<int>& walls,
@@ -46,12 +46,14 @@ struct GraphJob::Data {
   std::map<int, double*> walls, objects;  // rho, theta; x, y
   std::map<int, double*> room_directions;  // by room id: what its square walls are square to
   std::map<int, double*> scalars;          // one: the odometry scale (GraphSelection::odometry_scale_sigma)
+  std::map<int, double*> thicknesses;      // by wall id: walls measured from both sides
+  std::map<int, int> faces;                // by wall id: the side of its first measurement
   double* odometry_scale = nullptr;
   std::unordered_set<int> constant_poses;  // context keyframes: never written back
   ceres::Problem problem;
 
   MotionOptions motion;
-  double huber_delta, sigma_rho, sigma_theta, square_sigma, square_gate;
+  double huber_delta, sigma_rho, sigma_theta, square_sigma, square_gate, thickness_sigma;
   int without_loop_from = -1;  // GraphSelection::without_loop_from
   bool LeftOut(int k, const std::vector<int>& observers) const {
     return without_loop_from >= 0 && k >= without_loop_from && !observers.empty() &&
@@ -158,6 +160,7 @@ GraphJob::Data::Data(const GraphOptions& options)
       sigma_theta(options.wall_sigma_theta_deg * kDegree),
       square_sigma(options.backend.square_sigma_deg * kDegree),
       square_gate(options.backend.square_gate_deg * kDegree),
+      thickness_sigma(options.backend.wall_thickness_sigma_m),
       entry_prior_sigma(options.backend.entry_prior_sigma_m, options.backend.entry_prior_sigma_m,
                         options.backend.entry_prior_sigma_deg * kDegree) {}
 
@@ -186,6 +189,32 @@ double* GraphJob::Data::WallBlock(const SlamMap& map, int w) {
 double* GraphJob::Data::ObjectBlock(const SlamMap& map, int o) {
   return Block(&objects, o, {map.objects[o].position.x(), map.objects[o].position.y()});
 }
+
+double* GraphJob::Data::ThicknessBlock(const SlamMap& map, int w, int face) {
+  const bool added = !thicknesses.count(w);
+  const Wall& wall = map.walls[w];
+  double* t = Block(&thicknesses, w, {wall.thickness_face == face ? wall.thickness_m : 0.0});
+  if (added) {
+    faces[w] = face;
+    problem.AddResidualBlock(backend::ScalarPriorResidual::Create(0.0, thickness_sigma), nullptr, t);
+    problem.SetParameterLowerBound(t, 0, 0.0);
+  }
+  return t;
+}
+
+namespace {
+
+// The side a wall's first measurement came from (WallObservation::sign); 0 if none.
+int FaceSign(const SlamMap& map, int w) {
+  const Wall& wall = map.walls[w];
+  if (wall.observers.empty()) return 0;
+  for (const WallObservation& o : map.keyframes[wall.observers.front()].walls) {
+    if (o.wall == w) return o.sign;
+  }
+  return 0;
+}
+
+}  // namespace
 
 // Odometry between consecutive keyframes; where the one before is not in the selection, the
 // prior that holds a visit's first pose where the previous room left it.
@@ -230,6 +259,14 @@ int GraphJob::Data::AddObservations(const SlamMap& map, int k, const std::unorde
   const Keyframe& kf = map.keyframes[k];
   for (const WallObservation& o : kf.walls) {
     if (!selected_walls.count(o.wall) || LeftOut(k, map.walls[o.wall].observers)) continue;
+    const int face = thickness_sigma > 0.0 ? FaceSign(map, o.wall) : 0;
+    if (face != 0 && o.sign != face) {
+      problem.AddResidualBlock(backend::OtherFaceResidual::Create(o.measured, o.sign, sigma_rho, sigma_theta),
+                               new ceres::HuberLoss(huber_delta), PoseBlock(map, k), WallBlock(map, o.wall),
+                               ThicknessBlock(map, o.wall, face));
+      ++edges;
+      continue;
+    }
     problem.AddResidualBlock(backend::WallResidual::Create(o.measured, o.sign, sigma_rho, sigma_theta),
                              new ceres::HuberLoss(huber_delta), PoseBlock(map, k), WallBlock(map, o.wall));
     ++edges;
@@ -313,7 +350,7 @@ GraphJob::GraphJob(const SlamMap& map, const GraphSelection& selection, const Gr
   // Poses: the selection's and the context's; walls and objects: the selection's; a direction
   // for each room at most (rooms can outnumber walls: a 3 x 3 grid of rooms has 8 lines), and
   // the odometry scale.
-  d.Reserve(3 * (selection.keyframes.size() + observers.size()) + 2 * selection.walls.size() +
+  d.Reserve(3 * (selection.keyframes.size() + observers.size()) + 3 * selection.walls.size() +
             2 * selection.objects.size() + map.rooms.size() + 1);
   summary_.edges += d.AddPoseEdges(map, selection, in);
   for (const int k : selection.keyframes) summary_.edges += d.AddObservations(map, k, selected_walls, selected_objects);
@@ -395,99 +432,11 @@ void GraphJob::Apply(SlamMap* map) const {
     if (!data_->constant_poses.count(k)) map->keyframes[k].pose = Pose2(p[0], p[1], p[2]);
   }
   for (const auto& [w, p] : data_->walls) map->walls[w].line = {p[0], WrapAngle(p[1])};
+  for (const auto& [w, t] : data_->thicknesses) {
+    map->walls[w].thickness_m = *t;
+    map->walls[w].thickness_face = data_->faces.at(w);
+  }
   for (const auto& [o, p] : data_->objects) map->objects[o].position = Eigen::Vector2d(p[0], p[1]);
-}
-
-double GraphFit::Chi2PerDegreeOfFreedom() const {
-  const int dof = DegreesOfFreedom();
-  return dof > 0 ? chi2 / dof : 0.0;
-}
-
-GraphFit EvaluateWholeGraph(const SlamMap& map, const GraphOptions& options) {
-  GraphFit fit;
-  auto add = [&](const double* residual, int size) {
-    for (int i = 0; i < size; ++i) fit.chi2 += residual[i] * residual[i];
-    fit.residuals += size;
-    ++fit.edges;
-  };
-  const double sigma_rho = options.wall_sigma_rho_m;
-  const double sigma_theta = options.wall_sigma_theta_deg * kDegree;
-  for (const Keyframe& kf : map.keyframes) {
-    const std::array<double, 3> pose{kf.pose.x(), kf.pose.y(), kf.pose.theta()};
-    if (kf.id > 0) {
-      const Keyframe& previous = map.keyframes[kf.id - 1];
-      const std::array<double, 3> before{previous.pose.x(), previous.pose.y(), previous.pose.theta()};
-      const Pose2 motion = previous.odometry.inverse() * kf.odometry;
-      double r[3];
-      backend::OdometryResidual(motion, OdometrySigma(motion, options.motion))(before.data(), pose.data(), r);
-      add(r, 3);
-    }
-    for (const WallObservation& o : kf.walls) {
-      const Wall& wall = map.walls[o.wall];
-      if (!wall.real) continue;
-      const std::array<double, 2> line{wall.line.rho, wall.line.theta};
-      double r[2];
-      backend::WallResidual(o.measured, o.sign, sigma_rho, sigma_theta)(pose.data(), line.data(), r);
-      add(r, 2);
-    }
-    for (const ObjectObservation& o : kf.objects) {
-      const Object& object = map.objects[o.object];
-      if (!map.Confirmed(object)) continue;
-      double r[2];
-      backend::ObjectResidual(o.position, map.ObservationCovariance(kf, o))(pose.data(), object.position.data(), r);
-      add(r, 2);
-    }
-  }
-  int walls = 0, objects = 0;
-  for (const Wall& wall : map.walls) walls += wall.real;
-  for (const Object& object : map.objects) objects += map.Confirmed(object);
-  fit.parameters = 3 * std::max(0, static_cast<int>(map.keyframes.size()) - 1) + 2 * walls + 2 * objects;
-  return fit;
-}
-
-double ChiSquareQuantile(double probability, int dof) {
-  if (dof <= 0) return 0.0;
-  return boost::math::quantile(boost::math::chi_squared(dof), probability);
-}
-
-namespace {
-
-// The estimates an optimisation of a selection changes, to put back or to choose between.
-struct Estimates {
-  std::vector<Pose2> poses;
-  std::vector<WallLine> lines;
-  std::vector<Eigen::Vector2d> positions;
-
-  Estimates(const SlamMap& map, const GraphSelection& s) {
-    for (const int k : s.keyframes) poses.push_back(map.keyframes[k].pose);
-    for (const int w : s.walls) lines.push_back(map.walls[w].line);
-    for (const int o : s.objects) positions.push_back(map.objects[o].position);
-  }
-  void Restore(SlamMap* map, const GraphSelection& s) const {
-    for (std::size_t i = 0; i < poses.size(); ++i) map->keyframes[s.keyframes[i]].pose = poses[i];
-    for (std::size_t i = 0; i < lines.size(); ++i) map->walls[s.walls[i]].line = lines[i];
-    for (std::size_t i = 0; i < positions.size(); ++i) map->objects[s.objects[i]].position = positions[i];
-  }
-};
-
-}  // namespace
-
-LoopCheck CheckLoop(SlamMap* map, const GraphSelection& selection, int entry_keyframe, const GraphOptions& options,
-                    double probability) {
-  const Estimates before(*map, selection);
-  const GraphSummary with_loop = OptimiseGraph(map, selection, options);
-  const Estimates closed(*map, selection);
-  before.Restore(map, selection);
-  GraphSelection without = selection;
-  without.without_loop_from = entry_keyframe;
-  const GraphSummary no_loop = OptimiseGraph(map, without, options);
-  LoopCheck check;
-  check.chi2 = std::max(0.0, 2.0 * (with_loop.final_cost - no_loop.final_cost));
-  check.dof = 2 * (with_loop.edges - no_loop.edges);  // two residuals a measurement
-  check.bound = ChiSquareQuantile(probability, check.dof);
-  check.kept = check.dof <= 0 || check.chi2 <= check.bound;
-  (check.kept ? closed : before).Restore(map, selection);
-  return check;
 }
 
 GraphSummary OptimiseGraph(SlamMap* map, const GraphSelection& selection, const GraphOptions& options) {

@@ -151,7 +151,7 @@ std::optional<int> RoomSlam::Impl::MatchFreeWall(const WallMeasurement& m, const
   std::optional<int> best;
   double best_cost = 1e18;
   for (const int id : room.free_walls) {
-    const auto cost = WallGateCost(WallInRobotFrame(map.walls[id].line, pose).Canonical(), m.line, gates);
+    const auto cost = WallGateCost(SeenFace(map.walls[id], pose), m.line, gates);
     if (cost && *cost < best_cost) best_cost = *cost, best = id;
   }
   return best;
@@ -167,7 +167,7 @@ void RoomSlam::Impl::AssociateFreeWall(Keyframe* kf, const WallMeasurement& m, c
   const Eigen::Vector2d from = pose * m.from, to = pose * m.to;
   for (const int side : room.walls) {
     const Wall& wall = map.walls[side];
-    if (!wall.real || !WallGateCost(WallInRobotFrame(wall.line, pose).Canonical(), m.line, wide)) continue;
+    if (!wall.real || !WallGateCost(SeenFace(wall, pose), m.line, wide)) continue;
     if (!wall.seen || wall.SeenOverlap(from, to) >= 0.5 * (to - from).norm()) return;
   }
   const WallLine world = WallInWorldFrame(m.line, pose);

@@ -279,6 +279,12 @@ std::vector<std::array<Eigen::Vector2d, 2>> Wall::CoveredPieces(int min_count) c
   return pieces;
 }
 
+WallLine SeenFace(const Wall& wall, const Pose2& robot) {
+  const WallLine line = WallInRobotFrame(wall.line, robot);
+  const WallLine face = line.Canonical();
+  return {face.rho - wall.FaceOffset(line.rho >= 0.0 ? 1 : -1), face.theta};
+}
+
 void Wall::Absorb(const Wall& other) {
   // The other wall's bins count along its own direction: reversed, bin b is bin -b-1 here.
   const bool reversed = line.direction().dot(other.line.direction()) < 0.0;

@@ -30,6 +30,14 @@ struct Wall {
   // `prior` with this information in (rho, theta). Zero information: no prior yet.
   WallLine prior;
   Eigen::Matrix2d prior_information = Eigen::Matrix2d::Zero();
+  // How far the face seen from the side opposite `thickness_face` (the side the first
+  // measurement came from, +1 or -1 as WallObservation::sign; 0: not yet estimated) lies nearer
+  // that side's observers (backend.wall_thickness_sigma_m). Not in the paper.
+  double thickness_m = 0.0;
+  int thickness_face = 0;
+  // How much nearer than the line a measurement from side `sign` sees the wall: the thickness
+  // from the side opposite its face, else 0.
+  double FaceOffset(int sign) const { return thickness_face != 0 && sign != thickness_face ? thickness_m : 0.0; }
   // The part of the line measurements have covered (world frame, on the line), not in the
   // paper: where the robot saw the wall, as against the infinite line the method keeps.
   bool seen = false;
@@ -62,6 +70,10 @@ struct Wall {
   // Takes over what another wall found to be the same one has seen (the corridor merge).
   void Absorb(const Wall& other);
 };
+
+// The face of `wall` that a robot at `robot` sees, in the robot's frame (canonical): the wall's
+// line, nearer by its thickness from the side opposite its face (Wall::FaceOffset).
+WallLine SeenFace(const Wall& wall, const Pose2& robot);
 
 struct Object {
   int id = -1;

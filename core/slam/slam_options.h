@@ -137,6 +137,11 @@ struct BackEndOptions {                 // paper, Section III-I
   // 0: off.
   double square_sigma_deg = 1.0;
   double square_gate_deg = 6.0;
+  // Not in the paper: a wall is as thick as a wall is, and a line measured from the other side
+  // of a wall than its first measurement is its other face, nearer by the wall's thickness, a
+  // parameter of each graph that holds measurements from both sides, with a prior of 0 and this
+  // sigma (at least 0). 0: one line seen alike from both sides, as in the paper.
+  double wall_thickness_sigma_m = 0.5;
 };
 
 // What the back-end's graphs take: the measurements' noise models and the solver's settings.

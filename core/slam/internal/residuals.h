@@ -175,6 +175,34 @@ struct WallResidual {
   double inverse_sigma_rho_, inverse_sigma_theta_;
 };
 
+// A wall measured from the side opposite its face (the side of its first measurement): the line
+// seen is its other face, `thickness` nearer the robot than eq. (2) predicts. Not in the paper.
+struct OtherFaceResidual {
+  OtherFaceResidual(const WallLine& measured, int sign, double sigma_rho, double sigma_theta)
+      : measured_(measured), sign_(sign), inverse_sigma_rho_(1.0 / sigma_rho),
+        inverse_sigma_theta_(1.0 / sigma_theta) {}
+
+  template <typename T>
+  bool operator()(const T* pose, const T* wall, const T* thickness, T* r) const {
+    T predicted[2];
+    WallResidual::Predict(pose, wall, sign_, predicted);
+    r[0] = (predicted[0] - thickness[0] - T(measured_.rho)) * T(inverse_sigma_rho_);
+    r[1] = WrapAngleT(predicted[1] - T(measured_.theta)) * T(inverse_sigma_theta_);
+    return true;
+  }
+
+  static ceres::CostFunction* Create(const WallLine& measured, int sign, double sigma_rho,
+                                     double sigma_theta) {
+    return new ceres::AutoDiffCostFunction<OtherFaceResidual, 2, 3, 2, 1>(
+        new OtherFaceResidual(measured, sign, sigma_rho, sigma_theta));
+  }
+
+ private:
+  WallLine measured_;
+  int sign_;
+  double inverse_sigma_rho_, inverse_sigma_theta_;
+};
+
 // A wall square to its room's direction phi (not in the paper): theta - phi - offset, offset the
 // multiple of a quarter turn it was nearest when the graph was built.
 struct SquareWallResidual {

@@ -11,6 +11,7 @@ namespace {
 
 using backend::ObjectResidual;
 using backend::OdometryResidual;
+using backend::OtherFaceResidual;
 using backend::PosePriorResidual;
 using backend::SquareWallResidual;
 using backend::WallResidual;
@@ -119,6 +120,19 @@ TEST(WallResidual, Eq2PredictsTheWallInTheRobotFrame) {
   cost->Evaluate(params, r, nullptr);
   EXPECT_NEAR(r[0], 0.0, 1e-9);
   EXPECT_NEAR(r[1], 0.0, 1e-9);  // angles compared wrapped: pi and -pi agree
+}
+
+// Wall x = 3 0.25 m thick, its line the west face; the robot at (4, 5) east of it measures the
+// east face 0.75 m away, which the wall's line and thickness explain.
+TEST(OtherFaceResidual, TheFarSideMeasuresTheLineNearerByTheThickness) {
+  const double beyond[3] = {4.0, 5.0, 0.0}, wall[2] = {3.0, 0.0}, thickness[1] = {0.25};
+  std::unique_ptr<ceres::CostFunction> cost(OtherFaceResidual::Create({0.75, M_PI}, -1, 0.1, 0.1));
+  const double* params[3] = {beyond, wall, thickness};
+  double r[2];
+  cost->Evaluate(params, r, nullptr);
+  EXPECT_NEAR(r[0], 0.0, 1e-9);
+  EXPECT_NEAR(r[1], 0.0, 1e-9);
+  ExpectJacobiansMatchNumerical(*cost, {{0.5, -0.8, 0.3}, {2.5, 0.9}, {0.1}}, 2);
 }
 
 TEST(WallResidual, JacobiansMatchNumericalDifferences) {

@@ -8,16 +8,10 @@
 #include <optional>
 
 #include "core/common/random.h"
+#include "tests/core/slam/measure_wall.h"
 
 namespace roomslam {
 namespace {
-
-// Keyframe `kf` measures wall `w` exactly as it is seen from `from`.
-void MeasureWall(SlamMap* map, Keyframe* kf, int w, const Pose2& from) {
-  const WallLine seen = WallInRobotFrame(map->walls[w].line, from);
-  kf->walls.push_back({w, seen.Canonical(), seen.rho >= 0 ? 1 : -1});
-  map->walls[w].observers.push_back(kf->id);
-}
 
 // A robot driving along a corridor between walls y = 1 and y = -1, seeing both, with biased
 // odometry: optimising the room's graph must pull the drifting poses back onto the walls.
@@ -148,56 +142,6 @@ TEST(RoomGraph, TheWholeMapsGraphHoldsEveryRoomSquareWhereRoomsOutnumberWalls) {
   EXPECT_NEAR(map.keyframes.back().pose.x(), 10.0, 1e-6);
 }
 
-// A room seen on a first visit (keyframes 0 to 2 facing the walls x = 3 and y = 2), left for 4 m
-// of a square and entered again (keyframes 8 to 10) with odometry that says the robot is back
-// where it began; the second visit's measurements of the old walls are taken `offset` metres
-// nearer to the wall x = 3 than odometry allows.
-SlamMap LoopMap(double offset, GraphSelection* selection) {
-  SlamMap map;
-  const int east = map.AddWall({3.0, 0.0}, true), north = map.AddWall({2.0, M_PI / 2}, true);
-  const std::vector<Pose2> truth{{0, 0, 0},    {0.2, 0, 0},  {0.4, 0, 0},  {1.0, 0, 0},
-                                 {1.0, -1, 0}, {0.0, -1, 0}, {-0.6, -1, 0}, {-0.6, 0, 0},
-                                 {0.0, 0, 0},  {0.2, 0, 0},  {0.4, 0, 0}};
-  for (std::size_t k = 0; k < truth.size(); ++k) {
-    Keyframe kf;
-    kf.id = static_cast<int>(k);
-    kf.odometry = kf.pose = truth[k];
-    kf.entry = k == 0 || k == 8;
-    kf.entry_prior = truth[k];
-    if (k <= 2 || k >= 8) {
-      const Pose2 seen_from = k >= 8 ? Pose2(truth[k].x() + offset, truth[k].y(), 0.0) : truth[k];
-      for (const int w : {east, north}) {
-        MeasureWall(&map, &kf, w, seen_from);
-      }
-    }
-    map.keyframes.push_back(kf);
-    selection->keyframes.push_back(kf.id);
-  }
-  selection->walls = {east, north};
-  selection->fixed_keyframes = {0};
-  return map;
-}
-
-TEST(RoomGraph, ALoopThatFitsIsKeptAndOneThatDoesNotIsPutBack) {
-  const GraphOptions options = SlamOptions{}.graph();
-  GraphSelection selection;
-  SlamMap map = LoopMap(0.0, &selection);
-  LoopCheck check = CheckLoop(&map, selection, 8, options, 0.999);
-  EXPECT_TRUE(check.kept);
-  EXPECT_EQ(check.dof, 2 * 2 * 3);  // three keyframes measuring two old walls
-  EXPECT_NEAR(check.bound, ChiSquareQuantile(0.999, 12), 1e-9);
-  EXPECT_LT(check.chi2, 1.0);
-  EXPECT_NEAR(map.keyframes[10].pose.x(), 0.4, 1e-3);
-
-  // 0.5 m off where 5 m of odometry put the robot: the loop's measurements cannot be explained.
-  map = LoopMap(0.5, &(selection = {}));
-  const Pose2 before = map.keyframes[10].pose;
-  check = CheckLoop(&map, selection, 8, options, 0.999);
-  EXPECT_FALSE(check.kept);
-  EXPECT_GT(check.chi2, check.bound);
-  EXPECT_EQ(map.keyframes[10].pose.translation(), before.translation());  // put back as it was
-}
-
 // A robot facing the wall x = 4 turns a quarter turn in place, its odometry turning 4 degrees
 // too far (within what the back-end assumes of a turn), and then sees only the wall y = 3. The
 // wall seen after the turn starts with the turn's heading error; held square to the wall before
@@ -278,6 +222,49 @@ TEST(FindSquareWalls, TheDirectionMostOfTheSeenLengthTakesAndTheWallsWithinTheGa
   EXPECT_FALSE(FindSquareWalls(map, {a, diagonal}, gate));  // one wall of each direction
   EXPECT_FALSE(FindSquareWalls(map, {a}, gate));
   EXPECT_FALSE(FindSquareWalls(map, {}, gate));
+}
+
+// A wall 0.2 m thick at x = 2 (faces x = 1.9 and x = 2.1), driven through by a doorway along
+// y = 0 beside a wall y = 1, on exact odometry: each side measures its own face. Taken as one
+// line, the graph pulls the poses of one side towards the other by part of the thickness;
+// with the thickness a parameter it finds the 0.2 m and leaves every pose where it was.
+TEST(RoomGraph, AWallMeasuredFromBothSidesIsTwoFacesItsThicknessApart) {
+  for (const double sigma : {0.0, 0.3}) {
+    SCOPED_TRACE(sigma);
+    SlamMap map;
+    const int wall = map.AddWall({1.9, 0.0}, true), north = map.AddWall({1.0, M_PI / 2}, true);
+    for (int k = 0; k < 20; ++k) {
+      const Pose2 truth(0.2 * k, 0.0, 0.0);
+      Keyframe kf;
+      kf.id = k;
+      kf.odometry = kf.pose = truth;
+      kf.entry = k == 0;
+      MeasureWall(&map, &kf, north, truth);
+      if (std::fabs(truth.x() - 2.0) > 0.3) {  // the face on the robot's side
+        const WallLine face{truth.x() < 2.0 ? 1.9 : 2.1, 0.0};
+        const WallLine seen = WallInRobotFrame(face, truth);
+        kf.walls.push_back({wall, seen.Canonical(), seen.rho >= 0 ? 1 : -1});
+        map.walls[wall].observers.push_back(k);
+      }
+      map.keyframes.push_back(kf);
+    }
+    std::vector<int> keyframes(20);
+    for (int k = 0; k < 20; ++k) keyframes[k] = k;
+    SlamOptions options;
+    options.walls.sigma_rho_m = 0.02;
+    options.backend.wall_thickness_sigma_m = sigma;
+    OptimiseGraph(&map, {keyframes, {wall, north}, {}, {}}, options.graph());
+    double worst = 0.0;
+    for (const Keyframe& kf : map.keyframes) worst = std::max(worst, std::fabs(kf.pose.x() - 0.2 * kf.id));
+    if (sigma > 0.0) {
+      EXPECT_NEAR(map.walls[wall].thickness_m, 0.2, 0.01);
+      EXPECT_EQ(map.walls[wall].thickness_face, 1);  // first measured from x < 1.9
+      EXPECT_LT(worst, 0.01);
+    } else {
+      EXPECT_EQ(map.walls[wall].thickness_face, 0);
+      EXPECT_GT(worst, 0.05);
+    }
+  }
 }
 
 TEST(RoomGraph, OdometrySigmaFollowsTheMotionModel) {
