@@ -13,7 +13,13 @@ Usage:
   scripts/dev_set.py [--worlds ipa|bundled|all|NAME,...] [--profiles default,realistic]
                      [--seeds 1,2,3] [--jobs 2] [--work DIR] [--bin ROOMSLAM] [--ipa DIR]
                      [--variant NAME=CONFIG ...] [--ablate SECTION.KEY[=VALUE],...]
-                     [--write docs/results.md] [--table-only]
+                     [--about TEXT] [--join DIR,...] [--write docs/results.md] [--table-only]
+
+`--about` says in a sentence what build the sweep ran (kept in WORK/about.txt, quoted in the table's
+header). `--join` adds the variants of other sweeps' WORK folders to the tables, each sweep named in
+the header with its command and its about.txt; a joined sweep's own `on` rows are left out, and the
+header says in how many runs they differ from this sweep's `on`, so that a reader knows whether the
+joined rows compare with this build's defaults.
 """
 
 import argparse
@@ -206,19 +212,64 @@ def totals_table(records):
     return rows
 
 
-def section(records, command):
+def load(work):
+    """A sweep's records, command and about text (empty where the sweep kept none)."""
+    records_file, command_file, about_file = work / "records.jsonl", work / "command.txt", work / "about.txt"
+    if not records_file.is_file():
+        sys.exit(f"dev_set.py: {records_file}: no such file (a sweep's --work folder holds one)")
+    records = []
+    for number, line in enumerate(records_file.read_text().splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError as error:
+            sys.exit(f"dev_set.py: {records_file}:{number}: not a JSON record ({error.msg})")
+    command = command_file.read_text().strip() if command_file.is_file() else "scripts/dev_set.py"
+    about = about_file.read_text().strip() if about_file.is_file() else ""
+    return records, command, about
+
+
+def join(records, sweeps):
+    """This sweep's records with the other sweeps' variants, and a sentence on each joined sweep."""
+    def key(r):
+        return r["world"], r["profile"], r["seed"]
+    own_on = {key(r): r for r in records if r["variant"] == "on"}
+    own_variants = {r["variant"] for r in records}
+    joined, sentences = list(records), []
+    for work in sweeps:
+        theirs, command, about = load(work)
+        their_on = [r for r in theirs if r["variant"] == "on"]
+        differ = sum(1 for r in their_on if key(r) in own_on and
+                     (r["map"], r["ate_m"]) != (own_on[key(r)]["map"], own_on[key(r)]["ate_m"]))
+        compared = sum(1 for r in their_on if key(r) in own_on)
+        added = [r for r in theirs if r["variant"] != "on"]
+        clash = {r["variant"] for r in added} & own_variants
+        if clash:
+            sys.exit(f"dev_set.py: --join {work}: variant {sorted(clash)[0]!r} is in more than one sweep")
+        own_variants |= {r["variant"] for r in added}
+        joined += added
+        names = ", ".join(f"`{v}`" for v in sorted({r["variant"] for r in added})) or "none"
+        sentences.append(f"Joined: the rows {names} of `{command}`" + (f" ({about})" if about else "") +
+                         f"; that sweep's own `on` differs from this one's in {differ} of the {compared} runs "
+                         "both made.")
+    return joined, sentences
+
+
+def section(records, command, about="", joined=()):
     seeds = sorted({r["seed"] for r in records})
     profiles = sorted({r["profile"] for r in records})
     counted = all(r["map"]["objects"].get("detected") is not None for r in records)
     denominator = ("the objects the camera saw (boxed in 10 frames or more)" if counted else
                    "all of the world's objects (these records predate the simulator's counts of what the camera saw)")
     lines = [BEGIN, "## The development set", "",
-             f"Made by `{command}` on {time.strftime('%Y-%m-%d')} ({len(records)} runs; seeds "
+             f"Made by `{command}`" + (f" ({about})" if about else "") + f", table written "
+             f"{time.strftime('%Y-%m-%d')} ({len(records)} runs; seeds "
              f"{', '.join(map(str, seeds))}; profiles {', '.join(profiles)}; 320x240, 10 Hz). Each row is one "
              "world at one profile over its seeds, with the worst seed's figure in each column. Rooms are scored "
              "as the IPA benchmark scores a segmentation (recall over the true rooms the path enters, precision "
              "over the mapped rooms); objects found are the share of " + denominator + " with a mapped object "
-             "of their class within 0.6 m.", "",
+             "of their class within 0.6 m." + "".join(" " + sentence for sentence in joined), "",
              "Targets: recall and precision >= 0.85, worst overlap <= 10 %, every entered room >= 80 % covered, "
              "ATE <= 0.10 m and 25 % of the odometry's (default) or 0.25 m and 50 % (realistic), objects found "
              ">= 60 %, median object error < 0.25 m, no duplicates, <= 10 % unmatched.", "",
@@ -254,6 +305,8 @@ def main():
                              "for each parameter set to VALUE (the paper's value of a changed default)")
     parser.add_argument("--write", type=pathlib.Path, help="results file to write the tables into")
     parser.add_argument("--table-only", action="store_true", help="tables from WORK/records.jsonl, no runs")
+    parser.add_argument("--about", help="a sentence on the build the sweep runs, kept in WORK/about.txt")
+    parser.add_argument("--join", default="", help="DIR,...: other sweeps' WORK folders whose variants join the tables")
     args = parser.parse_args()
 
     BIN = args.bin.resolve()
@@ -283,7 +336,11 @@ def main():
         cases = [(w, p, int(s)) for w in worlds(args.worlds) for p in args.profiles.split(",")
                  for s in args.seeds.split(",")]
         records_file.write_text("")
-        (args.work / "command.txt").write_text(" ".join(["scripts/dev_set.py"] + sys.argv[1:]) + "\n")
+        # --about's sentence is kept on its own (about.txt), not in the command.
+        argv = [a for i, a in enumerate(sys.argv[1:]) if a != "--about" and (i == 0 or sys.argv[i] != "--about")]
+        (args.work / "command.txt").write_text(" ".join(["scripts/dev_set.py"] + [a for a in argv
+                                                         if not a.startswith("--about=")]) + "\n")
+        (args.work / "about.txt").write_text((args.about or "") + "\n")
         with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
             futures = {pool.submit(score, w, p, s, variants, args.work): (w, p, s) for w, p, s in cases}
             for done, future in enumerate(concurrent.futures.as_completed(futures), 1):
@@ -296,10 +353,11 @@ def main():
                           f"{fmt(rooms['recall'])} precision {fmt(rooms['precision'])} overlap "
                           f"{100 * rooms['worst_overlap']:.0f} % ATE {record['ate_m']:.3f} m; missed "
                           f"{', '.join(misses(record)) or 'none'}", flush=True)
-    records = [json.loads(line) for line in records_file.read_text().splitlines() if line]
-    command_file = args.work / "command.txt"
-    command = command_file.read_text().strip() if command_file.exists() else "scripts/dev_set.py " + " ".join(sys.argv[1:])
-    text = section(records, command)
+    if args.table_only and args.about is not None:
+        (args.work / "about.txt").write_text(args.about + "\n")
+    records, command, about = load(args.work)
+    records, joined = join(records, [pathlib.Path(d) for d in filter(None, args.join.split(","))])
+    text = section(records, command, about, joined)
     print(text)
     if args.write:
         write_results(args.write, text)
