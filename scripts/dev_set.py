@@ -239,10 +239,9 @@ def join(records, sweeps):
     joined, sentences = list(records), []
     for work in sweeps:
         theirs, command, about = load(work)
-        their_on = [r for r in theirs if r["variant"] == "on"]
-        differ = sum(1 for r in their_on if key(r) in own_on and
-                     (r["map"], r["ate_m"]) != (own_on[key(r)]["map"], own_on[key(r)]["ate_m"]))
-        compared = sum(1 for r in their_on if key(r) in own_on)
+        pairs = [(r, own_on[key(r)]) for r in theirs if r["variant"] == "on" and key(r) in own_on]
+        differ = sum((a["map"], a["ate_m"]) != (b["map"], b["ate_m"]) for a, b in pairs)
+        compared = len(pairs)
         added = [r for r in theirs if r["variant"] != "on"]
         clash = {r["variant"] for r in added} & own_variants
         if clash:
@@ -337,9 +336,12 @@ def main():
                  for s in args.seeds.split(",")]
         records_file.write_text("")
         # --about's sentence is kept on its own (about.txt), not in the command.
-        argv = [a for i, a in enumerate(sys.argv[1:]) if a != "--about" and (i == 0 or sys.argv[i] != "--about")]
-        (args.work / "command.txt").write_text(" ".join(["scripts/dev_set.py"] + [a for a in argv
-                                                         if not a.startswith("--about=")]) + "\n")
+        command, skip = ["scripts/dev_set.py"], False
+        for argument in sys.argv[1:]:
+            if not skip and argument != "--about" and not argument.startswith("--about="):
+                command.append(argument)
+            skip = argument == "--about"
+        (args.work / "command.txt").write_text(" ".join(command) + "\n")
         (args.work / "about.txt").write_text((args.about or "") + "\n")
         with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
             futures = {pool.submit(score, w, p, s, variants, args.work): (w, p, s) for w, p, s in cases}

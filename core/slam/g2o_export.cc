@@ -80,7 +80,7 @@ std::string GraphToG2o(const SlamMap& map, const GraphOptions& options) {
       if (!map.walls[o.wall].real) continue;
       // The other face's measurement, moved out by the thickness, is the residual roomslam minimised.
       WallObservation seen = o;
-      seen.measured.rho += map.walls[o.wall].FaceOffset(o.sign);
+      seen.measured = map.walls[o.wall].AsLineMeasurement(o.measured, o.sign);
       const G2oLine z = G2oWallMeasurement(seen);
       Append(&out, "EDGE_SE2_LINE2D %d %d %.17g %.17g %.17g 0 %.17g\n", kf.id, wall_base + o.wall, z.theta, z.rho,
              wall_theta_information, wall_rho_information);

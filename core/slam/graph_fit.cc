@@ -40,7 +40,7 @@ GraphFit EvaluateWholeGraph(const SlamMap& map, const GraphOptions& options) {
       const Wall& wall = map.walls[o.wall];
       if (!wall.real) continue;
       const std::array<double, 2> line{wall.line.rho, wall.line.theta};
-      const WallLine measured{o.measured.rho + wall.FaceOffset(o.sign), o.measured.theta};
+      const WallLine measured = wall.AsLineMeasurement(o.measured, o.sign);
       double r[2];
       backend::WallResidual(measured, o.sign, sigma_rho, sigma_theta)(pose.data(), line.data(), r);
       add(r, 2);

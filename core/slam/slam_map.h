@@ -38,6 +38,11 @@ struct Wall {
   // How much nearer than the line a measurement from side `sign` sees the wall: the thickness
   // from the side opposite its face, else 0.
   double FaceOffset(int sign) const { return thickness_face != 0 && sign != thickness_face ? thickness_m : 0.0; }
+  // A measurement of this wall as one of its line: a far-side face's moved out by the thickness,
+  // as the whole map's chi2 and the g2o export compare it with eq. (2).
+  WallLine AsLineMeasurement(const WallLine& measured, int sign) const {
+    return {measured.rho + FaceOffset(sign), measured.theta};
+  }
   // The part of the line measurements have covered (world frame, on the line), not in the
   // paper: where the robot saw the wall, as against the infinite line the method keeps.
   bool seen = false;

@@ -139,8 +139,8 @@ struct BackEndOptions {                 // paper, Section III-I
   double square_gate_deg = 6.0;
   // Not in the paper: a wall is as thick as a wall is, and a line measured from the other side
   // of a wall than its first measurement is its other face, nearer by the wall's thickness, a
-  // parameter of each graph that holds measurements from both sides, with a prior of 0 and this
-  // sigma (at least 0). 0: one line seen alike from both sides, as in the paper.
+  // parameter of each graph that holds such a measurement, with a prior of 0 and this sigma (at
+  // least 0). 0: one line seen alike from both sides, as in the paper.
   double wall_thickness_sigma_m = 0.5;
 };
 

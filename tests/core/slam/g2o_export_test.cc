@@ -212,7 +212,7 @@ class G2oAgreement : public ::testing::Test {
     const std::vector<double>& line = file_.vertices.at(vertex);
     const double wall[2] = {line[1], line[0]};  // roomslam's block is (rho, theta)
     // From the side opposite the wall's face, roomslam measures the other face (OtherFaceResidual).
-    const WallLine measured{o.measured.rho + map_->walls[o.wall].FaceOffset(o.sign), o.measured.theta};
+    const WallLine measured = map_->walls[o.wall].AsLineMeasurement(o.measured, o.sign);
     double r[2];
     backend::WallResidual(measured, o.sign, options_.walls.sigma_rho_m,
                           options_.walls.sigma_theta_deg * std::numbers::pi / 180.0)(pose.data(), wall, r);
