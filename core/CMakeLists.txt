@@ -103,7 +103,8 @@ roomslam_layer(frontend
 target_include_directories(roomslam_frontend SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS})
 roomslam_layer(slam
   SOURCES slam/background_solver.cc slam/data_association.cc slam/estimator.cc slam/g2o_export.cc
-          slam/graph_fit.cc slam/loop_closure.cc slam/room_graph.cc slam/room_slam.cc slam/room_slam_association.cc
+          slam/graph_fit.cc slam/heading_gate.cc slam/loop_closure.cc slam/room_graph.cc slam/room_slam.cc
+          slam/room_slam_association.cc
           slam/rooms.cc slam/slam_map.cc slam/slam_map_retirement.cc slam/slam_options.cc
   LAYERS roomslam::frontend roomslam::io roomslam::types roomslam::common
   PRIVATE Ceres::ceres Threads::Threads)

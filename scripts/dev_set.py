@@ -13,13 +13,15 @@ Usage:
   scripts/dev_set.py [--worlds ipa|bundled|all|NAME,...] [--profiles default,realistic]
                      [--seeds 1,2,3] [--jobs 2] [--work DIR] [--bin ROOMSLAM] [--ipa DIR]
                      [--variant NAME=CONFIG ...] [--ablate SECTION.KEY[=VALUE],...]
-                     [--about TEXT] [--join DIR,...] [--write docs/results.md] [--table-only]
+                     [--about TEXT] [--join DIR[:on=NAME],...] [--write docs/results.md] [--table-only]
 
 `--about` says in a sentence what build the sweep ran (kept in WORK/about.txt, quoted in the table's
 header). `--join` adds the variants of other sweeps' WORK folders to the tables, each sweep named in
 the header with its command and its about.txt; a joined sweep's own `on` rows are left out, and the
 header says in how many runs they differ from this sweep's `on`, so that a reader knows whether the
-joined rows compare with this build's defaults.
+joined rows compare with this build's defaults. `--join DIR:on=NAME` adds that sweep's `on` rows too,
+as variant NAME: the build before a rule, when the rule switched off maps byte for byte as it did,
+so that a new rule's off-and-on figure needs no second mapping of every sequence.
 """
 
 import argparse
@@ -231,25 +233,31 @@ def load(work):
 
 
 def join(records, sweeps):
-    """This sweep's records with the other sweeps' variants, and a sentence on each joined sweep."""
+    """This sweep's records with the other sweeps' variants, and a sentence on each joined sweep.
+
+    `sweeps` holds (WORK folder, name or None): with a name, that sweep's own `on` rows join too, as
+    variant NAME (the build before a rule, when the rule switched off maps as that build did)."""
     def key(r):
         return r["world"], r["profile"], r["seed"]
     own_on = {key(r): r for r in records if r["variant"] == "on"}
     own_variants = {r["variant"] for r in records}
     joined, sentences = list(records), []
-    for work in sweeps:
+    for work, on_as in sweeps:
         theirs, command, about = load(work)
         pairs = [(r, own_on[key(r)]) for r in theirs if r["variant"] == "on" and key(r) in own_on]
         differ = sum((a["map"], a["ate_m"]) != (b["map"], b["ate_m"]) for a, b in pairs)
         compared = len(pairs)
         added = [r for r in theirs if r["variant"] != "on"]
+        if on_as:
+            added += [dict(r, variant=on_as) for r in theirs if r["variant"] == "on"]
         clash = {r["variant"] for r in added} & own_variants
         if clash:
             sys.exit(f"dev_set.py: --join {work}: variant {sorted(clash)[0]!r} is in more than one sweep")
         own_variants |= {r["variant"] for r in added}
         joined += added
         names = ", ".join(f"`{v}`" for v in sorted({r["variant"] for r in added})) or "none"
-        sentences.append(f"Joined: the rows {names} of `{command}`" + (f" ({about})" if about else "") +
+        renamed = f" (its `on` as `{on_as}`)" if on_as else ""
+        sentences.append(f"Joined: the rows {names} of `{command}`{renamed}" + (f" ({about})" if about else "") +
                          f"; that sweep's own `on` differs from this one's in {differ} of the {compared} runs "
                          "both made.")
     return joined, sentences
@@ -305,7 +313,9 @@ def main():
     parser.add_argument("--write", type=pathlib.Path, help="results file to write the tables into")
     parser.add_argument("--table-only", action="store_true", help="tables from WORK/records.jsonl, no runs")
     parser.add_argument("--about", help="a sentence on the build the sweep runs, kept in WORK/about.txt")
-    parser.add_argument("--join", default="", help="DIR,...: other sweeps' WORK folders whose variants join the tables")
+    parser.add_argument("--join", default="",
+                        help="DIR[:on=NAME],...: other sweeps' WORK folders whose variants join the tables; "
+                             "on=NAME adds that sweep's own `on` rows as variant NAME")
     args = parser.parse_args()
 
     BIN = args.bin.resolve()
@@ -358,7 +368,14 @@ def main():
     if args.table_only and args.about is not None:
         (args.work / "about.txt").write_text(args.about + "\n")
     records, command, about = load(args.work)
-    records, joined = join(records, [pathlib.Path(d) for d in filter(None, args.join.split(","))])
+    sweeps = []
+    for item in filter(None, args.join.split(",")):
+        folder, _, rename = item.partition(":")
+        name = rename.partition("on=")[2] if rename.startswith("on=") else None
+        if rename and (not name or name == "on"):
+            sys.exit(f"dev_set.py: --join {item!r}: expected DIR or DIR:on=NAME, NAME not 'on'")
+        sweeps.append((pathlib.Path(folder), name))
+    records, joined = join(records, sweeps)
     text = section(records, command, about, joined)
     print(text)
     if args.write:

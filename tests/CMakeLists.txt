@@ -63,7 +63,7 @@ find_package(PCL 1.13 REQUIRED COMPONENTS common sample_consensus)
 roomslam_add_test(core_slam_test LABEL core
   SOURCES core/slam/residuals_test.cc core/slam/association_test.cc core/slam/rooms_test.cc
           core/slam/room_graph_test.cc core/slam/graph_fit_test.cc core/slam/slam_map_test.cc core/slam/slam_options_test.cc core/slam/g2o_export_test.cc
-          core/slam/room_slam_test.cc core/slam/room_leaving_test.cc
+          core/slam/room_slam_test.cc core/slam/room_leaving_test.cc core/slam/heading_gate_test.cc
   LIBS roomslam::core Ceres::ceres)
 roomslam_add_test(core_frontend_test LABEL core
   SOURCES core/frontend/floor_calibration_test.cc core/frontend/front_end_test.cc core/frontend/yolo_detector_test.cc

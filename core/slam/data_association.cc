@@ -26,9 +26,9 @@ std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pos
     const Wall& wall = map.walls[room.walls[k]];
     const WallLine predicted = SeenFace(wall, robot);  // eq. (2)
     const double d_theta = AngleDistance(predicted.theta, measurement.line.theta);
-    if (d_theta >= gates.theta_rad) continue;
+    if (d_theta >= gates.Theta(room.walls[k])) continue;
     if (wall.real) {
-      const auto cost = WallGateCost(predicted, measurement.line, gates);
+      const auto cost = WallGateCost(predicted, measurement.line, gates.For(room.walls[k]));
       if (cost && *cost < best_real_cost) best_real_cost = *cost, best_real = k;
     } else if (d_theta < best_virtual_cost) {
       best_virtual_cost = d_theta;
@@ -41,14 +41,14 @@ std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pos
 std::optional<int> NearerFreeWall(const SlamMap& map, const Room& room, const Pose2& robot,
                                   const WallMeasurement& measurement, int side, const WallGates& gates) {
   const auto side_cost =
-      WallGateCost(SeenFace(map.walls[side], robot), measurement.line, gates);
+      WallGateCost(SeenFace(map.walls[side], robot), measurement.line, gates.For(side));
   const Eigen::Vector2d from = robot * measurement.from, to = robot * measurement.to;
   std::optional<int> best;
   double best_cost = side_cost ? *side_cost : 1e18;
   for (const int id : room.free_walls) {
     const Wall& wall = map.walls[id];
     if (!wall.real || !wall.seen || wall.SeenOverlap(from, to) < 0.5 * (to - from).norm()) continue;
-    const auto cost = WallGateCost(SeenFace(wall, robot), measurement.line, gates);
+    const auto cost = WallGateCost(SeenFace(wall, robot), measurement.line, gates.For(id));
     if (cost && *cost < best_cost) best_cost = *cost, best = id;
   }
   return best;
@@ -92,7 +92,7 @@ std::optional<int> SharedWall(const SlamMap& map, int room_id, const Pose2& robo
         continue;
       }
       if (MeetAtCorner(wall, line, from, to, corner_rad)) continue;
-      const auto cost = WallGateCost(SeenFace(wall, robot), measurement.line, gates);
+      const auto cost = WallGateCost(SeenFace(wall, robot), measurement.line, gates.For(w));
       if (cost && *cost < best_cost) best_cost = *cost, best = w;
     }
   }

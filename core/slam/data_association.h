@@ -1,5 +1,7 @@
 #pragma once
 
+#include <algorithm>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -13,7 +15,13 @@ namespace roomslam {
 
 struct WallGates {
   double rho_m = 0.2;
-  double theta_rad = 0.436;  // 25 degrees
+  double theta_rad = 0.436;  // 25 degrees: the paper's, and the widest
+  // Each wall's angle gate where narrower than theta_rad (HeadingGate::Gate); empty: theta_rad
+  // for every wall.
+  std::function<double(int wall)> theta_of = nullptr;
+  double Theta(int wall) const { return theta_of ? std::min(theta_rad, theta_of(wall)) : theta_rad; }
+  // The gates for comparing a line with `wall`.
+  WallGates For(int wall) const { return {rho_m, Theta(wall), {}}; }
 };
 
 // The cost of matching a measured line with a predicted one (both robot frame, canonical):

@@ -265,6 +265,7 @@ bool RoomSlam::Impl::ChangeRooms(const SequenceFrame& frame, double* backend_ms)
 
 int RoomSlam::Impl::AddGraphPose(const SequenceFrame& frame, const Pose2& odometry, const FrontEndOutput& measured,
                                  bool entry, double* backend_ms) {
+  if (!map.keyframes.empty()) heading_gate.Moved(map.keyframes.back().odometry.inverse() * odometry, options.motion);
   const int id = AddKeyframe(frame, odometry, entry);
   info.keyframe = id;
   Keyframe& kf = map.keyframes[id];

@@ -61,11 +61,23 @@ bool RoomSlam::Impl::ConfirmVirtualWall(Wall* wall, const WallLine& measured) co
   return true;
 }
 
+WallGates RoomSlam::Impl::CurrentWallGates() const {
+  const AssociationOptions& a = options.association;
+  WallGates gates{relocalising > 0 ? options.loop_closure.relocalise_rho_m : a.wall_rho_m,
+                  a.wall_theta_deg * kDegree};
+  // Re-entering a known room, the heading is off its walls by the drift since the last visit,
+  // which the motion model since the last wall does not hold: the paper's gate.
+  if (relocalising > 0 || a.wall_theta_probability <= 0.0) return gates;
+  const double line_sigma = options.walls.sigma_theta_deg * kDegree;
+  gates.theta_of = [this, line_sigma, widest = gates.theta_rad, p = a.wall_theta_probability](int wall) {
+    return heading_gate.Gate(wall, widest, line_sigma, p);
+  };
+  return gates;
+}
+
 void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurement>& walls) {
   Room& room = map.rooms[current_room];
-  const WallGates gates{relocalising > 0 ? options.loop_closure.relocalise_rho_m
-                                         : options.association.wall_rho_m,
-                        options.association.wall_theta_deg * kDegree};
+  const WallGates gates = CurrentWallGates();
   std::array<const WallMeasurement*, 4> chosen{};
   std::vector<const WallMeasurement*> unplaced;  // taken by no side: free walls
   std::vector<std::pair<const WallMeasurement*, int>> on_free_walls;  // nearer a real free wall than a side
@@ -103,8 +115,8 @@ void RoomSlam::Impl::AssociateWalls(Keyframe* kf, const std::vector<WallMeasurem
     int id = room.walls[k];
     if (!map.walls[id].real) {
       const auto shared = options.rooms.share_walls ? SharedWall(map, current_room, pose, *m,
-                                                                   {options.association.wall_rho_m,
-                                                                    options.association.wall_theta_deg * kDegree},
+                                                                   {options.association.wall_rho_m, gates.theta_rad,
+                                                                    gates.theta_of},
                                                                    options.rooms.corner_deg * kDegree)
                                                       : std::nullopt;
       const auto free = MatchFreeWall(*m, room, gates);
@@ -140,6 +152,7 @@ void RoomSlam::Impl::AddWallObservation(Keyframe* kf, int id, const WallMeasurem
   const int sign = WallInRobotFrame(wall.line, pose).rho >= 0.0 ? 1 : -1;
   kf->walls.push_back({id, m.line, sign});
   wall.observers.push_back(kf->id);
+  heading_gate.Seen(id);
   ++wall.observations;
   wall.ExtendSeen(pose * m.from, pose * m.to);
   if (m.pieces.empty()) wall.NoteCovered(pose * m.from, pose * m.to);
@@ -151,7 +164,7 @@ std::optional<int> RoomSlam::Impl::MatchFreeWall(const WallMeasurement& m, const
   std::optional<int> best;
   double best_cost = 1e18;
   for (const int id : room.free_walls) {
-    const auto cost = WallGateCost(SeenFace(map.walls[id], pose), m.line, gates);
+    const auto cost = WallGateCost(SeenFace(map.walls[id], pose), m.line, gates.For(id));
     if (cost && *cost < best_cost) best_cost = *cost, best = id;
   }
   return best;
@@ -160,14 +173,13 @@ std::optional<int> RoomSlam::Impl::MatchFreeWall(const WallMeasurement& m, const
 void RoomSlam::Impl::AssociateFreeWall(Keyframe* kf, const WallMeasurement& m, const WallGates& gates,
                                        std::vector<int>* matched) {
   Room& room = map.rooms[current_room];
-  const WallGates wide{2.0 * gates.rho_m, gates.theta_rad};
   // A line near a real side that overlaps the part of it that was seen is the side, measured
   // once more; one that lies mostly beyond that part is another wall (a wall behind the face of
   // a cupboard that was taken for the side).
   const Eigen::Vector2d from = pose * m.from, to = pose * m.to;
   for (const int side : room.walls) {
     const Wall& wall = map.walls[side];
-    if (!wall.real || !WallGateCost(SeenFace(wall, pose), m.line, wide)) continue;
+    if (!wall.real || !WallGateCost(SeenFace(wall, pose), m.line, {2.0 * gates.rho_m, gates.Theta(side), {}})) continue;
     if (!wall.seen || wall.SeenOverlap(from, to) >= 0.5 * (to - from).norm()) return;
   }
   const WallLine world = WallInWorldFrame(m.line, pose);

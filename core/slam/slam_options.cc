@@ -132,6 +132,7 @@ std::vector<Section> Describe(SlamOptions& o) {
       {"association", {{"object_chi2", &o.association.object_chi2, 0.01, 1000.0},
                        {"wall_rho_m", &o.association.wall_rho_m, 0.0, 10.0},
                        {"wall_theta_deg", &o.association.wall_theta_deg, 0.0, 90.0},
+                       {"wall_theta_probability", &o.association.wall_theta_probability, 0.0, 0.999999},
                        {"min_object_observations", &o.association.min_object_observations, 1, 1000000},
                        {"cross_class_m", &o.association.cross_class_m, 0.0, 10.0},
                        {"confused_object_share", &o.association.confused_object_share, 0.0, 1.0},

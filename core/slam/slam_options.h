@@ -73,6 +73,11 @@ struct AssociationOptions {             // paper, Section III-G
   double object_chi2 = 5.99;            // chi2(2, 0.95)
   double wall_rho_m = 0.2;
   double wall_theta_deg = 25.0;
+  // Not in the paper: a measured line is another wall than the one it is compared with when
+  // their angles differ by more than the chi-square bound at this probability of two lines'
+  // sigma and the heading's drift since that wall was last measured (HeadingGate), and never by
+  // more than wall_theta_deg. 0: the paper's gate alone.
+  double wall_theta_probability = 0.999;
   // An object enters the graph and the map once measured from this many graph poses; until
   // then it is a candidate, so a false detection neither pulls the poses nor shows. Not in the
   // paper.

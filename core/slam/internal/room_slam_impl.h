@@ -15,6 +15,7 @@
 #include "core/frontend/object_detector.h"
 #include "core/slam/internal/background_solver.h"
 #include "core/slam/data_association.h"
+#include "core/slam/heading_gate.h"
 #include "core/slam/room_graph.h"
 #include "core/slam/room_slam.h"
 #include "core/slam/slam_map.h"
@@ -76,6 +77,7 @@ struct RoomSlam::Impl {
   int current_room = -1;
   int keyframes_since_optimisation = 0;
   int relocalising = 0;
+  HeadingGate heading_gate;  // association.wall_theta_probability
   std::optional<PendingLoop> pending_loop;
   std::vector<LoopClosureSnapshot> loop_closures, rejected_loops;
   GraphSummary room_graph;
@@ -124,6 +126,9 @@ struct RoomSlam::Impl {
   // gates) in confirm_keyframes graph poses. Returns true when the wall has turned real.
   bool ConfirmVirtualWall(Wall* wall, const WallLine& measured) const;
   void AssociateWalls(Keyframe* kf, const std::vector<WallMeasurement>& walls);
+  // The wall gates for this graph pose: the rho gate (wider while relocalising) and the angle
+  // gate of heading_gate.
+  WallGates CurrentWallGates() const;
   // The room's free wall (real or candidate) that a measurement matches within the gates.
   std::optional<int> MatchFreeWall(const WallMeasurement& m, const Room& room, const WallGates& gates) const;
   // A measured wall that no side of the room took: an observation of a free wall, a count

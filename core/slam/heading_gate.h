@@ -1,0 +1,38 @@
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/common/pose2.h"
+#include "core/slam/slam_options.h"
+
+namespace roomslam {
+
+// The angle gate of wall association from the heading's uncertainty against each wall
+// (association.wall_theta_probability). The paper's fixed 25 degrees are its odometry's drift in
+// a building square to itself; where walls meet at a smaller angle (36 degrees in a pentagon), a
+// line from the next wall met that gate as the robot stood by their corner, and its association
+// turned the robot. A wall measured a moment ago is predicted as well as the lines' own noise; one
+// measured long ago carries the heading's drift since, the motion model's rotation variance
+// summed over the steps between (an upper bound: walls measured in between that the graph ties to
+// it fix the heading too).
+class HeadingGate {
+ public:
+  // The robot moved by `step` (the odometry between two graph poses).
+  void Moved(const Pose2& step, const MotionOptions& motion);
+  // A graph pose measured `wall`.
+  void Seen(int wall);
+  // The heading's drift (rad^2) since `wall` was last measured; nullopt if it never was.
+  std::optional<double> DriftSince(int wall) const;
+  // The gate (rad) for comparing a measured line with `wall`: the chi-square bound at
+  // `probability` for the angle between two lines of `line_sigma_rad` each, plus the drift since
+  // the wall was last measured; at most `widest_rad`, which a wall never measured and
+  // `probability` 0 give.
+  double Gate(int wall, double widest_rad, double line_sigma_rad, double probability) const;
+
+ private:
+  double drift_ = 0.0;                // the heading's variance summed over every step, rad^2
+  std::vector<double> last_seen_at_;  // drift_ when each wall was last measured; < 0: never
+};
+
+}  // namespace roomslam
