@@ -26,9 +26,10 @@ std::optional<int> AssociateWall(const SlamMap& map, const Room& room, const Pos
     const Wall& wall = map.walls[room.walls[k]];
     const WallLine predicted = SeenFace(wall, robot);  // eq. (2)
     const double d_theta = AngleDistance(predicted.theta, measurement.line.theta);
-    if (d_theta >= gates.Theta(room.walls[k])) continue;
+    const WallGates wall_gates = gates.For(room.walls[k]);
+    if (d_theta >= wall_gates.theta_rad) continue;
     if (wall.real) {
-      const auto cost = WallGateCost(predicted, measurement.line, gates.For(room.walls[k]));
+      const auto cost = WallGateCost(predicted, measurement.line, wall_gates);
       if (cost && *cost < best_real_cost) best_real_cost = *cost, best_real = k;
     } else if (d_theta < best_virtual_cost) {
       best_virtual_cost = d_theta;

@@ -7,6 +7,11 @@
 
 namespace roomslam {
 
+HeadingGate::HeadingGate(double probability, double line_sigma_rad, double widest_rad)
+    : sigmas_(probability > 0.0 ? std::sqrt(ChiSquareQuantile(probability, 1)) : 0.0),
+      line_sigma_rad_(line_sigma_rad),
+      widest_rad_(widest_rad) {}
+
 void HeadingGate::Moved(const Pose2& step, const MotionOptions& motion) {
   const double rotation = OdometrySigma(step, motion).z();
   drift_ += rotation * rotation;
@@ -23,11 +28,10 @@ std::optional<double> HeadingGate::DriftSince(int wall) const {
   return drift_ - last_seen_at_[wall];
 }
 
-double HeadingGate::Gate(int wall, double widest_rad, double line_sigma_rad, double probability) const {
+double HeadingGate::Gate(int wall) const {
   const auto drift = DriftSince(wall);
-  if (probability <= 0.0 || !drift) return widest_rad;
-  const double sigma = std::sqrt(2.0 * line_sigma_rad * line_sigma_rad + *drift);
-  return std::min(widest_rad, std::sqrt(ChiSquareQuantile(probability, 1)) * sigma);
+  if (sigmas_ <= 0.0 || !drift) return widest_rad_;
+  return std::min(widest_rad_, sigmas_ * std::sqrt(2.0 * line_sigma_rad_ * line_sigma_rad_ + *drift));
 }
 
 }  // namespace roomslam

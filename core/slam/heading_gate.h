@@ -18,19 +18,22 @@ namespace roomslam {
 // it fix the heading too).
 class HeadingGate {
  public:
+  // Lines are compared within the chi-square bound at `probability` (0: always `widest_rad`, the
+  // paper's gate) for two lines of `line_sigma_rad` each plus the drift, at most `widest_rad`.
+  HeadingGate(double probability, double line_sigma_rad, double widest_rad);
   // The robot moved by `step` (the odometry between two graph poses).
   void Moved(const Pose2& step, const MotionOptions& motion);
   // A graph pose measured `wall`.
   void Seen(int wall);
   // The heading's drift (rad^2) since `wall` was last measured; nullopt if it never was.
   std::optional<double> DriftSince(int wall) const;
-  // The gate (rad) for comparing a measured line with `wall`: the chi-square bound at
-  // `probability` for the angle between two lines of `line_sigma_rad` each, plus the drift since
-  // the wall was last measured; at most `widest_rad`, which a wall never measured and
-  // `probability` 0 give.
-  double Gate(int wall, double widest_rad, double line_sigma_rad, double probability) const;
+  // The gate (rad) for comparing a measured line with `wall`: the widest for a wall never
+  // measured.
+  double Gate(int wall) const;
 
  private:
+  double sigmas_;                     // the bound in standard deviations; 0: off
+  double line_sigma_rad_, widest_rad_;
   double drift_ = 0.0;                // the heading's variance summed over every step, rad^2
   std::vector<double> last_seen_at_;  // drift_ when each wall was last measured; < 0: never
 };

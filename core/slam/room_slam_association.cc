@@ -68,10 +68,7 @@ WallGates RoomSlam::Impl::CurrentWallGates() const {
   // Re-entering a known room, the heading is off its walls by the drift since the last visit,
   // which the motion model since the last wall does not hold: the paper's gate.
   if (relocalising > 0 || a.wall_theta_probability <= 0.0) return gates;
-  const double line_sigma = options.walls.sigma_theta_deg * kDegree;
-  gates.theta_of = [this, line_sigma, widest = gates.theta_rad, p = a.wall_theta_probability](int wall) {
-    return heading_gate.Gate(wall, widest, line_sigma, p);
-  };
+  gates.theta_of = [this](int wall) { return heading_gate.Gate(wall); };
   return gates;
 }
 

@@ -24,7 +24,12 @@ namespace roomslam {
 
 struct RoomSlam::Impl {
   Impl(const SlamOptions& o, const SensorSetup& s, std::unique_ptr<ObjectDetector> d)
-      : options(o), sensor(s), detector(std::move(d)), front_end(o.front_end(), s) {
+      : options(o),
+        sensor(s),
+        detector(std::move(d)),
+        front_end(o.front_end(), s),
+        heading_gate(o.association.wall_theta_probability, o.walls.sigma_theta_deg * kDegree,
+                     o.association.wall_theta_deg * kDegree) {
     if (o.backend.background) solver = std::make_unique<BackgroundSolver>();
     map.view_correlation = o.association.object_view_correlation;
     map.min_object_observations = o.association.min_object_observations;
